@@ -1,0 +1,43 @@
+# The throwing kernel, the tasks and their randomisation (see README "The simulated world").
+kernel:
+  # Shoulder-lift joint (DH theta_2; 0 = upper arm horizontal pointing back, -90 deg = straight up).
+  # The swing goes from behind the shoulder over the top toward the basket (j_f > j_i).
+  # j_i: -175 deg keeps the hand 2 cm above the table behind the robot; -110 deg still leaves
+  # 20 deg of wind-up before the arm is vertical.
+  j_i_range_deg: [-175.0, -110.0]
+  # j_f: the arm stops between straight up and 20 deg above the forward horizontal, which keeps
+  # the hand 0.5 m above the obstacle top.
+  j_f_range_deg: [-90.0, -20.0]
+  tau_range: [0.5, 1.8]            # s
+  # t_r is given as a fraction of tau, so t_r < tau always.
+  release_fraction_range: [0.2, 0.9]
+  # Peak joint speed of the quintic profile is 1.875 |j_f - j_i| / tau; tau is lengthened
+  # so that it stays below this share of the 180 deg/s limit.
+  velocity_margin: 0.98
+  # Rigid throwing posture of the other joints: elbow straight, wrist in line with the arm,
+  # approach axis outward along the arm, fingers closing across the throwing plane.
+  posture_deg: {elbow: 0.0, wrist_1: 0.0, wrist_2: 90.0, wrist_3: 90.0}
+  # The pan joint turns the throwing plane onto the aim point: the basket centre led by its
+  # velocity over t_r plus a nominal flight time (ballistic, 45 deg release at the nominal speed).
+  nominal_release_speed: 3.0       # m/s
+  hold_after: 0.3                  # s the arm holds j_f after the kernel ends
+  # Before the decision the arm waits with the object in the ready pose: the throwing posture,
+  # arm straight up, aimed at the basket. The pre-throw state describes this pose.
+  ready_shoulder_deg: -90.0
+gripper:
+  open_latency: 0.02               # s from the open command to the fingers letting go
+  grasp_jitter: 0.01               # m (std) of the grasp point around the intended one, per throw
+# The basket is sampled so that it stays in this region (about its centre) while the object flies.
+goal_region:
+  radius: [1.0, 1.4]               # m from the robot base (UR5e reach is 0.85 m)
+  azimuth_deg: [-40.0, 40.0]
+  reference_time: 1.2              # s after the decision: when the region must hold the basket
+tasks:
+  1: {moving_basket: false, obstacle: false}
+  2: {moving_basket: true, obstacle: false, speed_range: [0.05, 0.25]}    # m/s, random direction
+  # Obstacle on the robot-basket line, its centre this far before the basket centre, then moved
+  # +-5 cm in x (the paper's randomisation).
+  3: {moving_basket: false, obstacle: true, obstacle_before_goal: 0.30, obstacle_jitter_x: 0.05}
+reward:
+  success: 1.0
+  obstacle_contact: -10.0

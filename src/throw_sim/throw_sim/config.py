@@ -1,0 +1,159 @@
+"""Finding and validating the YAML configuration (ROS-free).
+
+The workspace keeps its configuration in ``config/``; an installed package carries a copy in
+``share/throw_sim/config``. ``THROW_CONFIG_DIR`` overrides both.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import sys
+from pathlib import Path
+
+import yaml
+
+CONFIG_FILES = ("robot.yaml", "scene.yaml", "throw.yaml", "objects.yaml")
+SHAPE_TYPES = ("box", "cylinder", "sphere", "capsule")
+
+
+class ConfigError(ValueError):
+    """A configuration file is missing, malformed or out of range."""
+
+
+def config_dir() -> Path:
+    env = os.environ.get("THROW_CONFIG_DIR")
+    if env:
+        return Path(env)
+    # Source checkout (tests, training): walk up to the workspace's config/.
+    for parent in Path(__file__).resolve().parents:
+        if (parent / "config" / "scene.yaml").is_file():
+            return parent / "config"
+    installed = Path(sys.prefix) / "share" / "throw_sim" / "config"
+    for candidate in (installed, Path(__file__).resolve().parents[4] / "share" / "throw_sim" / "config"):
+        if (candidate / "scene.yaml").is_file():
+            return candidate
+    raise ConfigError("no configuration found: set THROW_CONFIG_DIR to the workspace's config/ folder")
+
+
+def load_yaml(path: str | os.PathLike) -> dict:
+    path = Path(path)
+    try:
+        with path.open() as handle:
+            data = yaml.safe_load(handle)
+    except FileNotFoundError as exc:
+        raise ConfigError(f"{path}: no such file") from exc
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{path}: not valid YAML: {exc}") from exc
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: expected a mapping at the top level")
+    return data
+
+
+def load_config(directory: str | os.PathLike | None = None, objects: str | os.PathLike | None = None) -> dict:
+    """All configuration as one dict: robot, scene, throw and the object catalog."""
+    directory = Path(directory) if directory else config_dir()
+    cfg = {
+        "robot": load_yaml(directory / "robot.yaml"),
+        "scene": load_yaml(directory / "scene.yaml"),
+        "throw": load_yaml(directory / "throw.yaml"),
+    }
+    cfg["objects"] = load_objects(objects or directory / "objects.yaml")
+    return cfg
+
+
+def config_hash(cfg: dict) -> str:
+    """A short stable hash of a loaded configuration (for model cards)."""
+    blob = json.dumps(cfg, sort_keys=True, default=str).encode()
+    return hashlib.sha256(blob).hexdigest()[:16]
+
+
+def _number_list(value, length: int, where: str) -> list[float]:
+    if not isinstance(value, (list, tuple)) or len(value) != length:
+        raise ConfigError(f"{where}: expected a list of {length} numbers, got {value!r}")
+    out = []
+    for item in value:
+        if isinstance(item, bool) or not isinstance(item, (int, float)) or not math.isfinite(item):
+            raise ConfigError(f"{where}: {item!r} is not a finite number")
+        out.append(float(item))
+    return out
+
+
+def _positive(value, where: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
+        raise ConfigError(f"{where}: expected a positive number, got {value!r}")
+    return float(value)
+
+
+def _validate_shape(shape, where: str) -> dict:
+    if not isinstance(shape, dict):
+        raise ConfigError(f"{where}: a shape must be a mapping")
+    kind = shape.get("type")
+    if kind not in SHAPE_TYPES:
+        raise ConfigError(f"{where}: type must be one of {SHAPE_TYPES}, got {kind!r}")
+    out = {"type": kind,
+           "position": _number_list(shape.get("position", [0, 0, 0]), 3, f"{where}.position"),
+           "rpy": _number_list(shape.get("rpy", [0, 0, 0]), 3, f"{where}.rpy")}
+    if kind == "box":
+        out["size"] = [_positive(v, f"{where}.size") for v in _number_list(shape.get("size"), 3, f"{where}.size")]
+    else:
+        out["radius"] = _positive(shape.get("radius"), f"{where}.radius")
+        if kind in ("cylinder", "capsule"):
+            out["length"] = _positive(shape.get("length"), f"{where}.length")
+    unknown = set(shape) - {"type", "size", "radius", "length", "position", "rpy"}
+    if unknown:
+        raise ConfigError(f"{where}: unknown keys {sorted(unknown)}")
+    return out
+
+
+def load_objects(path: str | os.PathLike) -> dict[str, dict]:
+    """Load and validate an object catalog (the schema is documented in config/objects.yaml)."""
+    data = load_yaml(path)
+    objects = data.get("objects")
+    if not isinstance(objects, dict) or not objects:
+        raise ConfigError(f"{path}: expected a non-empty 'objects' mapping")
+    catalog = {}
+    for name, spec in objects.items():
+        where = f"{path}: objects.{name}"
+        if not isinstance(spec, dict):
+            raise ConfigError(f"{where}: expected a mapping")
+        shapes = spec.get("shapes")
+        if not isinstance(shapes, list) or not shapes:
+            raise ConfigError(f"{where}.shapes: expected a non-empty list")
+        restitution = spec.get("restitution", 0.1)
+        if isinstance(restitution, bool) or not isinstance(restitution, (int, float)) or not 0 <= restitution <= 1:
+            raise ConfigError(f"{where}.restitution: expected a number in [0, 1], got {restitution!r}")
+        entry = {
+            "name": str(name),
+            "set": spec.get("set", "seen"),
+            "mass": _positive(spec.get("mass"), f"{where}.mass"),
+            "com_offset": _number_list(spec.get("com_offset", [0, 0, 0]), 3, f"{where}.com_offset"),
+            "friction": _positive(spec.get("friction", 0.5), f"{where}.friction"),
+            "restitution": float(restitution),
+            "colour": _number_list(spec.get("colour", [0.5, 0.5, 0.5, 1.0]), 4, f"{where}.colour"),
+            "shapes": [_validate_shape(s, f"{where}.shapes[{i}]") for i, s in enumerate(shapes)],
+        }
+        if entry["set"] not in ("seen", "unseen"):
+            raise ConfigError(f"{where}.set: expected 'seen' or 'unseen', got {entry['set']!r}")
+        catalog[str(name)] = entry
+    return catalog
+
+
+def select_objects(catalog: dict[str, dict], which: str) -> dict[str, dict]:
+    """``seen``, ``unseen``, ``all``, a comma-separated list of names, or a path to another catalog."""
+    if which in ("seen", "unseen"):
+        chosen = {k: v for k, v in catalog.items() if v["set"] == which}
+    elif which == "all":
+        chosen = dict(catalog)
+    elif Path(which).suffix in (".yaml", ".yml"):
+        chosen = load_objects(which)
+    else:
+        names = [n.strip() for n in which.split(",") if n.strip()]
+        missing = [n for n in names if n not in catalog]
+        if missing:
+            raise ConfigError(f"unknown objects {missing}; the catalog has {sorted(catalog)}")
+        chosen = {n: catalog[n] for n in names}
+    if not chosen:
+        raise ConfigError(f"object selection {which!r} is empty")
+    return chosen

@@ -1,0 +1,124 @@
+"""Gymnasium environment: one throw per episode, the paper's state, action and reward.
+
+``ThrowBasket-Task{1,2,3}-v0``: Task 1 static basket; Task 2 moving basket (random direction
+and linear speed); Task 3 obstacle on the robot-basket line (+-5 cm in x). The pre-throw
+observation describes the arm waiting in the ready pose with the object in hand (see
+``throw_sim.state``); the observation returned by ``step`` describes the finished throw.
+"""
+from __future__ import annotations
+
+import math
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from .config import load_config, select_objects
+from .state import STATE_SIZE, build_state
+from .world import EpisodeSpec, ThrowWorld
+
+OBS_BOUND = 20.0   # every state entry stays well inside this (metres, m/s, rad, s)
+
+
+class ThrowEnv(gym.Env):
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
+
+    def __init__(self, task: int = 1, objects: str = "seen", config_dir: str | None = None,
+                 objects_file: str | None = None, render_mode: str | None = None, cfg: dict | None = None):
+        super().__init__()
+        if task not in (1, 2, 3):
+            raise ValueError(f"task must be 1, 2 or 3, got {task!r}")
+        self.cfg = cfg if cfg is not None else load_config(config_dir, objects_file)
+        self.task = task
+        self.task_cfg = self.cfg["throw"]["tasks"][task]
+        self.objects = select_objects(self.cfg["objects"], objects)
+        self.object_names = sorted(self.objects)
+        self.render_mode = render_mode
+        self.world = ThrowWorld(self.cfg)
+        self.kernel = self.world.kernel
+        throw = self.cfg["throw"]
+        self.open_latency = float(throw["gripper"]["open_latency"])
+        self.grasp_jitter = float(throw["gripper"]["grasp_jitter"])
+        self.region = throw["goal_region"]
+        self.rewards = throw["reward"]
+        self.ready_shoulder = math.radians(throw["kernel"]["ready_shoulder_deg"])
+        self.observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, shape=(STATE_SIZE,), dtype=np.float32)
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(4,), dtype=np.float32)
+        self._pre_throw = None
+
+    # --- sampling ---------------------------------------------------------------------------
+    def sample_episode(self) -> EpisodeSpec:
+        rng = self.np_random
+        radius = rng.uniform(*self.region["radius"])
+        azimuth = math.radians(rng.uniform(*self.region["azimuth_deg"]))
+        reference = np.array([radius * math.cos(azimuth), radius * math.sin(azimuth)])
+        velocity = np.zeros(2)
+        if self.task_cfg.get("moving_basket"):
+            speed = rng.uniform(*self.task_cfg["speed_range"])
+            heading = rng.uniform(-math.pi, math.pi)
+            velocity = speed * np.array([math.cos(heading), math.sin(heading)])
+        # The region must hold the basket while the object flies: place it there at the
+        # reference time and start it where its straight path comes from.
+        start = reference - velocity * float(self.region["reference_time"])
+        obstacle_xy, obstacle_yaw = None, 0.0
+        if self.task_cfg.get("obstacle"):
+            line = start / np.linalg.norm(start)
+            centre = start - line * float(self.task_cfg["obstacle_before_goal"])
+            centre[0] += rng.uniform(-1.0, 1.0) * float(self.task_cfg["obstacle_jitter_x"])
+            obstacle_xy, obstacle_yaw = (float(centre[0]), float(centre[1])), math.atan2(line[1], line[0])
+        name = self.object_names[int(rng.integers(len(self.object_names)))]
+        jitter = rng.normal(0.0, self.grasp_jitter, size=3) if self.grasp_jitter > 0 else np.zeros(3)
+        jitter[2] *= 0.5   # the fingertips' depth varies less than the position across the top
+        return EpisodeSpec(object_name=name, basket_xy=(float(start[0]), float(start[1])),
+                           basket_velocity=(float(velocity[0]), float(velocity[1])),
+                           obstacle_xy=obstacle_xy, obstacle_yaw=obstacle_yaw,
+                           grasp_offset=tuple(float(v) for v in jitter))
+
+    def ready_object_position(self, goal_xy) -> np.ndarray:
+        """Where the object is before the throw: in the hand, arm straight up, aimed at the goal."""
+        pan = self.kernel.pan_for_aim(goal_xy)
+        return self.kernel.tcp_position(self.kernel.joint_positions(pan, self.ready_shoulder))
+
+    def _observe(self, proprio, object_pos, timing) -> np.ndarray:
+        return build_state(proprio, self.world.basket_centre(), self.world.basket_velocity(), object_pos,
+                           self.world.obstacle_centre(), timing)
+
+    # --- gym API ----------------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        episode = (options or {}).get("episode") or self.sample_episode()
+        self.world.setup(episode, self.objects)
+        goal = self.world.basket_centre()
+        obs = self._observe((self.ready_shoulder, self.ready_shoulder), self.ready_object_position(goal[:2]),
+                            (0.0, 0.0))
+        self._pre_throw = obs
+        return obs, {"episode": episode.__dict__.copy(), "task": self.task}
+
+    def step(self, action):
+        if self._pre_throw is None:
+            raise RuntimeError("call reset() before step(): one throw per episode")
+        params = self.kernel.params_from_action(action)
+        goal, velocity = self.world.basket_centre(), self.world.basket_velocity()
+        aim = self.kernel.aim_point(goal, velocity, params.t_r)
+        pan = self.kernel.pan_for_aim(aim[:2])
+        outcome = self.world.throw(params, pan, self.open_latency)
+        if outcome.obstacle_contact:
+            reward = float(self.rewards["obstacle_contact"])
+        elif outcome.success:
+            reward = float(self.rewards["success"])
+        else:
+            reward = -float(outcome.distance_to_goal)
+        obs = self._observe((params.j_i, params.j_f), outcome.final_position, (params.t_r, params.tau))
+        obs = np.clip(obs, -OBS_BOUND, OBS_BOUND)
+        self._pre_throw = None
+        info = {"is_success": outcome.success, "outcome": outcome.as_dict(), "params": params.as_dict(),
+                "pan": pan, "object": self.world.episode.object_name}
+        return obs, reward, True, False, info
+
+    def render(self):
+        if self.render_mode == "rgb_array":
+            return self.world.render()[0]
+        return None
+
+    def close(self):
+        self.world.close()

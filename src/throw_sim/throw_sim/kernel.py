@@ -1,0 +1,163 @@
+"""The throwing kernel: the hand-designed trajectory whose four parameters the policy picks.
+
+The shoulder-lift joint moves from j_i to j_f in tau seconds along a quintic (minimum-jerk)
+profile while the other joints hold a rigid throwing posture; the pan joint has turned the
+throwing plane onto the aim point; the gripper is told to open at t_r. The training env and
+the executor play this same kernel. ROS-free.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from .kinematics import DHTable, forward_kinematics, joint_axis_jacobian_column
+
+SHOULDER = 1   # index of the shoulder-lift joint
+PAN = 0
+
+
+@dataclass(frozen=True)
+class KernelParams:
+    """Physical throw parameters: radians and seconds."""
+
+    j_i: float
+    j_f: float
+    tau: float
+    t_r: float
+    tau_lengthened: bool = False   # tau was raised to keep the joint under its speed limit
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def quintic(q0: float, q1: float, duration: float, t):
+    """Minimum-jerk position and velocity from q0 to q1 (at rest at both ends)."""
+    s = np.clip(np.asarray(t, dtype=float) / duration, 0.0, 1.0)
+    shape = 10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5
+    rate = (30 * s ** 2 - 60 * s ** 3 + 30 * s ** 4) / duration
+    return q0 + (q1 - q0) * shape, (q1 - q0) * rate
+
+
+QUINTIC_PEAK_RATE = 1.875  # max of d(shape)/ds, at s = 1/2
+
+
+class ThrowKernel:
+    """Maps actions to parameters and parameters to joint trajectories for one robot config."""
+
+    def __init__(self, robot_cfg: dict, throw_cfg: dict):
+        arm = robot_cfg["ur5e"]
+        self.dh = DHTable.from_config(arm["dh"])
+        self.joint_names = list(arm["joint_names"])
+        self.velocity_limit = np.asarray(arm["velocity_limit"], dtype=float)
+        self.position_limit = np.asarray(arm["position_limit"], dtype=float)
+        self.tcp_offset = float(robot_cfg["gripper"]["tcp_offset"])
+        k = throw_cfg["kernel"]
+        self.j_i_range = np.radians(k["j_i_range_deg"])
+        self.j_f_range = np.radians(k["j_f_range_deg"])
+        self.tau_range = np.asarray(k["tau_range"], dtype=float)
+        self.release_fraction_range = np.asarray(k["release_fraction_range"], dtype=float)
+        self.velocity_margin = float(k["velocity_margin"])
+        p = k["posture_deg"]
+        self.posture = np.radians([p["elbow"], p["wrist_1"], p["wrist_2"], p["wrist_3"]])
+        self.nominal_release_speed = float(k["nominal_release_speed"])
+        self.hold_after = float(k["hold_after"])
+        if not (self.j_i_range[1] < self.j_f_range[0]):
+            raise ValueError("kernel: every j_i must lie below every j_f (the swing runs one way)")
+        # Throwing plane geometry at pan = 0, with the arm straight up: the direction the hand
+        # moves (forward) and the plane's offset to the left of the base axis.
+        q_up = self.joint_positions(0.0, -math.pi / 2)
+        tcp = self.tcp_position(q_up)
+        forward = joint_axis_jacobian_column(self.dh, q_up, SHOULDER, tcp)
+        self.forward_azimuth_at_zero_pan = math.atan2(forward[1], forward[0])
+        left = np.array([-math.sin(self.forward_azimuth_at_zero_pan), math.cos(self.forward_azimuth_at_zero_pan)])
+        self.plane_offset = float(tcp[:2] @ left)
+
+    # --- actions and parameters -------------------------------------------------------------
+    @staticmethod
+    def _lerp(u: float, bounds) -> float:
+        return float(bounds[0] + (np.clip(u, -1.0, 1.0) + 1.0) * 0.5 * (bounds[1] - bounds[0]))
+
+    @staticmethod
+    def _unlerp(x: float, bounds) -> float:
+        return float(np.clip(2.0 * (x - bounds[0]) / (bounds[1] - bounds[0]) - 1.0, -1.0, 1.0))
+
+    def min_tau(self, j_i: float, j_f: float) -> float:
+        """Shortest duration that keeps the quintic's peak speed under the limit (with margin)."""
+        return QUINTIC_PEAK_RATE * abs(j_f - j_i) / (self.velocity_margin * self.velocity_limit[SHOULDER])
+
+    def params_from_action(self, action) -> KernelParams:
+        a = np.asarray(action, dtype=float).reshape(-1)
+        if a.shape != (4,) or not np.all(np.isfinite(a)):
+            raise ValueError(f"action must be 4 finite numbers, got {action!r}")
+        j_i = self._lerp(a[0], self.j_i_range)
+        j_f = self._lerp(a[1], self.j_f_range)
+        tau = self._lerp(a[2], self.tau_range)
+        fraction = self._lerp(a[3], self.release_fraction_range)
+        tau_min = self.min_tau(j_i, j_f)
+        lengthened = tau < tau_min
+        tau = max(tau, tau_min)
+        return KernelParams(j_i, j_f, tau, fraction * tau, lengthened)
+
+    def action_from_params(self, j_i: float, j_f: float, tau: float, t_r: float) -> np.ndarray:
+        """Inverse of params_from_action (clipped to the action box)."""
+        return np.array([self._unlerp(j_i, self.j_i_range), self._unlerp(j_f, self.j_f_range),
+                         self._unlerp(tau, self.tau_range),
+                         self._unlerp(t_r / tau, self.release_fraction_range)], dtype=np.float32)
+
+    # --- geometry ---------------------------------------------------------------------------
+    def joint_positions(self, pan: float, shoulder: float) -> np.ndarray:
+        return np.concatenate([[pan, shoulder], self.posture])
+
+    def tcp_position(self, q) -> np.ndarray:
+        flange = forward_kinematics(self.dh, q)[-1]
+        return flange[:3, 3] + self.tcp_offset * flange[:3, 2]
+
+    def pan_for_aim(self, aim_xy) -> float:
+        """Pan angle that puts the aim point in the throwing plane, ahead of the robot."""
+        x, y = float(aim_xy[0]), float(aim_xy[1])
+        r = math.hypot(x, y)
+        if r <= abs(self.plane_offset) + 1e-3:
+            raise ValueError(f"aim point ({x:.3f}, {y:.3f}) is too close to the base to throw at")
+        heading = math.atan2(y, x) - math.asin(self.plane_offset / r)
+        pan = heading - self.forward_azimuth_at_zero_pan
+        return math.atan2(math.sin(pan), math.cos(pan))
+
+    def nominal_flight_time(self, horizontal_distance: float) -> float:
+        """Flight time of a 45 degree throw at the nominal release speed over this distance."""
+        return horizontal_distance / (self.nominal_release_speed * math.cos(math.pi / 4))
+
+    def aim_point(self, goal_pos, goal_vel, t_r: float) -> np.ndarray:
+        """Where to turn the throwing plane: the goal led by its velocity until a nominal arrival."""
+        goal_pos = np.asarray(goal_pos, dtype=float)
+        lead = t_r + self.nominal_flight_time(math.hypot(goal_pos[0], goal_pos[1]))
+        return goal_pos + np.asarray(goal_vel, dtype=float) * lead
+
+    # --- trajectories -----------------------------------------------------------------------
+    def duration(self, params: KernelParams) -> float:
+        return params.tau + self.hold_after
+
+    def sample(self, params: KernelParams, pan: float, t) -> tuple[np.ndarray, np.ndarray]:
+        """Joint positions and velocities (6,) of the kernel at time t after its start."""
+        q2, qd2 = quintic(params.j_i, params.j_f, params.tau, t)
+        q = self.joint_positions(pan, float(q2))
+        qd = np.zeros(6)
+        qd[SHOULDER] = float(qd2)
+        return q, qd
+
+    def trajectory(self, params: KernelParams, pan: float, dt: float):
+        """Times, positions (N, 6) and velocities (N, 6) sampled every dt, end included."""
+        times = np.arange(0.0, self.duration(params) + 1e-9, dt)
+        q2, qd2 = quintic(params.j_i, params.j_f, params.tau, times)
+        positions = np.tile(self.joint_positions(pan, 0.0), (len(times), 1))
+        positions[:, SHOULDER] = q2
+        velocities = np.zeros_like(positions)
+        velocities[:, SHOULDER] = qd2
+        return times, positions, velocities
+
+    def within_limits(self, positions, velocities) -> bool:
+        positions = np.atleast_2d(positions)
+        velocities = np.atleast_2d(velocities)
+        return bool(np.all(np.abs(positions) <= self.position_limit + 1e-9)
+                    and np.all(np.abs(velocities) <= self.velocity_limit + 1e-9))

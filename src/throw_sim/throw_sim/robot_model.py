@@ -1,0 +1,125 @@
+"""A URDF of the UR5e and a two-finger gripper, generated from the DH table (ROS-free).
+
+Each revolute joint sits where standard DH puts it: joint i+1's origin is link i's fixed
+transform Tz(d_i) Tx(a_i) Rx(alpha_i). Collision geometry is one cylinder per DH segment;
+inertia is that cylinder's, about UR's published centre of mass. The gripper follows the
+Robotiq 2F-140 in size, stroke and mass, with two prismatic fingers driven together
+(PyBullet ignores URDF <mimic>).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .kinematics import DHTable
+
+ARM_COLOUR = "0.55 0.62 0.70 1"
+JOINT_COLOUR = "0.20 0.35 0.55 1"
+GRIPPER_COLOUR = "0.15 0.15 0.15 1"
+
+
+def _vec(v) -> str:
+    return " ".join(f"{float(x):.6g}" for x in v)
+
+
+def _inertial(mass: float, com, ixx: float, iyy: float, izz: float) -> str:
+    return (f'<inertial><origin xyz="{_vec(com)}" rpy="0 0 0"/><mass value="{mass:.6g}"/>'
+            f'<inertia ixx="{ixx:.6g}" ixy="0" ixz="0" iyy="{iyy:.6g}" iyz="0" izz="{izz:.6g}"/></inertial>')
+
+
+def _geometry_block(tag: str, geometry: str, xyz, rpy, colour: str | None = None) -> str:
+    name = "m_" + colour.replace(" ", "_").replace(".", "p") if colour else ""
+    material = f'<material name="{name}"><color rgba="{colour}"/></material>' if colour else ""
+    return f'<{tag}><origin xyz="{_vec(xyz)}" rpy="{_vec(rpy)}"/><geometry>{geometry}</geometry>{material}</{tag}>'
+
+
+def _segment_shapes(dh: DHTable, i: int, radius: float, colour: str) -> str:
+    """Cylinders along the DH segments of link i: d_i along z, then a_i along x."""
+    out = []
+    d, a = dh.d[i], dh.a[i]
+    if abs(d) > 1e-6:
+        geom = f'<cylinder radius="{radius:.4g}" length="{abs(d):.6g}"/>'
+        for tag in ("visual", "collision"):
+            out.append(_geometry_block(tag, geom, (0, 0, d / 2), (0, 0, 0), colour if tag == "visual" else None))
+    if abs(a) > 1e-6:
+        geom = f'<cylinder radius="{radius:.4g}" length="{abs(a):.6g}"/>'
+        for tag in ("visual", "collision"):
+            out.append(_geometry_block(tag, geom, (a / 2, 0, d), (0, np.pi / 2, 0), colour if tag == "visual" else None))
+    # A joint housing at the link origin, visual only (collisions stay one cylinder a segment).
+    out.append(_geometry_block("visual", f'<cylinder radius="{radius * 1.15:.4g}" length="{radius * 2.2:.4g}"/>',
+                               (0, 0, 0), (0, 0, 0), JOINT_COLOUR))
+    return "".join(out)
+
+
+def _link_inertial(dh: DHTable, i: int, mass: float, com_dh, radius: float) -> str:
+    com = (dh.fixed_part(i) @ np.append(np.asarray(com_dh, dtype=float), 1.0))[:3]
+    d, a = abs(dh.d[i]), abs(dh.a[i])
+    length = max(d, a, 2 * radius)
+    axial = 0.5 * mass * radius ** 2
+    transverse = mass * (3 * radius ** 2 + length ** 2) / 12.0
+    if a > d:   # main segment along x
+        return _inertial(mass, com, axial, transverse, transverse)
+    return _inertial(mass, com, transverse, transverse, axial)
+
+
+def ur5e_urdf(robot_cfg: dict) -> str:
+    """URDF text of the UR5e with the gripper; link and joint names follow ur_description."""
+    arm, grip = robot_cfg["ur5e"], robot_cfg["gripper"]
+    dh = DHTable.from_config(arm["dh"])
+    names = arm["joint_names"]
+    link_names = ["shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_2_link", "wrist_3_link"]
+    parts = ['<?xml version="1.0"?>', '<robot name="ur5e_throwing">']
+    parts.append('<link name="base_link">'
+                 + _inertial(4.0, (0, 0, 0.03), 0.0061, 0.0061, 0.0113)
+                 + _geometry_block("visual", '<cylinder radius="0.075" length="0.06"/>', (0, 0, 0.03), (0, 0, 0), JOINT_COLOUR)
+                 + _geometry_block("collision", '<cylinder radius="0.075" length="0.06"/>', (0, 0, 0.03), (0, 0, 0))
+                 + '</link>')
+    parent = "base_link"
+    for i in range(6):
+        radius = arm["link_radius"][i]
+        parts.append(f'<link name="{link_names[i]}">'
+                     + _link_inertial(dh, i, arm["link_masses"][i], arm["link_com"][i], radius)
+                     + _segment_shapes(dh, i, radius, ARM_COLOUR) + '</link>')
+        if i == 0:
+            xyz, rpy = (0, 0, 0), (0, 0, 0)
+        else:
+            xyz, rpy = (dh.a[i - 1], 0, dh.d[i - 1]), (dh.alpha[i - 1], 0, 0)
+        limit = arm["position_limit"][i]
+        parts.append(f'<joint name="{names[i]}" type="revolute"><parent link="{parent}"/><child link="{link_names[i]}"/>'
+                     f'<origin xyz="{_vec(xyz)}" rpy="{_vec(rpy)}"/><axis xyz="0 0 1"/>'
+                     f'<limit lower="{-limit:.8g}" upper="{limit:.8g}" velocity="{arm["velocity_limit"][i]:.8g}" '
+                     f'effort="{arm["effort_limit"][i]:.6g}"/><dynamics damping="0" friction="0"/></joint>')
+        parent = link_names[i]
+    # Tool flange: DH frame 6.
+    parts.append('<link name="flange">' + _inertial(0.001, (0, 0, 0), 1e-6, 1e-6, 1e-6) + '</link>')
+    parts.append(f'<joint name="flange_joint" type="fixed"><parent link="wrist_3_link"/><child link="flange"/>'
+                 f'<origin xyz="{_vec((dh.a[5], 0, dh.d[5]))}" rpy="{_vec((dh.alpha[5], 0, 0))}"/></joint>')
+    px, py, pz = grip["palm_size"]
+    fx, fy, fz = grip["finger_size"]
+    tcp = grip["tcp_offset"]
+    finger_mass = 0.1
+    palm_mass = grip["mass"] - 2 * finger_mass
+    parts.append('<link name="gripper_palm">'
+                 + _inertial(palm_mass, (0, 0, pz / 2), palm_mass * (py ** 2 + pz ** 2) / 12,
+                             palm_mass * (px ** 2 + pz ** 2) / 12, palm_mass * (px ** 2 + py ** 2) / 12)
+                 + _geometry_block("visual", f'<box size="{_vec((px, py, pz))}"/>', (0, 0, pz / 2), (0, 0, 0), GRIPPER_COLOUR)
+                 + _geometry_block("collision", f'<box size="{_vec((px, py, pz))}"/>', (0, 0, pz / 2), (0, 0, 0))
+                 + '</link>')
+    parts.append('<joint name="gripper_mount" type="fixed"><parent link="flange"/><child link="gripper_palm"/>'
+                 '<origin xyz="0 0 0" rpy="0 0 0"/></joint>')
+    half_stroke = grip["stroke"] / 2
+    for side, sign in (("left", 1), ("right", -1)):
+        parts.append(f'<link name="{side}_finger">'
+                     + _inertial(finger_mass, (0, sign * fy / 2, 0), 1e-5, 1e-5, 1e-5)
+                     + _geometry_block("visual", f'<box size="{_vec((fx, fy, fz))}"/>', (0, sign * fy / 2, 0), (0, 0, 0), GRIPPER_COLOUR)
+                     + _geometry_block("collision", f'<box size="{_vec((fx, fy, fz))}"/>', (0, sign * fy / 2, 0), (0, 0, 0))
+                     + '</link>')
+        # Joint value = distance of the pad from the closing centre line: 0 closed, stroke/2 open.
+        parts.append(f'<joint name="{side}_finger_joint" type="prismatic"><parent link="gripper_palm"/>'
+                     f'<child link="{side}_finger"/><origin xyz="0 0 {tcp:.6g}" rpy="0 0 0"/>'
+                     f'<axis xyz="0 {sign} 0"/><limit lower="0" upper="{half_stroke:.6g}" '
+                     f'velocity="{grip["finger_speed"]:.6g}" effort="{grip["finger_effort"]:.6g}"/></joint>')
+    parts.append('<link name="tcp">' + _inertial(0.001, (0, 0, 0), 1e-6, 1e-6, 1e-6) + '</link>')
+    parts.append(f'<joint name="tcp_joint" type="fixed"><parent link="flange"/><child link="tcp"/>'
+                 f'<origin xyz="0 0 {tcp:.6g}" rpy="0 0 0"/></joint>')
+    parts.append('</robot>')
+    return "\n".join(parts)

@@ -1,0 +1,482 @@
+"""The PyBullet throwing world: UR5e + gripper on a table, basket, obstacle, objects (ROS-free).
+
+One ``ThrowWorld`` owns one physics client (DIRECT by default). ``setup`` lays out an episode,
+``throw`` plays the kernel, lets go when the fingers open and watches the object until it comes
+to rest, and returns an ``Outcome``. Everything the world knows is ground truth: only the env's
+reward, the sim node and evaluation read it.
+"""
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+import pybullet as pb
+from pybullet_utils import bullet_client
+
+from .kernel import SHOULDER, KernelParams, ThrowKernel
+from .robot_model import ur5e_urdf
+
+PARK_POSITION = (0.0, 0.0, -10.0)   # where an unused obstacle waits, far below the table
+
+
+@dataclass
+class EpisodeSpec:
+    """Everything that defines one throw's scene, in the base frame."""
+
+    object_name: str
+    basket_xy: tuple[float, float]                 # basket centre at t = 0
+    basket_velocity: tuple[float, float] = (0.0, 0.0)
+    obstacle_xy: tuple[float, float] | None = None
+    obstacle_yaw: float = 0.0
+    grasp_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)   # grasp error in the object frame
+
+
+@dataclass
+class Outcome:
+    success: bool
+    obstacle_contact: bool
+    category: str                     # success | obstacle | short | long | lateral | bounced_out | not_released
+    final_position: list[float]
+    goal_position: list[float]        # basket centre when the outcome was judged
+    miss_vector: list[float]          # final - goal, horizontal
+    distance_to_goal: float           # 3-D, object to basket centre
+    landing_point: list[float] | None
+    flight_time: float | None         # release to first contact
+    release_time: float | None        # sim time the fingers let go (kernel start = 0)
+    release_position: list[float] | None
+    release_velocity: list[float] | None
+    max_joint_speed: float            # rad/s, measured on the arm's joints during the throw
+    sim_time: float
+    settled: bool
+    trajectory: list[list[float]] = field(default_factory=list)
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def _quat_from_matrix(rot: np.ndarray) -> list[float]:
+    """xyzw quaternion of a rotation matrix."""
+    m = rot
+    trace = m[0, 0] + m[1, 1] + m[2, 2]
+    if trace > 0:
+        s = 2.0 * math.sqrt(trace + 1.0)
+        return [(m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, 0.25 * s]
+    i = int(np.argmax([m[0, 0], m[1, 1], m[2, 2]]))
+    j, k = (i + 1) % 3, (i + 2) % 3
+    s = 2.0 * math.sqrt(1.0 + m[i, i] - m[j, j] - m[k, k])
+    q = [0.0, 0.0, 0.0, 0.0]
+    q[i] = 0.25 * s
+    q[j] = (m[j, i] + m[i, j]) / s
+    q[k] = (m[k, i] + m[i, k]) / s
+    q[3] = (m[k, j] - m[j, k]) / s
+    return q
+
+
+# An object hangs in a top-down grasp: its z axis opposes the tool's approach axis.
+GRASP_ROTATION = np.diag([1.0, -1.0, -1.0])
+
+
+def object_extent(spec: dict) -> tuple[np.ndarray, np.ndarray]:
+    """Axis-aligned bounds (min, max) of an object's shapes in its own frame (upright)."""
+    lows, highs = [], []
+    for shape in spec["shapes"]:
+        if shape["type"] == "box":
+            half = np.asarray(shape["size"]) / 2
+        elif shape["type"] == "sphere":
+            half = np.full(3, shape["radius"])
+        else:
+            extra = shape["radius"] if shape["type"] == "capsule" else 0.0
+            half = np.array([shape["radius"], shape["radius"], shape["length"] / 2 + extra])
+        rot = np.asarray(pb.getMatrixFromQuaternion(pb.getQuaternionFromEuler(shape["rpy"]))).reshape(3, 3)
+        half = np.abs(rot) @ half
+        centre = np.asarray(shape["position"])
+        lows.append(centre - half)
+        highs.append(centre + half)
+    return np.min(lows, axis=0), np.max(highs, axis=0)
+
+
+def grasp_point(spec: dict, robot_cfg: dict) -> np.ndarray:
+    """Intended top-down grasp point in the object frame: over the centre of mass, as deep as the
+    fingers reach without the palm touching the object's top."""
+    low, high = object_extent(spec)
+    grip = robot_cfg["gripper"]
+    tcp_to_palm = grip["tcp_offset"] - grip["palm_size"][2]
+    com = np.asarray(spec["com_offset"], dtype=float)
+    z = float(np.clip(com[2], high[2] - tcp_to_palm + 0.005, high[2] - 0.015))
+    return np.array([com[0], com[1], z])
+
+
+class ThrowWorld:
+    def __init__(self, cfg: dict, gui: bool = False):
+        self.cfg = cfg
+        self.kernel = ThrowKernel(cfg["robot"], cfg["throw"])
+        self.pb = bullet_client.BulletClient(connection_mode=pb.GUI if gui else pb.DIRECT)
+        phys = cfg["scene"]["physics"]
+        self.dt = float(phys["timestep"])
+        self.pb.setTimeStep(self.dt)
+        self.pb.setGravity(0, 0, float(phys["gravity"]))
+        self.pb.setPhysicsEngineParameter(numSolverIterations=int(phys["solver_iterations"]),
+                                          deterministicOverlappingPairs=1)
+        self._build_table()
+        self._build_robot()
+        self._build_basket()
+        self._build_obstacle()
+        self._shape_cache: dict[str, tuple[int, int]] = {}
+        self.object_id: int | None = None
+        self.object_spec: dict | None = None
+        self.grasp_constraint: int | None = None
+        self.episode: EpisodeSpec | None = None
+        self.time = 0.0
+
+    # --- construction -----------------------------------------------------------------------
+    def _build_table(self):
+        t = self.cfg["scene"]["table"]
+        half = [t["size"][0] / 2, t["size"][1] / 2, t["size"][2] / 2]
+        col = self.pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half)
+        vis = self.pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=t["colour"])
+        self.table_id = self.pb.createMultiBody(0, col, vis, [t["centre_xy"][0], t["centre_xy"][1], -half[2]])
+        self.pb.changeDynamics(self.table_id, -1, lateralFriction=t["friction"], restitution=t["restitution"])
+        self.table_half = half
+
+    def _build_robot(self):
+        with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as handle:
+            handle.write(ur5e_urdf(self.cfg["robot"]))
+            path = handle.name
+        try:
+            self.robot_id = self.pb.loadURDF(path, [0, 0, 0], useFixedBase=True,
+                                             flags=pb.URDF_USE_INERTIA_FROM_FILE)
+        finally:
+            os.unlink(path)
+        by_name = {}
+        for j in range(self.pb.getNumJoints(self.robot_id)):
+            info = self.pb.getJointInfo(self.robot_id, j)
+            by_name[info[1].decode()] = j
+            by_name["link:" + info[12].decode()] = j
+        arm = self.cfg["robot"]["ur5e"]
+        self.arm_joints = [by_name[n] for n in arm["joint_names"]]
+        self.finger_joints = [by_name["left_finger_joint"], by_name["right_finger_joint"]]
+        self.tcp_link = by_name["link:tcp"]
+        self.robot_links = [-1] + list(range(self.pb.getNumJoints(self.robot_id)))
+        self.effort = list(map(float, arm["effort_limit"]))
+        self.velocity_limit = list(map(float, arm["velocity_limit"]))
+        grip = self.cfg["robot"]["gripper"]
+        self.finger_open = grip["stroke"] / 2
+        self.finger_effort = float(grip["finger_effort"])
+        self.finger_speed = float(grip["finger_speed"])
+        for j in self.arm_joints + self.finger_joints:
+            self.pb.changeDynamics(self.robot_id, j, linearDamping=0, angularDamping=0, jointDamping=0)
+
+    def _build_basket(self):
+        b = self.cfg["scene"]["basket"]
+        w, l, h = b["size"]
+        t = b["wall_thickness"]
+        boxes = [([w / 2, l / 2, t / 2], [0, 0, t / 2]),                        # floor
+                 ([t / 2, l / 2, h / 2], [w / 2 - t / 2, 0, h / 2]),            # walls
+                 ([t / 2, l / 2, h / 2], [-w / 2 + t / 2, 0, h / 2]),
+                 ([w / 2, t / 2, h / 2], [0, l / 2 - t / 2, h / 2]),
+                 ([w / 2, t / 2, h / 2], [0, -l / 2 + t / 2, h / 2])]
+        halves = [bx[0] for bx in boxes]
+        frames = [bx[1] for bx in boxes]
+        col = self.pb.createCollisionShapeArray([pb.GEOM_BOX] * 5, halfExtents=halves, collisionFramePositions=frames)
+        vis = self.pb.createVisualShapeArray([pb.GEOM_BOX] * 5, halfExtents=halves, visualFramePositions=frames)
+        self.basket_id = self.pb.createMultiBody(b["mass"], col, vis, [5.0, 0, 0],
+                                                 baseInertialFramePosition=[0, 0, h / 2])
+        self.pb.changeVisualShape(self.basket_id, -1, rgbaColor=b["colour"])
+        self.pb.changeDynamics(self.basket_id, -1, lateralFriction=b["friction"], restitution=b["restitution"])
+        self.pb.setCollisionFilterPair(self.basket_id, self.table_id, -1, -1, 0)
+        self.basket_height = h
+        self.basket_half_outer = (w / 2, l / 2)
+        # The cylinder fitted inside the basket: success radius.
+        self.success_radius = min(w, l) / 2 - t
+        self.basket_hold = self.pb.createConstraint(self.basket_id, -1, -1, -1, pb.JOINT_FIXED, [0, 0, 0],
+                                                    [0, 0, 0], [5.0, 0, h / 2])
+        self.pb.changeConstraint(self.basket_hold, maxForce=float(b["max_hold_force"]))
+
+    def _build_obstacle(self):
+        o = self.cfg["scene"]["obstacle"]
+        half = [s / 2 for s in o["size"]]
+        col = self.pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half)
+        vis = self.pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=o["colour"])
+        self.obstacle_id = self.pb.createMultiBody(0, col, vis, PARK_POSITION)
+        self.pb.changeDynamics(self.obstacle_id, -1, lateralFriction=o["friction"], restitution=o["restitution"])
+        self.obstacle_half = half
+
+    def _object_shapes(self, spec: dict) -> tuple[int, int]:
+        if spec["name"] in self._shape_cache:
+            return self._shape_cache[spec["name"]]
+        types = {"box": pb.GEOM_BOX, "cylinder": pb.GEOM_CYLINDER, "sphere": pb.GEOM_SPHERE,
+                 "capsule": pb.GEOM_CAPSULE}
+        kinds, radii, halves, lengths, positions, orientations = [], [], [], [], [], []
+        for s in spec["shapes"]:
+            kinds.append(types[s["type"]])
+            radii.append(s.get("radius", 0.0))
+            halves.append([v / 2 for v in s["size"]] if s["type"] == "box" else [0, 0, 0])
+            lengths.append(s.get("length", 0.0))
+            positions.append(s["position"])
+            orientations.append(pb.getQuaternionFromEuler(s["rpy"]))
+        col = self.pb.createCollisionShapeArray(kinds, radii=radii, halfExtents=halves, lengths=lengths,
+                                                collisionFramePositions=positions,
+                                                collisionFrameOrientations=orientations)
+        vis = self.pb.createVisualShapeArray(kinds, radii=radii, halfExtents=halves, lengths=lengths,
+                                             visualFramePositions=positions, visualFrameOrientations=orientations)
+        self._shape_cache[spec["name"]] = (col, vis)
+        return col, vis
+
+    def spawn_object(self, spec: dict, position, orientation=(0, 0, 0, 1)) -> int:
+        """Create an object (its frame at ``position``); returns the body id."""
+        col, vis = self._object_shapes(spec)
+        body = self.pb.createMultiBody(spec["mass"], col, vis, position, orientation,
+                                       baseInertialFramePosition=spec["com_offset"])
+        self.pb.changeVisualShape(body, -1, rgbaColor=spec["colour"])
+        self.pb.changeDynamics(body, -1, lateralFriction=spec["friction"], restitution=spec["restitution"],
+                               rollingFriction=0.001, spinningFriction=0.001)
+        return body
+
+    # --- episode ----------------------------------------------------------------------------
+    def basket_centre(self, t: float | None = None) -> np.ndarray:
+        """Commanded basket centre (the goal) at sim time t."""
+        ep = self.episode
+        t = self.time if t is None else t
+        return np.array([ep.basket_xy[0] + ep.basket_velocity[0] * t,
+                         ep.basket_xy[1] + ep.basket_velocity[1] * t, self.basket_height / 2])
+
+    def basket_velocity(self) -> np.ndarray:
+        return np.array([self.episode.basket_velocity[0], self.episode.basket_velocity[1], 0.0])
+
+    def obstacle_centre(self) -> np.ndarray | None:
+        ep = self.episode
+        if ep.obstacle_xy is None:
+            return None
+        return np.array([ep.obstacle_xy[0], ep.obstacle_xy[1], self.obstacle_half[2]])
+
+    def setup(self, episode: EpisodeSpec, objects: dict[str, dict]):
+        """Lay out the basket, obstacle and the object for one throw; sim time restarts at 0."""
+        if episode.object_name not in objects:
+            raise KeyError(f"unknown object {episode.object_name!r}")
+        self.clear_object()
+        self.episode = episode
+        self.time = 0.0
+        self.object_spec = objects[episode.object_name]
+        centre = self.basket_centre(0.0)
+        self.pb.resetBasePositionAndOrientation(self.basket_id, centre.tolist(), [0, 0, 0, 1])
+        self.pb.resetBaseVelocity(self.basket_id, self.basket_velocity().tolist(), [0, 0, 0])
+        self.pb.changeConstraint(self.basket_hold, centre.tolist(), maxForce=float(self.cfg["scene"]["basket"]["max_hold_force"]))
+        obstacle = self.obstacle_centre()
+        if obstacle is None:
+            self.pb.resetBasePositionAndOrientation(self.obstacle_id, PARK_POSITION, [0, 0, 0, 1])
+        else:
+            self.pb.resetBasePositionAndOrientation(self.obstacle_id, obstacle.tolist(),
+                                                    pb.getQuaternionFromEuler([0, 0, episode.obstacle_yaw]))
+
+    def clear_object(self):
+        if self.grasp_constraint is not None:
+            self.pb.removeConstraint(self.grasp_constraint)
+            self.grasp_constraint = None
+        if self.object_id is not None:
+            self.pb.removeBody(self.object_id)
+            self.object_id = None
+
+    def _set_arm(self, q, qd=None):
+        for j, joint in enumerate(self.arm_joints):
+            self.pb.resetJointState(self.robot_id, joint, float(q[j]), 0.0 if qd is None else float(qd[j]))
+
+    def _command_joint(self, j: int, q: float, qd: float):
+        """Position control within the joint's effort and speed limits (the simulated controller)."""
+        self.pb.setJointMotorControl2(self.robot_id, self.arm_joints[j], pb.POSITION_CONTROL,
+                                      targetPosition=float(q), targetVelocity=float(qd), force=self.effort[j],
+                                      maxVelocity=self.velocity_limit[j], positionGain=0.3, velocityGain=1.0)
+
+    def _command_arm(self, q, qd):
+        for j in range(len(self.arm_joints)):
+            self._command_joint(j, q[j], qd[j])
+
+    def _command_fingers(self, opening: float):
+        for joint in self.finger_joints:
+            self.pb.setJointMotorControl2(self.robot_id, joint, pb.POSITION_CONTROL, targetPosition=opening,
+                                          force=self.finger_effort, maxVelocity=self.finger_speed)
+
+    def grasp_in_hand(self, q) -> None:
+        """Put the arm at q and the episode's object in the fingers, held by a fixed constraint."""
+        spec = self.object_spec
+        self._set_arm(q)
+        grasp = grasp_point(spec, self.cfg["robot"]) + np.asarray(self.episode.grasp_offset, dtype=float)
+        low, high = object_extent(spec)
+        width = float(high[1] - low[1])
+        closed = min(self.finger_open, width / 2)
+        for joint in self.finger_joints:
+            self.pb.resetJointState(self.robot_id, joint, closed, 0.0)
+        self._command_fingers(closed)
+        tcp_pos, tcp_orn = self.pb.getLinkState(self.robot_id, self.tcp_link, computeForwardKinematics=1)[4:6]
+        r_tcp = np.asarray(self.pb.getMatrixFromQuaternion(tcp_orn)).reshape(3, 3)
+        r_obj = r_tcp @ GRASP_ROTATION
+        com_local = np.asarray(spec["com_offset"], dtype=float)
+        com_world = np.asarray(tcp_pos) + r_obj @ (com_local - grasp)
+        self.object_id = self.spawn_object(spec, [0, 0, -5])
+        self.pb.resetBasePositionAndOrientation(self.object_id, com_world.tolist(), _quat_from_matrix(r_obj))
+        self.pb.resetBaseVelocity(self.object_id, [0, 0, 0], [0, 0, 0])
+        # The held object does not collide with the hand that holds or has just thrown it.
+        for link in self.robot_links:
+            self.pb.setCollisionFilterPair(self.robot_id, self.object_id, link, -1, 0)
+        self.grasp_constraint = self.pb.createConstraint(
+            self.robot_id, self.tcp_link, self.object_id, -1, pb.JOINT_FIXED, [0, 0, 0], [0, 0, 0],
+            (grasp - com_local).tolist(), [0, 0, 0, 1], _quat_from_matrix(GRASP_ROTATION.T))
+        self.pb.changeConstraint(self.grasp_constraint, maxForce=5000.0)
+
+    def _step(self):
+        self.time += self.dt
+        if self.episode.basket_velocity != (0.0, 0.0):
+            self.pb.changeConstraint(self.basket_hold, self.basket_centre(self.time).tolist(),
+                                     maxForce=float(self.cfg["scene"]["basket"]["max_hold_force"]))
+        self.pb.stepSimulation()
+
+    def object_pose(self):
+        pos, orn = self.pb.getBasePositionAndOrientation(self.object_id)
+        return np.asarray(pos), np.asarray(orn)
+
+    def throw(self, params: KernelParams, pan: float, open_latency: float, record_every: int = 0) -> Outcome:
+        """Play the kernel from rest at j_i, open at t_r (+ latency) and judge where the object ends."""
+        times, positions, velocities = self.kernel.trajectory(params, pan, self.dt)
+        if not self.kernel.within_limits(positions, velocities):
+            raise ValueError("kernel trajectory exceeds the UR5e position or velocity limits; not executed")
+        settle = self.cfg["scene"]["settle"]
+        q0, qd0 = self.kernel.sample(params, pan, 0.0)
+        self.grasp_in_hand(q0)
+        self._command_arm(q0, qd0)
+        release_at = params.t_r + open_latency
+        kernel_end = self.kernel.duration(params)
+        released = False
+        release_time = release_pos = release_vel = None
+        landing = flight_time = None
+        obstacle_contact = False
+        settled = False
+        still_for = 0.0
+        max_speed = 0.0
+        trajectory = []
+        steps = 0
+        obstacle_present = self.episode.obstacle_xy is not None
+        while True:
+            t = self.time
+            if not released and t >= release_at - 1e-9:
+                self.pb.removeConstraint(self.grasp_constraint)
+                self.grasp_constraint = None
+                self._command_fingers(self.finger_open)
+                released = True
+                release_time = t
+                release_pos = self.object_pose()[0].tolist()
+                release_vel = list(self.pb.getBaseVelocity(self.object_id)[0])
+            # Only the shoulder moves in the kernel: the other joints keep their first command.
+            q, qd = self.kernel.sample(params, pan, min(t + self.dt, kernel_end))
+            self._command_joint(SHOULDER, q[SHOULDER], qd[SHOULDER])
+            self._step()
+            steps += 1
+            speeds = [s[1] for s in self.pb.getJointStates(self.robot_id, self.arm_joints)]
+            max_speed = max(max_speed, max(abs(v) for v in speeds))
+            pos, _ = self.object_pose()
+            if record_every and steps % record_every == 0:
+                trajectory.append(pos.tolist())
+            if obstacle_present and not obstacle_contact:
+                obstacle_contact = bool(self.pb.getContactPoints(self.object_id, self.obstacle_id))
+            if not released:
+                if self.time > kernel_end + 1.0:
+                    break   # never let go (cannot happen with t_r < tau, kept as a guard)
+                continue
+            if landing is None:
+                contacts = self.pb.getContactPoints(bodyA=self.object_id)
+                if contacts:
+                    landing = list(contacts[0][5])
+                    flight_time = self.time - release_time
+            if pos[2] < settle["fell_off_z"]:
+                break
+            lin, ang = self.pb.getBaseVelocity(self.object_id)
+            if landing is not None and np.linalg.norm(lin) < settle["speed"] and np.linalg.norm(ang) < settle["angular_speed"]:
+                still_for += self.dt
+                if still_for >= settle["duration"]:
+                    settled = True
+                    break
+            else:
+                still_for = 0.0
+            if self.time - release_time > settle["timeout_after_release"]:
+                break
+        return self._judge(released, obstacle_contact, landing, flight_time, release_time, release_pos,
+                           release_vel, max_speed, settled, trajectory)
+
+    def inside_basket(self, position) -> bool:
+        goal = self.basket_centre()
+        horizontal = math.hypot(position[0] - goal[0], position[1] - goal[1])
+        return horizontal < self.success_radius and -0.02 < position[2] < self.basket_height
+
+    def _judge(self, released, obstacle_contact, landing, flight_time, release_time, release_pos, release_vel,
+               max_speed, settled, trajectory) -> Outcome:
+        final, _ = self.object_pose()
+        goal = self.basket_centre()
+        success = bool(released and self.inside_basket(final))
+        miss = [float(final[0] - goal[0]), float(final[1] - goal[1])]
+        if not released:
+            category = "not_released"
+        elif obstacle_contact:
+            category = "obstacle"
+        elif success:
+            category = "success"
+        else:
+            category = self._miss_category(landing if landing is not None else final.tolist(), goal)
+        return Outcome(success=success, obstacle_contact=obstacle_contact, category=category,
+                       final_position=final.tolist(), goal_position=goal.tolist(), miss_vector=miss,
+                       distance_to_goal=float(np.linalg.norm(final - goal)), landing_point=landing,
+                       flight_time=flight_time, release_time=release_time, release_position=release_pos,
+                       release_velocity=release_vel, max_joint_speed=max_speed, sim_time=self.time,
+                       settled=settled, trajectory=trajectory)
+
+    def _miss_category(self, landing, goal) -> str:
+        dx, dy = landing[0] - goal[0], landing[1] - goal[1]
+        hx, hy = self.basket_half_outer
+        # First touch within the basket's footprint but ended outside: it bounced out.
+        if abs(dx) <= hx + 0.01 and abs(dy) <= hy + 0.01:
+            return "bounced_out"
+        radial_dir = np.array([goal[0], goal[1]]) / max(1e-9, math.hypot(goal[0], goal[1]))
+        radial = dx * radial_dir[0] + dy * radial_dir[1]
+        lateral = -dx * radial_dir[1] + dy * radial_dir[0]
+        if abs(lateral) > abs(radial):
+            return "lateral"
+        return "short" if radial < 0 else "long"
+
+    # --- sensing (for pictures and the sim node) --------------------------------------------
+    def camera_matrices(self, width: int | None = None, height: int | None = None):
+        cam = self.cfg["scene"]["camera"]
+        width = width or cam["width"]
+        height = height or cam["height"]
+        aspect = width / height
+        vfov = 2 * math.degrees(math.atan(math.tan(math.radians(cam["horizontal_fov_deg"]) / 2) / aspect))
+        view = self.pb.computeViewMatrix(cam["position"], cam["target"], cam["up"])
+        proj = self.pb.computeProjectionMatrixFOV(vfov, aspect, cam["near"], cam["far"])
+        return width, height, view, proj
+
+    def render(self, width: int | None = None, height: int | None = None):
+        """RGB (H, W, 3) uint8 and depth (H, W) float32 metres from the scene camera."""
+        cam = self.cfg["scene"]["camera"]
+        width, height, view, proj = self.camera_matrices(width, height)
+        _, _, rgba, depth_buffer, _ = self.pb.getCameraImage(width, height, view, proj,
+                                                              renderer=pb.ER_TINY_RENDERER)
+        rgb = np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
+        buf = np.asarray(depth_buffer, dtype=np.float32).reshape(height, width)
+        near, far = cam["near"], cam["far"]
+        depth = far * near / (far - (far - near) * buf)
+        return rgb, depth.astype(np.float32)
+
+    def project(self, points, width: int | None = None, height: int | None = None) -> np.ndarray:
+        """Pixel coordinates (N, 2) of world points in the scene camera's image."""
+        width, height, view, proj = self.camera_matrices(width, height)
+        v = np.asarray(view).reshape(4, 4).T
+        p = np.asarray(proj).reshape(4, 4).T
+        pts = np.c_[np.asarray(points, dtype=float), np.ones(len(points))]
+        clip = (p @ v @ pts.T).T
+        ndc = clip[:, :3] / clip[:, 3:4]
+        return np.c_[(ndc[:, 0] + 1) / 2 * width, (1 - ndc[:, 1]) / 2 * height]
+
+    def close(self):
+        try:
+            self.pb.disconnect()
+        except pb.error:
+            pass
