@@ -29,7 +29,7 @@ gripper:
   grasp_jitter: 0.01               # m (std) of the grasp point around the intended one, per throw
 # The basket is sampled so that it stays in this region (about its centre) while the object flies.
 goal_region:
-  radius: [1.0, 1.4]               # m from the robot base (UR5e reach is 0.85 m)
+  radius: [1.0, 1.6]               # m from the robot base: the basket edge stays beyond the 0.85 m reach
   azimuth_deg: [-40.0, 40.0]
   reference_time: 1.2              # s after the decision: when the region must hold the basket
 tasks:

@@ -49,17 +49,23 @@ class ThrowEnv(gym.Env):
     # --- sampling ---------------------------------------------------------------------------
     def sample_episode(self) -> EpisodeSpec:
         rng = self.np_random
-        radius = rng.uniform(*self.region["radius"])
-        azimuth = math.radians(rng.uniform(*self.region["azimuth_deg"]))
-        reference = np.array([radius * math.cos(azimuth), radius * math.sin(azimuth)])
-        velocity = np.zeros(2)
-        if self.task_cfg.get("moving_basket"):
-            speed = rng.uniform(*self.task_cfg["speed_range"])
-            heading = rng.uniform(-math.pi, math.pi)
-            velocity = speed * np.array([math.cos(heading), math.sin(heading)])
-        # The region must hold the basket while the object flies: place it there at the
-        # reference time and start it where its straight path comes from.
-        start = reference - velocity * float(self.region["reference_time"])
+        low, high = self.region["radius"]
+        for _ in range(1000):
+            radius = rng.uniform(low, high)
+            azimuth = math.radians(rng.uniform(*self.region["azimuth_deg"]))
+            reference = np.array([radius * math.cos(azimuth), radius * math.sin(azimuth)])
+            velocity = np.zeros(2)
+            if self.task_cfg.get("moving_basket"):
+                speed = rng.uniform(*self.task_cfg["speed_range"])
+                heading = rng.uniform(-math.pi, math.pi)
+                velocity = speed * np.array([math.cos(heading), math.sin(heading)])
+            # The region must hold the basket from the decision until the object arrives:
+            # it is there at the reference time and at the start of its straight path.
+            start = reference - velocity * float(self.region["reference_time"])
+            if low <= np.linalg.norm(start) <= high:
+                break
+        else:
+            raise RuntimeError("goal_region: no basket path fits the region; widen it or slow the basket")
         obstacle_xy, obstacle_yaw = None, 0.0
         if self.task_cfg.get("obstacle"):
             line = start / np.linalg.norm(start)

@@ -40,6 +40,14 @@ def quintic(q0: float, q1: float, duration: float, t):
     return q0 + (q1 - q0) * shape, (q1 - q0) * rate
 
 
+def quintic_scalar(q0: float, q1: float, duration: float, t: float) -> tuple[float, float]:
+    """``quintic`` for one time, without numpy (the simulator calls it every step)."""
+    s = min(max(t / duration, 0.0), 1.0)
+    s2 = s * s
+    return (q0 + (q1 - q0) * s2 * s * (10 - 15 * s + 6 * s2),
+            (q1 - q0) * s2 * (30 - 60 * s + 30 * s2) / duration)
+
+
 QUINTIC_PEAK_RATE = 1.875  # max of d(shape)/ds, at s = 1/2
 
 

@@ -16,7 +16,7 @@ import numpy as np
 import pybullet as pb
 from pybullet_utils import bullet_client
 
-from .kernel import SHOULDER, KernelParams, ThrowKernel
+from .kernel import SHOULDER, KernelParams, ThrowKernel, quintic_scalar
 from .robot_model import ur5e_urdf
 
 PARK_POSITION = (0.0, 0.0, -10.0)   # where an unused obstacle waits, far below the table
@@ -38,7 +38,7 @@ class EpisodeSpec:
 class Outcome:
     success: bool
     obstacle_contact: bool
-    category: str                     # success | obstacle | short | long | lateral | bounced_out | not_released
+    category: str                     # success | obstacle | short | long | lateral | bounced_out
     final_position: list[float]
     goal_position: list[float]        # basket centre when the outcome was judged
     miss_vector: list[float]          # final - goal, horizontal
@@ -114,6 +114,9 @@ class ThrowWorld:
         self.cfg = cfg
         self.kernel = ThrowKernel(cfg["robot"], cfg["throw"])
         self.pb = bullet_client.BulletClient(connection_mode=pb.GUI if gui else pb.DIRECT)
+        # The per-step calls go straight to pybullet with the client id: BulletClient wraps
+        # every attribute access in a new functools.partial, which costs more than the call.
+        self.cid = self.pb._client
         phys = cfg["scene"]["physics"]
         self.dt = float(phys["timestep"])
         self.pb.setTimeStep(self.dt)
@@ -232,7 +235,8 @@ class ThrowWorld:
                                        baseInertialFramePosition=spec["com_offset"])
         self.pb.changeVisualShape(body, -1, rgbaColor=spec["colour"])
         self.pb.changeDynamics(body, -1, lateralFriction=spec["friction"], restitution=spec["restitution"],
-                               rollingFriction=0.001, spinningFriction=0.001)
+                               rollingFriction=0.001, spinningFriction=0.001,
+                               linearDamping=0.0, angularDamping=0.0)   # no air drag: ballistic flight
         return body
 
     # --- episode ----------------------------------------------------------------------------
@@ -285,9 +289,10 @@ class ThrowWorld:
 
     def _command_joint(self, j: int, q: float, qd: float):
         """Position control within the joint's effort and speed limits (the simulated controller)."""
-        self.pb.setJointMotorControl2(self.robot_id, self.arm_joints[j], pb.POSITION_CONTROL,
-                                      targetPosition=float(q), targetVelocity=float(qd), force=self.effort[j],
-                                      maxVelocity=self.velocity_limit[j], positionGain=0.3, velocityGain=1.0)
+        pb.setJointMotorControl2(self.robot_id, self.arm_joints[j], pb.POSITION_CONTROL,
+                                 targetPosition=float(q), targetVelocity=float(qd), force=self.effort[j],
+                                 maxVelocity=self.velocity_limit[j], positionGain=0.3, velocityGain=1.0,
+                                 physicsClientId=self.cid)
 
     def _command_arm(self, q, qd):
         for j in range(len(self.arm_joints)):
@@ -327,10 +332,10 @@ class ThrowWorld:
 
     def _step(self):
         self.time += self.dt
-        if self.episode.basket_velocity != (0.0, 0.0):
+        if self.episode is not None and self.episode.basket_velocity != (0.0, 0.0):
             self.pb.changeConstraint(self.basket_hold, self.basket_centre(self.time).tolist(),
                                      maxForce=float(self.cfg["scene"]["basket"]["max_hold_force"]))
-        self.pb.stepSimulation()
+        pb.stepSimulation(physicsClientId=self.cid)
 
     def object_pose(self):
         pos, orn = self.pb.getBasePositionAndOrientation(self.object_id)
@@ -341,93 +346,98 @@ class ThrowWorld:
         times, positions, velocities = self.kernel.trajectory(params, pan, self.dt)
         if not self.kernel.within_limits(positions, velocities):
             raise ValueError("kernel trajectory exceeds the UR5e position or velocity limits; not executed")
-        settle = self.cfg["scene"]["settle"]
         q0, qd0 = self.kernel.sample(params, pan, 0.0)
         self.grasp_in_hand(q0)
         self._command_arm(q0, qd0)
         release_at = params.t_r + open_latency
         kernel_end = self.kernel.duration(params)
-        released = False
-        release_time = release_pos = release_vel = None
-        landing = flight_time = None
-        obstacle_contact = False
+        self._max_joint_speed = 0.0
+
+        def drive_arm():
+            # Only the shoulder moves in the kernel: the other joints keep their first command.
+            q, qd = quintic_scalar(params.j_i, params.j_f, params.tau, min(self.time + self.dt, kernel_end))
+            self._command_joint(SHOULDER, q, qd)
+
+        watch = _Watch(self, record_every)
+        while self.time < release_at - 1e-9:
+            drive_arm()
+            self._step()
+            self._track_joint_speed()
+            watch.observe(released=False)
+        self.pb.removeConstraint(self.grasp_constraint)
+        self.grasp_constraint = None
+        self._command_fingers(self.finger_open)
+        return self.watch_flight(watch, drive_arm)
+
+    def launch(self, object_name: str, objects: dict[str, dict], position, velocity,
+               angular_velocity=(0.0, 0.0, 0.0), record_every: int = 0) -> Outcome:
+        """Release an object at a given position and velocity (no arm) and judge it like a throw."""
+        self.clear_object()
+        self.object_spec = objects[object_name]
+        self.object_id = self.spawn_object(self.object_spec, [0, 0, -5])
+        self.pb.resetBasePositionAndOrientation(self.object_id, list(position), [0, 0, 0, 1])
+        self.pb.resetBaseVelocity(self.object_id, list(velocity), list(angular_velocity))
+        self._max_joint_speed = 0.0
+        return self.watch_flight(_Watch(self, record_every), lambda: None)
+
+    def _track_joint_speed(self):
+        for state in pb.getJointStates(self.robot_id, self.arm_joints, physicsClientId=self.cid):
+            if abs(state[1]) > self._max_joint_speed:
+                self._max_joint_speed = abs(state[1])
+
+    def watch_flight(self, watch: "_Watch", each_step) -> Outcome:
+        """From the moment the object is free: step until it rests, falls off or times out."""
+        settle = self.cfg["scene"]["settle"]
+        watch.release(self.time, *self.object_pose_velocity())
         settled = False
         still_for = 0.0
-        max_speed = 0.0
-        trajectory = []
-        steps = 0
-        obstacle_present = self.episode.obstacle_xy is not None
         while True:
-            t = self.time
-            if not released and t >= release_at - 1e-9:
-                self.pb.removeConstraint(self.grasp_constraint)
-                self.grasp_constraint = None
-                self._command_fingers(self.finger_open)
-                released = True
-                release_time = t
-                release_pos = self.object_pose()[0].tolist()
-                release_vel = list(self.pb.getBaseVelocity(self.object_id)[0])
-            # Only the shoulder moves in the kernel: the other joints keep their first command.
-            q, qd = self.kernel.sample(params, pan, min(t + self.dt, kernel_end))
-            self._command_joint(SHOULDER, q[SHOULDER], qd[SHOULDER])
+            each_step()
             self._step()
-            steps += 1
-            speeds = [s[1] for s in self.pb.getJointStates(self.robot_id, self.arm_joints)]
-            max_speed = max(max_speed, max(abs(v) for v in speeds))
-            pos, _ = self.object_pose()
-            if record_every and steps % record_every == 0:
-                trajectory.append(pos.tolist())
-            if obstacle_present and not obstacle_contact:
-                obstacle_contact = bool(self.pb.getContactPoints(self.object_id, self.obstacle_id))
-            if not released:
-                if self.time > kernel_end + 1.0:
-                    break   # never let go (cannot happen with t_r < tau, kept as a guard)
-                continue
-            if landing is None:
-                contacts = self.pb.getContactPoints(bodyA=self.object_id)
-                if contacts:
-                    landing = list(contacts[0][5])
-                    flight_time = self.time - release_time
+            self._track_joint_speed()
+            pos, lin, ang = watch.observe(released=True)
             if pos[2] < settle["fell_off_z"]:
                 break
-            lin, ang = self.pb.getBaseVelocity(self.object_id)
-            if landing is not None and np.linalg.norm(lin) < settle["speed"] and np.linalg.norm(ang) < settle["angular_speed"]:
+            if watch.landing is not None and math.hypot(*lin) < settle["speed"] \
+                    and math.hypot(*ang) < settle["angular_speed"]:
                 still_for += self.dt
                 if still_for >= settle["duration"]:
                     settled = True
                     break
             else:
                 still_for = 0.0
-            if self.time - release_time > settle["timeout_after_release"]:
+            if self.time - watch.release_time > settle["timeout_after_release"]:
                 break
-        return self._judge(released, obstacle_contact, landing, flight_time, release_time, release_pos,
-                           release_vel, max_speed, settled, trajectory)
+        return self._judge(watch, settled)
+
+    def object_pose_velocity(self):
+        pos, _ = self.pb.getBasePositionAndOrientation(self.object_id)
+        lin, _ = self.pb.getBaseVelocity(self.object_id)
+        return list(pos), list(lin)
 
     def inside_basket(self, position) -> bool:
         goal = self.basket_centre()
         horizontal = math.hypot(position[0] - goal[0], position[1] - goal[1])
         return horizontal < self.success_radius and -0.02 < position[2] < self.basket_height
 
-    def _judge(self, released, obstacle_contact, landing, flight_time, release_time, release_pos, release_vel,
-               max_speed, settled, trajectory) -> Outcome:
+    def _judge(self, watch: "_Watch", settled: bool) -> Outcome:
         final, _ = self.object_pose()
         goal = self.basket_centre()
-        success = bool(released and self.inside_basket(final))
+        success = bool(self.inside_basket(final))
         miss = [float(final[0] - goal[0]), float(final[1] - goal[1])]
-        if not released:
-            category = "not_released"
-        elif obstacle_contact:
+        if watch.obstacle_contact:
             category = "obstacle"
         elif success:
             category = "success"
         else:
-            category = self._miss_category(landing if landing is not None else final.tolist(), goal)
-        return Outcome(success=success, obstacle_contact=obstacle_contact, category=category,
+            category = self._miss_category(watch.landing if watch.landing is not None else final.tolist(), goal)
+        return Outcome(success=success, obstacle_contact=watch.obstacle_contact, category=category,
                        final_position=final.tolist(), goal_position=goal.tolist(), miss_vector=miss,
-                       distance_to_goal=float(np.linalg.norm(final - goal)), landing_point=landing,
-                       flight_time=flight_time, release_time=release_time, release_position=release_pos,
-                       release_velocity=release_vel, max_joint_speed=max_speed, sim_time=self.time,
-                       settled=settled, trajectory=trajectory)
+                       distance_to_goal=float(np.linalg.norm(final - goal)), landing_point=watch.landing,
+                       flight_time=watch.flight_time, release_time=watch.release_time,
+                       release_position=watch.release_position, release_velocity=watch.release_velocity,
+                       max_joint_speed=self._max_joint_speed, sim_time=self.time, settled=settled,
+                       trajectory=watch.trajectory)
 
     def _miss_category(self, landing, goal) -> str:
         dx, dy = landing[0] - goal[0], landing[1] - goal[1]
@@ -480,3 +490,43 @@ class ThrowWorld:
             self.pb.disconnect()
         except pb.error:
             pass
+
+
+class _Watch:
+    """What is seen of the object during one throw: obstacle contact, landing, trajectory."""
+
+    def __init__(self, world: ThrowWorld, record_every: int):
+        self.world = world
+        self.record_every = record_every
+        self.steps = 0
+        self.obstacle_present = world.episode is not None and world.episode.obstacle_xy is not None
+        self.obstacle_contact = False
+        self.landing = None
+        self.flight_time = None
+        self.release_time = None
+        self.release_position = None
+        self.release_velocity = None
+        self.trajectory = []
+
+    def release(self, t: float, position, velocity):
+        self.release_time, self.release_position, self.release_velocity = t, position, velocity
+
+    def observe(self, released: bool):
+        w, cid = self.world, self.world.cid
+        self.steps += 1
+        if self.obstacle_present and not self.obstacle_contact:
+            self.obstacle_contact = bool(pb.getContactPoints(w.object_id, w.obstacle_id, physicsClientId=cid))
+        if not released and not self.record_every:
+            return None, None, None
+        pos, _ = pb.getBasePositionAndOrientation(w.object_id, physicsClientId=cid)
+        if self.record_every and self.steps % self.record_every == 0:
+            self.trajectory.append(list(pos))
+        if not released:
+            return pos, None, None
+        if self.landing is None:
+            contacts = pb.getContactPoints(bodyA=w.object_id, physicsClientId=cid)
+            if contacts:
+                self.landing = list(contacts[0][5])
+                self.flight_time = w.time - self.release_time
+        lin, ang = pb.getBaseVelocity(w.object_id, physicsClientId=cid)
+        return pos, lin, ang

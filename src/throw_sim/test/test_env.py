@@ -1,0 +1,155 @@
+"""The Gymnasium env: API conformance, determinism, randomisation and the paper's reward."""
+import math
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import throw_sim  # noqa: F401  (registers the ids)
+from throw_sim.analytic import AnalyticThrower
+from throw_sim.env import ThrowEnv
+from throw_sim.state import STATE_NAMES, STATE_SIZE, build_state
+from throw_sim.world import EpisodeSpec
+
+
+@pytest.fixture(scope="module")
+def env(cfg):
+    e = ThrowEnv(task=1, cfg=cfg)
+    yield e
+    e.close()
+
+
+@pytest.mark.parametrize("task", [1, 2, 3])
+def test_registered_ids_pass_the_env_checker(task):
+    env = gym.make(f"ThrowBasket-Task{task}-v0")
+    try:
+        check_env(env.unwrapped, skip_render_check=True)
+        assert env.observation_space.shape == (19,) and env.action_space.shape == (4,)
+    finally:
+        env.close()
+
+
+def test_same_seed_same_outcome_whatever_came_before(cfg):
+    action = np.array([0.2, -0.3, 0.1, 0.0], dtype=np.float32)
+    first, second = ThrowEnv(task=2, cfg=cfg), ThrowEnv(task=2, cfg=cfg)
+    try:
+        for seed in (5, 6, 7):                       # a different history in the second env
+            second.reset(seed=seed)
+            second.step(second.action_space.sample())
+        results = []
+        for e in (first, second):
+            obs0, _ = e.reset(seed=42)
+            obs1, reward, *_ , info = e.step(action)
+            results.append((obs0, obs1, reward, info["outcome"]["final_position"]))
+        assert np.array_equal(results[0][0], results[1][0])
+        assert np.array_equal(results[0][1], results[1][1])
+        assert results[0][2] == results[1][2]
+        assert results[0][3] == results[1][3]
+    finally:
+        first.close()
+        second.close()
+
+
+def test_pre_throw_state_follows_the_documented_layout(env):
+    obs, info = env.reset(seed=3)
+    names = dict(zip(STATE_NAMES, obs))
+    assert names["j_i"] == names["j_f"] == pytest.approx(env.ready_shoulder)
+    assert names["t_r"] == names["tau"] == 0.0
+    assert names["obs_x"] == names["obs_y"] == names["obs_z"] == names["obs_d"] == 0.0   # Task 1: none
+    goal = env.world.basket_centre()
+    assert np.allclose(obs[5:8], goal, atol=1e-6) and np.allclose(obs[8:11], 0.0)
+    hand = env.ready_object_position(goal[:2])
+    assert names["goal_d"] == pytest.approx(np.linalg.norm(goal - hand), abs=1e-5)
+    assert names["goal_dx"] == pytest.approx(goal[0] - hand[0], abs=1e-5)
+
+
+def test_goal_is_outside_the_arms_reach_and_in_front(cfg):
+    e = ThrowEnv(task=2, cfg=cfg)
+    try:
+        for seed in range(60):
+            obs, _ = e.reset(seed=seed)
+            at_reference = obs[5:7] + obs[8:10] * cfg["throw"]["goal_region"]["reference_time"]
+            low, high = cfg["throw"]["goal_region"]["radius"]
+            for point in (obs[5:7], at_reference):
+                assert low - 1e-6 <= np.linalg.norm(point) <= high + 1e-6
+                assert np.linalg.norm(point) - 0.15 > 0.85     # the whole basket is out of reach
+            speed = np.linalg.norm(obs[8:10])
+            assert cfg["throw"]["tasks"][2]["speed_range"][0] - 1e-6 <= speed <= cfg["throw"]["tasks"][2]["speed_range"][1] + 1e-6
+    finally:
+        e.close()
+
+
+def test_task3_obstacle_lies_between_robot_and_basket(cfg):
+    e = ThrowEnv(task=3, cfg=cfg)
+    try:
+        offsets = []
+        for seed in range(40):
+            obs, _ = e.reset(seed=seed)
+            goal, obstacle = obs[5:7], obs[2:4]
+            line = goal / np.linalg.norm(goal)
+            nominal = goal - line * cfg["throw"]["tasks"][3]["obstacle_before_goal"]
+            offsets.append(obstacle[0] - nominal[0])
+            assert obstacle[1] == pytest.approx(nominal[1], abs=1e-6)    # jitter is along x only
+            assert 0 < obstacle @ line < goal @ line
+        assert max(np.abs(offsets)) <= 0.05 + 1e-6 and np.std(offsets) > 0.01
+    finally:
+        e.close()
+
+
+def test_reward_is_one_for_a_success(env, cfg):
+    obs, _ = env.reset(seed=11, options={"episode": EpisodeSpec("apple", basket_xy=(1.2, 0.1))})
+    thrower = AnalyticThrower(env.kernel, env.open_latency, env.world.basket_height)
+    _, reward, terminated, truncated, info = env.step(thrower.act(obs))
+    assert info["is_success"] and reward == 1.0
+    assert terminated and not truncated
+
+
+def test_reward_is_minus_distance_for_a_miss(env):
+    env.reset(seed=12, options={"episode": EpisodeSpec("apple", basket_xy=(1.2, 0.8))})
+    _, reward, *_, info = env.step(np.array([1.0, -1.0, 1.0, -1.0], dtype=np.float32))   # a feeble lob
+    assert not info["is_success"]
+    assert reward == pytest.approx(-info["outcome"]["distance_to_goal"])
+    assert reward < -0.3
+
+
+def test_reward_is_minus_ten_for_touching_the_obstacle(cfg):
+    e = ThrowEnv(task=3, cfg=cfg)
+    try:
+        spec = EpisodeSpec("coke_can", basket_xy=(1.35, 0.0), obstacle_xy=(1.05, 0.0))
+        # Aim the ballistic solver at the obstacle's top face instead of the basket.
+        at_obstacle = AnalyticThrower(e.kernel, e.open_latency, basket_height=0.2)
+        params = at_obstacle.solve((1.05, 0.0, 0.11))
+        action = e.kernel.action_from_params(params.j_i, params.j_f, params.tau, params.t_r)
+        e.reset(seed=13, options={"episode": spec})
+        _, reward, *_, info = e.step(action)
+        assert info["outcome"]["obstacle_contact"] and info["outcome"]["category"] == "obstacle"
+        assert reward == -10.0
+        # The same scene thrown at the basket over the obstacle: no contact, no penalty.
+        obs, _ = e.reset(seed=13, options={"episode": spec})
+        _, reward, *_, info = e.step(AnalyticThrower(e.kernel, e.open_latency, e.world.basket_height).act(obs))
+        assert not info["outcome"]["obstacle_contact"] and reward > -10.0
+    finally:
+        e.close()
+
+
+def test_step_before_reset_is_refused(cfg):
+    e = ThrowEnv(task=1, cfg=cfg)
+    try:
+        with pytest.raises(RuntimeError):
+            e.step(np.zeros(4, dtype=np.float32))
+    finally:
+        e.close()
+
+
+def test_build_state_refuses_non_finite_input():
+    with pytest.raises(ValueError):
+        build_state((0, 0), (1, 0, float("nan")), (0, 0, 0), (0, 0, 1))
+    with pytest.raises(ValueError):
+        build_state((0, 0), (1, 0), (0, 0, 0), (0, 0, 1))
+    assert build_state((0, 0), (1, 0, 0), (0, 0, 0), (0, 0, 1)).shape == (STATE_SIZE,)
+
+
+def test_unknown_task_is_refused(cfg):
+    with pytest.raises(ValueError):
+        ThrowEnv(task=4, cfg=cfg)

@@ -1,0 +1,91 @@
+"""Kernel, kinematics and robot model: limits, mappings, aiming, and the URDF against the DH math."""
+import math
+
+import numpy as np
+import pytest
+
+from throw_sim.kernel import QUINTIC_PEAK_RATE, ThrowKernel, quintic, quintic_scalar
+from throw_sim.kinematics import forward_kinematics, tool_pose
+
+
+@pytest.fixture(scope="module")
+def kernel(cfg):
+    return ThrowKernel(cfg["robot"], cfg["throw"])
+
+
+def test_random_actions_never_command_more_than_the_joint_limits(kernel):
+    rng = np.random.default_rng(0)
+    corners = np.array(np.meshgrid(*[[-1.0, 1.0]] * 4)).reshape(4, -1).T
+    for action in np.vstack([rng.uniform(-1, 1, size=(400, 4)), corners]):
+        params = kernel.params_from_action(action)
+        assert params.t_r < params.tau
+        times, q, qd = kernel.trajectory(params, pan=0.3, dt=1 / 240)
+        assert np.max(np.abs(qd)) <= kernel.velocity_limit[1] * kernel.velocity_margin + 1e-9
+        assert kernel.within_limits(q, qd)
+
+
+def test_tau_is_lengthened_only_when_the_speed_limit_demands_it(kernel):
+    fast = kernel.params_from_action([-1.0, 1.0, -1.0, 0.0])    # widest swing, shortest tau
+    assert fast.tau_lengthened
+    assert QUINTIC_PEAK_RATE * (fast.j_f - fast.j_i) / fast.tau == pytest.approx(
+        kernel.velocity_margin * math.pi, rel=1e-9)
+    slow = kernel.params_from_action([1.0, -1.0, 1.0, 0.0])     # narrowest swing, longest tau
+    assert not slow.tau_lengthened and slow.tau == pytest.approx(kernel.tau_range[1])
+
+
+def test_action_and_parameters_map_both_ways(kernel):
+    rng = np.random.default_rng(1)
+    for action in rng.uniform(-1, 1, size=(50, 4)):
+        p = kernel.params_from_action(action)
+        if p.tau_lengthened:
+            continue
+        back = kernel.action_from_params(p.j_i, p.j_f, p.tau, p.t_r)
+        assert np.allclose(back, action, atol=1e-5)
+
+
+@pytest.mark.parametrize("bad", [[0, 0, 0], [0, 0, 0, float("nan")], [0, 0, float("inf"), 0]])
+def test_bad_actions_are_refused(kernel, bad):
+    with pytest.raises(ValueError):
+        kernel.params_from_action(bad)
+
+
+def test_quintic_starts_and_ends_at_rest_and_peaks_mid_way():
+    q, qd = quintic(-2.0, -1.0, 0.8, np.array([0.0, 0.4, 0.8]))
+    assert np.allclose(q, [-2.0, -1.5, -1.0]) and np.allclose(qd[[0, 2]], 0.0)
+    assert qd[1] == pytest.approx(QUINTIC_PEAK_RATE * 1.0 / 0.8)
+    for t in (0.0, 0.13, 0.4, 0.77, 1.0):
+        assert np.allclose(quintic_scalar(-2.0, -1.0, 0.8, t), [float(v) for v in quintic(-2.0, -1.0, 0.8, t)])
+
+
+@pytest.mark.parametrize("aim", [(1.2, 0.0), (1.0, 0.6), (1.3, -0.8), (0.9, 0.2)])
+def test_pan_puts_the_aim_point_in_the_throwing_plane(kernel, aim):
+    pan = kernel.pan_for_aim(aim)
+    # Two hand positions of the swing span the plane together with the vertical.
+    a = kernel.tcp_position(kernel.joint_positions(pan, math.radians(-140)))
+    b = kernel.tcp_position(kernel.joint_positions(pan, math.radians(-60)))
+    direction = (b - a)[:2] / np.linalg.norm((b - a)[:2])
+    normal = np.array([-direction[1], direction[0]])
+    assert abs(normal @ (np.asarray(aim) - a[:2])) < 1e-6
+    assert direction @ (np.asarray(aim) - a[:2]) > 0    # thrown toward it, not away
+
+
+def test_the_simulated_robot_matches_the_dh_kinematics(world, cfg):
+    rng = np.random.default_rng(2)
+    tcp = cfg["robot"]["gripper"]["tcp_offset"]
+    for _ in range(10):
+        q = rng.uniform(-math.pi, math.pi, size=6)
+        world._set_arm(q)
+        pos, orn = world.pb.getLinkState(world.robot_id, world.tcp_link, computeForwardKinematics=1)[4:6]
+        expected = tool_pose(world.kernel.dh, q, tcp)
+        assert np.allclose(pos, expected[:3, 3], atol=1e-6)
+        rot = np.asarray(world.pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        assert np.allclose(rot, expected[:3, :3], atol=1e-5)   # pybullet keeps float32 quaternions
+
+
+def test_dh_reach_matches_the_ur5e_datasheet(kernel):
+    # Straight up: shoulder height + upper arm + forearm + wrist offsets (UR's 0.85 m reach is
+    # measured from the shoulder axis to the wrist centre in the horizontal).
+    frames = forward_kinematics(kernel.dh, [0, -math.pi / 2, 0, 0, 0, 0])
+    assert frames[3][2, 3] == pytest.approx(0.1625 + 0.425 + 0.3922)
+    horizontal = forward_kinematics(kernel.dh, [0, 0, 0, 0, 0, 0])
+    assert abs(horizontal[4][0, 3]) == pytest.approx(0.8172, abs=1e-4)
