@@ -30,8 +30,8 @@ camera:                           # parameterised like an Asus Xtion
   horizontal_fov_deg: 58.0
   near: 0.3
   far: 6.0
-  position: [-0.6, -1.2, 1.9]
-  target: [0.9, 0.0, 0.2]
+  position: [0.3, -2.3, 1.7]
+  target: [0.75, 0.0, 0.45]
   up: [0.0, 0.0, 1.0]
 settle:
   speed: 0.05                     # m/s: the object counts as at rest below this ...

@@ -5,9 +5,9 @@ kernel:
   # j_i: -175 deg keeps the hand 2 cm above the table behind the robot; -110 deg still leaves
   # 20 deg of wind-up before the arm is vertical.
   j_i_range_deg: [-175.0, -110.0]
-  # j_f: the arm stops between straight up and 20 deg above the forward horizontal, which keeps
-  # the hand 0.5 m above the obstacle top.
-  j_f_range_deg: [-90.0, -20.0]
+  # j_f: the arm stops between straight up and 40 deg above the forward horizontal: the hand
+  # ends 0.85 m above the table, well clear of the obstacle and the basket.
+  j_f_range_deg: [-90.0, -40.0]
   tau_range: [0.5, 1.8]            # s
   # t_r is given as a fraction of tau, so t_r < tau always.
   release_fraction_range: [0.2, 0.9]
@@ -29,7 +29,10 @@ gripper:
   grasp_jitter: 0.01               # m (std) of the grasp point around the intended one, per throw
 # The basket is sampled so that it stays in this region (about its centre) while the object flies.
 goal_region:
-  radius: [1.0, 1.6]               # m from the robot base: the basket edge stays beyond the 0.85 m reach
+  # m from the robot base: the basket edge stays beyond the 0.85 m reach; 1.45 m is about what a
+  # shoulder-only swing at 180 deg/s can reach (hand at pi rad/s x 1.09 m = 3.4 m/s, released
+  # 1.25 m above the table).
+  radius: [1.0, 1.45]
   azimuth_deg: [-40.0, 40.0]
   reference_time: 1.2              # s after the decision: when the region must hold the basket
 tasks:
@@ -41,3 +44,11 @@ tasks:
 reward:
   success: 1.0
   obstacle_contact: -10.0
+# The analytic (ballistic) baseline, throw_sim.analytic.
+analytic:
+  # Aim the centre of mass at the middle of the basket floor (floor top 0.025 m + a typical
+  # half size): an arc aimed at the rim plane carries on into the far wall.
+  target_height: 0.07
+  obstacle_clearance: 0.08         # m above the obstacle top, for the object's own size
+  speed_margin: 0.95               # share of the kernel's top shoulder speed it may use
+  release_angles_deg: [-150.0, -60.0, 1.0]   # candidate shoulder angles at release: start, stop, step

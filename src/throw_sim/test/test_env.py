@@ -99,7 +99,7 @@ def test_task3_obstacle_lies_between_robot_and_basket(cfg):
 
 def test_reward_is_one_for_a_success(env, cfg):
     obs, _ = env.reset(seed=11, options={"episode": EpisodeSpec("apple", basket_xy=(1.2, 0.1))})
-    thrower = AnalyticThrower(env.kernel, env.open_latency, env.world.basket_height)
+    thrower = AnalyticThrower.from_config(env.kernel, env.cfg)
     _, reward, terminated, truncated, info = env.step(thrower.act(obs))
     assert info["is_success"] and reward == 1.0
     assert terminated and not truncated
@@ -118,7 +118,7 @@ def test_reward_is_minus_ten_for_touching_the_obstacle(cfg):
     try:
         spec = EpisodeSpec("coke_can", basket_xy=(1.35, 0.0), obstacle_xy=(1.05, 0.0))
         # Aim the ballistic solver at the obstacle's top face instead of the basket.
-        at_obstacle = AnalyticThrower(e.kernel, e.open_latency, basket_height=0.2)
+        at_obstacle = AnalyticThrower(e.kernel, e.open_latency, target_height=0.2)
         params = at_obstacle.solve((1.05, 0.0, 0.11))
         action = e.kernel.action_from_params(params.j_i, params.j_f, params.tau, params.t_r)
         e.reset(seed=13, options={"episode": spec})
@@ -127,7 +127,7 @@ def test_reward_is_minus_ten_for_touching_the_obstacle(cfg):
         assert reward == -10.0
         # The same scene thrown at the basket over the obstacle: no contact, no penalty.
         obs, _ = e.reset(seed=13, options={"episode": spec})
-        _, reward, *_, info = e.step(AnalyticThrower(e.kernel, e.open_latency, e.world.basket_height).act(obs))
+        _, reward, *_, info = e.step(AnalyticThrower.from_config(e.kernel, e.cfg).act(obs))
         assert not info["outcome"]["obstacle_contact"] and reward > -10.0
     finally:
         e.close()

@@ -34,16 +34,25 @@ def ballistic_speed(phi: float, dh: float, dz: float, g: float = GRAVITY) -> flo
 
 
 class AnalyticThrower:
-    def __init__(self, kernel: ThrowKernel, open_latency: float, basket_height: float,
+    def __init__(self, kernel: ThrowKernel, open_latency: float, target_height: float = 0.07,
                  obstacle_height: float = 0.22, clearance: float = 0.08, speed_margin: float = 0.95,
                  angles_deg=np.arange(-150.0, -60.0, 1.0)):
         self.kernel = kernel
         self.open_latency = open_latency
-        self.target_height = basket_height   # pass the rim plane at the basket centre
+        self.target_height = target_height   # height of the point the centre of mass is aimed at
         self.obstacle_height = obstacle_height
         self.clearance = clearance
         self.max_rate = speed_margin * kernel.velocity_margin * kernel.velocity_limit[SHOULDER]
         self.angles = np.radians(angles_deg)
+
+    @classmethod
+    def from_config(cls, kernel: ThrowKernel, cfg: dict) -> "AnalyticThrower":
+        """Built from the loaded configuration (throw.yaml's ``analytic`` section)."""
+        a = cfg["throw"]["analytic"]
+        return cls(kernel, float(cfg["throw"]["gripper"]["open_latency"]), target_height=float(a["target_height"]),
+                   obstacle_height=float(cfg["scene"]["obstacle"]["size"][2]),
+                   clearance=float(a["obstacle_clearance"]), speed_margin=float(a["speed_margin"]),
+                   angles_deg=np.arange(*a["release_angles_deg"]))
 
     def _delta_bounds(self, q_r: float) -> tuple[float, float]:
         k = self.kernel

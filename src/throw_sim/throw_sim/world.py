@@ -341,8 +341,11 @@ class ThrowWorld:
         pos, orn = self.pb.getBasePositionAndOrientation(self.object_id)
         return np.asarray(pos), np.asarray(orn)
 
-    def throw(self, params: KernelParams, pan: float, open_latency: float, record_every: int = 0) -> Outcome:
-        """Play the kernel from rest at j_i, open at t_r (+ latency) and judge where the object ends."""
+    def throw(self, params: KernelParams, pan: float, open_latency: float, record_every: int = 0,
+              after_step=None) -> Outcome:
+        """Play the kernel from rest at j_i, open at t_r (+ latency) and judge where the object ends.
+
+        ``after_step(world)``, if given, is called after every physics step (cameras, logging)."""
         times, positions, velocities = self.kernel.trajectory(params, pan, self.dt)
         if not self.kernel.within_limits(positions, velocities):
             raise ValueError("kernel trajectory exceeds the UR5e position or velocity limits; not executed")
@@ -354,6 +357,8 @@ class ThrowWorld:
         self._max_joint_speed = 0.0
 
         def drive_arm():
+            if after_step is not None and self.time > 0:
+                after_step(self)
             # Only the shoulder moves in the kernel: the other joints keep their first command.
             q, qd = quintic_scalar(params.j_i, params.j_f, params.tau, min(self.time + self.dt, kernel_end))
             self._command_joint(SHOULDER, q, qd)

@@ -1,0 +1,65 @@
+# throw-basket workspace. `make demo` and `make test` work from a fresh clone:
+# both bootstrap first (.venv + pinned dependencies + colcon build; fast when done).
+#
+#   make bootstrap   scripts/bootstrap.sh
+#   make build       colcon build
+#   make test        bootstrap, colcon test (pytest, verbose), colcon test-result;
+#                    fails on a failing test, on zero tests, on the unittest fallback
+#   make demo        bootstrap, then the throw_demo console script   DEMO_ARGS="--throws 5"
+#   make bench       bootstrap, then python -m throw_sim.bench       BENCH_ARGS=...
+#   make lock        rewrite requirements/constraints.txt from .venv
+#   make clean       remove build/ install/ log/ (not .venv)
+
+SHELL := /bin/bash
+.SHELLFLAGS := -eu -o pipefail -c
+# one shell per recipe, so that `. ./env.sh` holds for the lines after it
+.ONESHELL:
+MAKEFLAGS += --no-print-directory
+.DEFAULT_GOAL := help
+
+ENV := . ./env.sh
+COLCON_BUILD_ARGS ?= --symlink-install
+# pytest arguments; each is passed to colcon with a leading space (colcon's rule for
+# arguments that look like options)
+PYTEST_ARGS ?= -v -rfEs
+DEMO_ARGS ?=
+BENCH_ARGS ?=
+
+.PHONY: help bootstrap build test demo bench lock clean
+
+help:
+	@sed -n 's/^#   //p' Makefile
+
+bootstrap:
+	scripts/bootstrap.sh
+
+build:
+	$(ENV)
+	colcon build $(COLCON_BUILD_ARGS)
+
+# bootstrap includes the colcon build
+test: bootstrap
+	$(ENV)
+	# results of earlier runs must not count
+	rm -rf build/*/pytest.xml build/*/test_results
+	rc=0
+	colcon test --return-code-on-test-failure --event-handlers console_direct+ \
+	  --pytest-args $(foreach a,$(PYTEST_ARGS),' $(a)') || rc=1
+	colcon test-result --verbose || rc=1
+	colcon list | python scripts/check_tests.py || rc=1
+	if [ $$rc -ne 0 ]; then echo 'make test: FAILED' >&2; exit 1; fi
+	echo 'make test: passed'
+
+demo: bootstrap
+	$(ENV)
+	exec install/throw_sim/lib/throw_sim/throw_demo $(DEMO_ARGS)
+
+bench: bootstrap
+	$(ENV)
+	exec python -m throw_sim.bench $(BENCH_ARGS)
+
+lock:
+	.venv/bin/python scripts/lock.py
+
+clean:
+	rm -rf build install log

@@ -1,0 +1,40 @@
+import os
+from glob import glob
+
+from setuptools import find_packages, setup
+
+package_name = 'throw_sim'
+
+# The YAML configuration lives at the workspace root (config/), shared by all
+# packages. data_files sources must be relative to this file's directory.
+_here = os.path.dirname(os.path.abspath(__file__))
+_config = sorted(
+    os.path.relpath(path, _here)
+    for path in glob(os.path.join(_here, '..', '..', 'config', '*.yaml')))
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test', 'test.*']),
+    data_files=[
+        ('share/ament_index/resource_index/packages',
+            ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+        ('share/' + package_name + '/config', _config),
+    ],
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='throw-basket maintainers',
+    maintainer_email='maintainer@throw-basket.dev',
+    description='PyBullet simulation of a UR5e arm throwing objects into a '
+                'moving basket.',
+    license='Apache-2.0',
+    # colcon runs pytest (not unittest) only if pytest is declared here.
+    extras_require={'test': ['pytest']},
+    entry_points={
+        'console_scripts': [
+            'throw_bench = throw_sim.bench:main',
+            'throw_demo = throw_sim.demo:main',
+        ],
+    },
+)
