@@ -16,35 +16,41 @@ import numpy as np
 from .analytic import AnalyticThrower, NoSolution
 from .env import ThrowEnv
 
-FILMSTRIP_TIMES = (0.25, 0.5, 0.75, 1.0)   # shares of the throw's duration shown in the picture
+def _throw(env: ThrowEnv, seed: int, action, after_step=None, record_every: int = 0):
+    """Reset to the seed's scene and throw (the env is deterministic for a seed)."""
+    env.reset(seed=seed)
+    params = env.kernel.params_from_action(action)
+    aim = env.kernel.aim_point(env.world.basket_centre(), env.world.basket_velocity(), params.t_r)
+    return env.world.throw(params, env.kernel.pan_for_aim(aim[:2]), env.open_latency,
+                           record_every=record_every, after_step=after_step)
 
 
-def save_picture(env: ThrowEnv, params, pan: float, path: Path, width: int = 480, height: int = 360) -> dict:
-    """Replay one throw, render four moments and the object's path, write a PNG."""
-    frames, times = [], []
-    total = env.kernel.duration(params) + 0.8
-    wanted = [share * total for share in FILMSTRIP_TIMES]
+def save_picture(env: ThrowEnv, seed: int, action, path: Path, width: int = 480, height: int = 360) -> dict:
+    """Four moments of one throw (wind-up, release, mid-flight, landing) and its path, as a PNG."""
+    first = _throw(env, seed, action, record_every=2)
+    flight = first.flight_time or 0.4
+    moments = [("wind-up", 0.05), ("release", first.release_time), ("flight", first.release_time + flight / 2),
+               ("landed", first.release_time + flight + 0.3)]
+    frames = []
 
     def grab(world):
-        if wanted and world.time >= wanted[0]:
-            wanted.pop(0)
-            frames.append(world.render(width, height)[0].copy())
-            times.append(world.time)
+        if len(frames) < len(moments) and world.time >= moments[len(frames)][1]:
+            frames.append((moments[len(frames)][0], world.time, world.render(width, height)[0].copy()))
 
-    outcome = env.world.throw(params, pan, env.open_latency, record_every=2, after_step=grab)
-    while len(frames) < len(FILMSTRIP_TIMES):
-        frames.append(env.world.render(width, height)[0].copy())
-        times.append(env.world.time)
-    path_px = env.world.project(outcome.trajectory, width, height).astype(np.int32) if outcome.trajectory else None
+    outcome = _throw(env, seed, action, after_step=grab)
+    while len(frames) < len(moments):   # the object came to rest before the last moment
+        frames.append((moments[len(frames)][0], env.world.time, env.world.render(width, height)[0].copy()))
+    path_px = env.world.project(first.trajectory, width, height).astype(np.int32) if first.trajectory else None
     tiles = []
-    for frame, t in zip(frames, times):
+    for label, t, frame in frames:
         tile = cv2.cvtColor(frame, cv2.COLOR_RGB2BGR)
         if path_px is not None:
             cv2.polylines(tile, [path_px.reshape(-1, 1, 2)], False, (0, 200, 255), 2, cv2.LINE_AA)
-        cv2.putText(tile, f"t = {t:.2f} s", (10, 25), cv2.FONT_HERSHEY_SIMPLEX, 0.7, (20, 20, 20), 2, cv2.LINE_AA)
+        cv2.putText(tile, f"{label}  t = {t:.2f} s", (10, 25), cv2.FONT_HERSHEY_SIMPLEX, 0.65, (20, 20, 20), 2,
+                    cv2.LINE_AA)
         tiles.append(tile)
     image = np.vstack([np.hstack(tiles[:2]), np.hstack(tiles[2:])])
-    banner = f"{env.world.episode.object_name}: {outcome.category}"
+    banner = f"{env.world.episode.object_name}, task {env.task}: {outcome.category}"
     cv2.putText(image, banner, (10, image.shape[0] - 15), cv2.FONT_HERSHEY_SIMPLEX, 0.9, (0, 0, 0), 2, cv2.LINE_AA)
     path.parent.mkdir(parents=True, exist_ok=True)
     cv2.imwrite(str(path), image)
@@ -67,7 +73,7 @@ def main(argv=None) -> int:
     picture = None
     print(f"Task {args.task}, {args.throws} throws, analytic controller, objects: {args.objects}")
     print(f"{'#':>3} {'object':<15} {'basket (x, y) m':<16} {'speed':>6} {'j_i':>6} {'j_f':>6} {'tau':>5} "
-          f"{'t_r':>5}  {'outcome':<12} {'miss cm':>7} {'flight s':>8}")
+          f"{'t_r':>5}  {'outcome':<12} {'off cm':>7} {'flight s':>8}")
     for i in range(args.throws):
         obs, info = env.reset(seed=args.seed + i)
         try:
@@ -78,7 +84,7 @@ def main(argv=None) -> int:
             continue
         params = env.kernel.params_from_action(action)
         if picture is None:    # keep the first throw's scene to replay it for the picture
-            picture_seed, picture_params = args.seed + i, params
+            picture = (args.seed + i, action)
         _, _, _, _, step_info = env.step(action)
         o = step_info["outcome"]
         counts[o["category"]] += 1
@@ -88,17 +94,13 @@ def main(argv=None) -> int:
         print(f"{i:>3} {step_info['object']:<15} ({goal[0]:5.2f}, {goal[1]:5.2f})   {speed:6.2f} "
               f"{math.degrees(params.j_i):6.1f} {math.degrees(params.j_f):6.1f} {params.tau:5.2f} {params.t_r:5.2f}  "
               f"{o['category']:<12} {100 * float(np.hypot(*o['miss_vector'])):7.1f} {flight:>8}")
-        if picture is None:
-            picture = True
     successes = counts["success"]
     print(f"\nsuccess {successes}/{args.throws} = {100 * successes / args.throws:.0f}%   "
           + ", ".join(f"{k} {v}" for k, v in sorted(counts.items()) if k != "success"))
     if picture:
-        env.reset(seed=picture_seed)
-        aim = env.kernel.aim_point(env.world.basket_centre(), env.world.basket_velocity(), picture_params.t_r)
         path = Path(args.out) / f"throw_task{args.task}.png"
-        save_picture(env, picture_params, env.kernel.pan_for_aim(aim[:2]), path)
-        print(f"picture of throw 0: {path}")
+        save_picture(env, picture[0], picture[1], path)
+        print(f"picture of the first throw: {path}")
     env.close()
     return 0
 

@@ -7,14 +7,43 @@ reward, the sim node and evaluation read it.
 """
 from __future__ import annotations
 
+import contextlib
 import math
 import os
+import sys
 import tempfile
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
-import pybullet as pb
-from pybullet_utils import bullet_client
+
+
+@contextlib.contextmanager
+def _c_banners_silenced():
+    """pybullet's C code prints banners ("pybullet build time" on fd 2, "argv[0]=" on fd 1)."""
+    saved = []
+    try:
+        for stream, fd in ((sys.stdout, 1), (sys.stderr, 2)):
+            stream.flush()
+            saved.append((fd, os.dup(fd)))
+    except (OSError, ValueError):   # no real file descriptors (some runners): nothing to silence
+        for _, copy in saved:
+            os.close(copy)
+        yield
+        return
+    with open(os.devnull, "w") as devnull:
+        for fd, _ in saved:
+            os.dup2(devnull.fileno(), fd)
+        try:
+            yield
+        finally:
+            for fd, copy in saved:
+                os.dup2(copy, fd)
+                os.close(copy)
+
+
+with _c_banners_silenced():
+    import pybullet as pb
+    from pybullet_utils import bullet_client
 
 from .kernel import SHOULDER, KernelParams, ThrowKernel, quintic_scalar
 from .robot_model import ur5e_urdf
@@ -113,7 +142,8 @@ class ThrowWorld:
     def __init__(self, cfg: dict, gui: bool = False):
         self.cfg = cfg
         self.kernel = ThrowKernel(cfg["robot"], cfg["throw"])
-        self.pb = bullet_client.BulletClient(connection_mode=pb.GUI if gui else pb.DIRECT)
+        with _c_banners_silenced():
+            self.pb = bullet_client.BulletClient(connection_mode=pb.GUI if gui else pb.DIRECT)
         # The per-step calls go straight to pybullet with the client id: BulletClient wraps
         # every attribute access in a new functools.partial, which costs more than the call.
         self.cid = self.pb._client
