@@ -23,7 +23,7 @@ OBS_BOUND = 20.0   # every state entry stays well inside this (metres, m/s, rad,
 class ThrowEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
-    def __init__(self, task: int = 1, objects: str = "seen", config_dir: str | None = None,
+    def __init__(self, task: int = 1, objects: str | dict = "seen", config_dir: str | None = None,
                  objects_file: str | None = None, render_mode: str | None = None, cfg: dict | None = None):
         super().__init__()
         if task not in (1, 2, 3):
@@ -31,8 +31,7 @@ class ThrowEnv(gym.Env):
         self.cfg = cfg if cfg is not None else load_config(config_dir, objects_file)
         self.task = task
         self.task_cfg = self.cfg["throw"]["tasks"][task]
-        self.objects = select_objects(self.cfg["objects"], objects)
-        self.object_names = sorted(self.objects)
+        self.use_objects(objects)
         self.render_mode = render_mode
         self.world = ThrowWorld(self.cfg)
         self.kernel = self.world.kernel
@@ -45,6 +44,11 @@ class ThrowEnv(gym.Env):
         self.observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, shape=(STATE_SIZE,), dtype=np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(4,), dtype=np.float32)
         self._pre_throw = None
+
+    def use_objects(self, objects: str | dict):
+        """Throw these objects from now on: a selection (see ``select_objects``) or a catalog dict."""
+        self.objects = objects if isinstance(objects, dict) else select_objects(self.cfg["objects"], objects)
+        self.object_names = sorted(self.objects)
 
     # --- sampling ---------------------------------------------------------------------------
     def sample_episode(self) -> EpisodeSpec:

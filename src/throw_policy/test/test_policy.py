@@ -1,0 +1,119 @@
+"""Training, behaviour cloning, model cards and the shipped models (quick versions)."""
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from stable_baselines3 import SAC
+
+from throw_sim.config import config_dir, config_hash, load_config
+from throw_sim.env import ThrowEnv
+from throw_policy.agents import load_controller
+from throw_policy.bc import build_dataset, train_bc
+from throw_policy.evaluate import evaluate
+from throw_policy.train import file_sha256, train
+
+WORKSPACE = config_dir().parent
+SMOKE = {"learning_starts": 100, "eval_every": 100, "eval_episodes": 5, "checkpoint_every": 1000,
+         "paper": {"buffer_size": 5000}}
+
+
+@pytest.fixture(scope="module")
+def smoke_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("sac_smoke")
+    card = train("sac", 1, 250, seed=0, out=out, n_envs=1, progress_bar=False, overrides=SMOKE)
+    return out, card
+
+
+def test_training_smoke_run_writes_a_loadable_model_and_its_card(smoke_run):
+    out, card = smoke_run
+    model = SAC.load(out / "model.zip", device="cpu")
+    action, _ = model.predict(np.zeros(19, dtype=np.float32), deterministic=True)
+    assert action.shape == (4,) and np.all(np.abs(action) <= 1)
+    assert card["throws_trained"] == 250 and card["model_sha256"] == file_sha256(out / "model.zip")
+    assert card["env_config_hash"] == config_hash(load_config())
+    rows = (out / "progress.csv").read_text().splitlines()
+    assert rows[0].startswith("throws,") and [r.split(",")[0] for r in rows[1:4]] == ["0", "100", "200"]
+    data = np.load(out / "successes.npz")
+    assert data["obs"].shape[1] == 19 and len(data["obs"]) == card["successful_training_throws"]
+
+
+def test_training_resumes_from_its_checkpoint(smoke_run, tmp_path):
+    out, _ = smoke_run
+    card = train("sac", 1, 320, seed=0, out=out, n_envs=1, progress_bar=False, overrides=SMOKE)
+    assert card["throws_trained"] == 320
+    throws = [int(r.split(",")[0]) for r in (out / "progress.csv").read_text().splitlines()[1:]]
+    assert throws == sorted(throws) and len(throws) == len(set(throws))   # no duplicated rows
+
+
+def test_bc_dataset_keeps_only_what_the_sources_hold(tmp_path):
+    rng = np.random.default_rng(0)
+    for name, n in (("a", 30), ("b", 50)):
+        (tmp_path / name).mkdir()
+        np.savez(tmp_path / name / "successes.npz", obs=rng.normal(size=(n, 19)).astype(np.float32),
+                 actions=rng.uniform(-1, 1, size=(n, 4)).astype(np.float32))
+    states, actions, provenance = build_dataset([tmp_path / "a", tmp_path / "b"], limit=60, seed=1)
+    assert states.shape == (60, 19) and actions.shape == (60, 4)
+    assert [p["successes"] for p in provenance] == [30, 50]
+    states, _, _ = build_dataset([tmp_path / "a"], limit=1000, seed=1)
+    assert len(states) == 30
+    with pytest.raises(FileNotFoundError):
+        build_dataset([tmp_path / "missing"], limit=10, seed=0)
+
+
+def test_bc_fits_the_actor_to_the_successes(tmp_path):
+    rng = np.random.default_rng(0)
+    obs = rng.normal(size=(600, 19)).astype(np.float32)
+    actions = np.tanh(obs[:, :4] * 0.5).astype(np.float32)   # a learnable mapping
+    (tmp_path / "src").mkdir()
+    np.savez(tmp_path / "src" / "successes.npz", obs=obs, actions=actions)
+    card = train_bc(1, [tmp_path / "src"], tmp_path / "bc", seed=0, bc_overrides={"epochs": 30})
+    assert card["fit"]["train_mse"] < 0.2 * card["fit"]["first_epoch_train_mse"]
+    assert card["fit"]["validation_mse"] < 0.05
+    assert card["dataset"]["pairs"] == 600
+
+
+def test_missing_or_misshapen_models_are_refused(tmp_path, cfg_kernel):
+    cfg, kernel = cfg_kernel
+    with pytest.raises(FileNotFoundError):
+        load_controller("sac", cfg, kernel, tmp_path / "nowhere")
+    import gymnasium as gym
+    wrong = SAC("MlpPolicy", gym.make("Pendulum-v1"), device="cpu", buffer_size=10)
+    (tmp_path / "wrong").mkdir()
+    wrong.save(tmp_path / "wrong" / "model.zip")
+    with pytest.raises(ValueError):
+        load_controller("sac", cfg, kernel, tmp_path / "wrong")
+
+
+@pytest.fixture(scope="module")
+def cfg_kernel():
+    cfg = load_config()
+    env = ThrowEnv(task=1, cfg=cfg)
+    yield cfg, env.kernel
+    env.close()
+
+
+SHIPPED = sorted(p.parent for p in (WORKSPACE / "models").glob("*/card.json"))
+
+
+@pytest.mark.parametrize("model_dir", SHIPPED, ids=[p.name for p in SHIPPED])
+def test_model_cards_match_their_files(model_dir):
+    card = json.loads((model_dir / "card.json").read_text())
+    assert file_sha256(model_dir / card["model_file"]) == card["model_sha256"]
+    assert card["env_config_hash"] == config_hash(load_config()), "trained on another env config: retrain"
+
+
+SAC_MODELS = [p for p in SHIPPED if p.name.startswith("sac_task")]
+
+
+@pytest.mark.parametrize("model_dir", SAC_MODELS, ids=[p.name for p in SAC_MODELS])
+def test_shipped_sac_models_score_what_the_results_page_reports(model_dir):
+    task = int(model_dir.name[-1])
+    reported = WORKSPACE / "results" / f"sac_task{task}_seen.json"
+    assert reported.is_file(), "results/ lacks this model's evaluation: run python -m throw_policy.results"
+    p = json.loads(reported.read_text())["success_rate"]
+    sample = evaluate("sac", task, "seen", episodes_per_object=8, seed=777, progress=False)
+    n = sample["episodes"]
+    # A fresh sample of 40 throws against the 500 behind the table: binomial spread plus a margin.
+    assert abs(sample["success_rate"] - p) <= 3 * math.sqrt(max(p * (1 - p), 0.02) / n) + 0.05

@@ -1,0 +1,1 @@
+"""throw_policy: learning to throw on the throw_sim env (ROS-free core)."""

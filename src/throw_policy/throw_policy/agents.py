@@ -1,0 +1,95 @@
+"""Algorithms with the paper's settings, and controllers that turn a state into an env action."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import torch
+from stable_baselines3 import DDPG, SAC
+from stable_baselines3.common.noise import NormalActionNoise
+
+from throw_sim.analytic import AnalyticThrower
+
+from .envs import ResidualPhysics
+
+LEARNED = ("sac", "ddpg", "bc", "residual", "multitask")
+ALGOS = LEARNED + ("analytic",)
+SB3_CLASS = {"sac": SAC, "ddpg": DDPG, "bc": SAC, "residual": SAC, "multitask": SAC}
+
+
+def build_model(algo: str, env, train_cfg: dict, seed: int):
+    """A fresh SB3 model with the paper's hyper-parameters (BC reuses SAC's actor network)."""
+    paper = train_cfg["paper"]
+    n_envs = getattr(env, "num_envs", 1)
+    common = dict(learning_rate=paper["learning_rate"], batch_size=paper["batch_size"],
+                  buffer_size=paper["buffer_size"], tau=paper["tau"], gamma=paper["gamma"],
+                  train_freq=paper["train_freq"], gradient_steps=paper["train_freq"] * n_envs,
+                  learning_starts=train_cfg["learning_starts"], seed=seed, device="cpu", verbose=0,
+                  policy_kwargs=dict(net_arch=list(paper["net_arch"]), activation_fn=torch.nn.ReLU))
+    if algo == "ddpg":
+        noise = NormalActionNoise(np.zeros(4), np.full(4, train_cfg["ddpg_action_noise_std"]))
+        return DDPG("MlpPolicy", env, action_noise=noise, **common)
+    return SAC("MlpPolicy", env, **common)
+
+
+class Controller:
+    """Maps a 19-D state to an env action in [-1, 1]^4."""
+
+    name = "controller"
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
+
+
+class AnalyticController(Controller):
+    name = "analytic"
+
+    def __init__(self, thrower: AnalyticThrower):
+        self.residual = ResidualPhysics(thrower, 0.0)
+
+    def act(self, obs):
+        return self.residual.prior(obs)
+
+
+class PolicyController(Controller):
+    """A trained SB3 actor, deterministic, no gradient; optionally as a residual on the prior."""
+
+    def __init__(self, algo: str, model, residual: ResidualPhysics | None = None):
+        self.name = algo
+        self.model = model
+        self.residual = residual
+
+    def act(self, obs):
+        with torch.no_grad():
+            action, _ = self.model.predict(np.asarray(obs, dtype=np.float32), deterministic=True)
+        if self.residual is not None:
+            return self.residual.combine(obs, action)
+        return np.asarray(action, dtype=np.float32)
+
+
+def default_model_dir(algo: str, task) -> Path:
+    from throw_sim.config import config_dir
+    name = f"{algo}_all_tasks" if algo == "multitask" else f"{algo}_task{task}"
+    return config_dir().parent / "models" / name
+
+
+def load_controller(algo: str, cfg: dict, kernel, model_dir: str | Path | None = None, task=None) -> Controller:
+    if algo not in ALGOS:
+        raise ValueError(f"unknown algorithm {algo!r}; choose one of {ALGOS}")
+    thrower = AnalyticThrower.from_config(kernel, cfg)
+    if algo == "analytic":
+        return AnalyticController(thrower)
+    model_dir = Path(model_dir) if model_dir else default_model_dir(algo, task)
+    path = model_dir / "model.zip"
+    if not path.is_file():
+        raise FileNotFoundError(f"no trained model at {path}: train one with python -m throw_policy.train")
+    model = SB3_CLASS[algo].load(path, device="cpu")
+    if model.observation_space.shape != (19,) or model.action_space.shape != (4,):
+        raise ValueError(f"{path}: model has observation {model.observation_space.shape} and action "
+                         f"{model.action_space.shape}; the throw env needs (19,) and (4,)")
+    residual = None
+    if algo == "residual":
+        card = json.loads((model_dir / "card.json").read_text())
+        residual = ResidualPhysics(thrower, card["residual_scale"])
+    return PolicyController(algo, model, residual)

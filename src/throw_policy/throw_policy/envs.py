@@ -1,0 +1,69 @@
+"""Training-side views of the throw env: residual physics, and all three tasks in one env."""
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+
+from throw_sim.analytic import AnalyticThrower, NoSolution
+from throw_sim.env import ThrowEnv
+
+
+class ResidualPhysics:
+    """Env action = clip(analytic prior + scale * residual, -1, 1), as in TossingBot."""
+
+    def __init__(self, thrower: AnalyticThrower, scale: float):
+        self.thrower = thrower
+        self.scale = float(scale)
+
+    def prior(self, obs: np.ndarray) -> np.ndarray:
+        try:
+            return self.thrower.act(obs)
+        except NoSolution:   # out of the ballistic envelope: the residual starts from the middle
+            return np.zeros(4, dtype=np.float32)
+
+    def combine(self, obs: np.ndarray, residual) -> np.ndarray:
+        return np.clip(self.prior(obs) + self.scale * np.asarray(residual, dtype=np.float32), -1.0, 1.0)
+
+
+class ResidualEnv(gym.Wrapper):
+    """The policy acts on the residual; the env underneath receives the combined action."""
+
+    def __init__(self, env: ThrowEnv, residual: ResidualPhysics):
+        super().__init__(env)
+        self.residual = residual
+        self._obs = None
+
+    def reset(self, **kwargs):
+        obs, info = self.env.reset(**kwargs)
+        self._obs = obs
+        return obs, info
+
+    def step(self, action):
+        return self.env.step(self.residual.combine(self._obs, action))
+
+
+class MixedTaskEnv(gym.Env):
+    """Each episode one of Tasks 1-3, drawn uniformly; the state tells them apart (basket
+    velocity zero or not, obstacle entries zero or not)."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, objects: str = "seen", cfg: dict | None = None, tasks=(1, 2, 3)):
+        super().__init__()
+        self.envs = [ThrowEnv(task=t, objects=objects, cfg=cfg) for t in tasks]
+        self.observation_space = self.envs[0].observation_space
+        self.action_space = self.envs[0].action_space
+        self.current = self.envs[0]
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        self.current = self.envs[int(self.np_random.integers(len(self.envs)))]
+        obs, info = self.current.reset(seed=int(self.np_random.integers(2 ** 31)), options=options)
+        return obs, info
+
+    def step(self, action):
+        return self.current.step(action)
+
+    def close(self):
+        for env in self.envs:
+            env.close()

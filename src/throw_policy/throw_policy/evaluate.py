@@ -1,0 +1,105 @@
+"""Evaluate a controller: success rate per object, failure breakdown, JSON.
+
+    python -m throw_policy.evaluate --algo {sac,ddpg,bc,residual,multitask,analytic} --task {1,2,3}
+        [--objects seen|unseen|PATH] [--episodes-per-object 100] [--seed 0] [--json OUT] [--model DIR]
+
+Every object gets the same seeds whatever the algorithm, so rows of the results table are
+paired comparisons. Ground truth (the sim's outcome) is read here and only here.
+"""
+from __future__ import annotations
+
+import argparse
+import collections
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from throw_sim.config import load_config, select_objects
+from throw_sim.env import ThrowEnv
+
+from .agents import ALGOS, default_model_dir, load_controller
+
+FAILURES = ("obstacle", "short", "long", "lateral", "bounced_out")
+OBJECT_SEED_STRIDE = 100_000
+
+
+def evaluate(algo: str, task: int, objects: str = "seen", episodes_per_object: int = 100, seed: int = 0,
+             model_dir: str | None = None, progress: bool = True, cfg: dict | None = None) -> dict:
+    cfg = cfg or load_config()
+    chosen = select_objects(cfg["objects"], objects)
+    env = ThrowEnv(task=task, objects=chosen, cfg=cfg)
+    controller = load_controller(algo, cfg, env.kernel, model_dir, task)
+    per_object = {}
+    failures = collections.Counter()
+    misses = []
+    started = time.time()
+    bar = tqdm(total=episodes_per_object * len(chosen), desc=f"{algo} task {task} {objects}", disable=not progress,
+               file=sys.stderr, leave=False)
+    for index, name in enumerate(sorted(chosen)):
+        env.use_objects({name: chosen[name]})
+        counts = collections.Counter()
+        for k in range(episodes_per_object):
+            obs, _ = env.reset(seed=seed + index * OBJECT_SEED_STRIDE + k)
+            _, _, _, _, info = env.step(controller.act(obs))
+            category = info["outcome"]["category"]
+            counts[category] += 1
+            if category != "success":
+                failures[category] += 1
+                misses.append(float(np.hypot(*info["outcome"]["miss_vector"])))
+            bar.update()
+        per_object[name] = {"success_rate": counts["success"] / episodes_per_object, "episodes": episodes_per_object,
+                            "outcomes": dict(sorted(counts.items()))}
+    bar.close()
+    env.close()
+    total = episodes_per_object * len(chosen)
+    successes = sum(p["outcomes"].get("success", 0) for p in per_object.values())
+    result = {
+        "algo": algo, "task": task, "objects": objects, "episodes_per_object": episodes_per_object, "seed": seed,
+        "success_rate": successes / total, "episodes": total, "per_object": per_object,
+        "failures": {name: failures.get(name, 0) for name in FAILURES},
+        "mean_miss_distance_m": float(np.mean(misses)) if misses else 0.0,
+        "wall_s": round(time.time() - started, 1),
+    }
+    if algo != "analytic":
+        card = Path(model_dir or default_model_dir(algo, task)) / "card.json"
+        if card.is_file():
+            result["model_sha256"] = json.loads(card.read_text())["model_sha256"]
+    return result
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--algo", required=True, choices=ALGOS)
+    parser.add_argument("--task", required=True, type=int, choices=(1, 2, 3))
+    parser.add_argument("--objects", default="seen", help="seen, unseen, comma-separated names, or an objects YAML")
+    parser.add_argument("--episodes-per-object", type=int, default=100)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--json", type=Path, help="write the result here")
+    parser.add_argument("--model", help="model folder (default models/<algo>_task<N>)")
+    args = parser.parse_args(argv)
+    if args.episodes_per_object < 1:
+        parser.error("--episodes-per-object must be positive")
+    try:
+        result = evaluate(args.algo, args.task, args.objects, args.episodes_per_object, args.seed, args.model)
+    except (FileNotFoundError, ValueError) as exc:
+        print(f"evaluate: error: {exc}", file=sys.stderr)
+        return 2
+    print(f"{args.algo} task {args.task} {args.objects}: success {100 * result['success_rate']:.1f}% "
+          f"of {result['episodes']} throws", file=sys.stderr)
+    for name, p in result["per_object"].items():
+        print(f"  {name:<16} {100 * p['success_rate']:5.1f}%  {p['outcomes']}", file=sys.stderr)
+    print(f"  failures {result['failures']}, mean miss {100 * result['mean_miss_distance_m']:.1f} cm", file=sys.stderr)
+    text = json.dumps(result, indent=2)
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(text + "\n")
+    print(json.dumps({"success_rate": result["success_rate"], "episodes": result["episodes"]}))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,215 @@
+"""Regenerate docs/results.md: Table I of the paper beside ours, a bar chart and learning curves.
+
+    python -m throw_policy.results [--episodes-per-object 100] [--processes 2] [--only sac,analytic] [--force]
+
+Evaluates every trained model (models/<algo>_task<N>/, models/multitask_all_tasks/) and the
+analytic baseline on Tasks 1-3 with seen and unseen objects, caching each cell as
+results/<algo>_task<N>_<set>.json (recomputed when the model file changed, or with --force),
+then writes docs/results.md, docs/results_bars.png and docs/learning_curves.png, and the
+evaluation scores into each model card.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import multiprocessing as mp
+import sys
+from pathlib import Path
+
+from throw_sim.config import config_dir
+
+from .agents import default_model_dir
+from .evaluate import FAILURES, evaluate
+
+ROWS = ("sac", "ddpg", "bc", "residual", "multitask", "analytic")
+ROW_NAMES = {"sac": "SAC", "ddpg": "DDPG", "bc": "BC", "residual": "Residual physics (SAC + ballistic prior)",
+             "multitask": "SAC, one policy for all tasks", "analytic": "Analytic (ballistic)"}
+PAPER = {"sac": [94, 91, 91, 86, 86, 83], "ddpg": [92, 81, 89, 86, 85, 77], "bc": [86, 81, 79, 73, 72, 67]}
+SETS = (("seen", "S-S"), ("unseen", "U-S"))
+
+
+def workspace() -> Path:
+    return config_dir().parent
+
+
+def _cell_path(algo: str, task: int, objects: str) -> Path:
+    return workspace() / "results" / f"{algo}_task{task}_{objects}.json"
+
+
+def _model_sha(algo: str, task: int) -> str | None:
+    card = default_model_dir(algo, task) / "card.json"
+    return json.loads(card.read_text())["model_sha256"] if card.is_file() else None
+
+
+def _has_model(algo: str, task: int) -> bool:
+    return algo == "analytic" or (default_model_dir(algo, task) / "model.zip").is_file()
+
+
+def _run_cell(args) -> tuple[str, int, str, dict]:
+    algo, task, objects, episodes, seed = args
+    result = evaluate(algo, task, objects, episodes, seed, progress=False)
+    path = _cell_path(algo, task, objects)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(result, indent=2) + "\n")
+    return algo, task, objects, result
+
+
+def _cached(algo: str, task: int, objects: str, episodes: int) -> dict | None:
+    path = _cell_path(algo, task, objects)
+    if not path.is_file():
+        return None
+    result = json.loads(path.read_text())
+    if result["episodes_per_object"] != episodes or result.get("model_sha256") != _model_sha(algo, task):
+        return None
+    return result
+
+
+def collect(episodes: int, processes: int, only: set[str] | None, force: bool, seed: int = 0) -> dict:
+    cells, todo = {}, []
+    for algo in ROWS:
+        for task in (1, 2, 3):
+            if not _has_model(algo, task):
+                continue
+            for objects, _ in SETS:
+                cached = None if force or (only and algo in only) else _cached(algo, task, objects, episodes)
+                if cached is None and only and algo not in only:
+                    cached = _cached(algo, task, objects, episodes)
+                if cached is not None:
+                    cells[(algo, task, objects)] = cached
+                else:
+                    todo.append((algo, task, objects, episodes, seed))
+    if todo:
+        print(f"evaluating {len(todo)} cells with {processes} processes", file=sys.stderr)
+        with mp.get_context("spawn").Pool(processes) as pool:
+            for algo, task, objects, result in pool.imap_unordered(_run_cell, todo):
+                print(f"  {algo} task {task} {objects}: {100 * result['success_rate']:.1f}%", file=sys.stderr)
+                cells[(algo, task, objects)] = result
+    return cells
+
+
+def _fmt(value) -> str:
+    return "—" if value is None else f"{value:.0f}"
+
+
+def _learning_curves() -> dict[str, list[dict]]:
+    curves = {}
+    for path in sorted((workspace() / "models").glob("*/progress.csv")):
+        with path.open() as handle:
+            curves[path.parent.name] = list(csv.DictReader(handle))
+    return curves
+
+
+def first_reaching(rows: list[dict], level: float) -> int | None:
+    for row in rows:
+        if float(row["eval_success"]) >= level:
+            return int(row["throws"])
+    return None
+
+
+def plot(cells: dict, curves: dict, docs: Path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    labels = [f"T{t} {short}" for t in (1, 2, 3) for _, short in SETS]
+    algos = [a for a in ROWS if any(k[0] == a for k in cells)]
+    fig, ax = plt.subplots(figsize=(11, 4.5))
+    width = 0.8 / (len(algos) + 1)
+    x = np.arange(len(labels))
+    for i, algo in enumerate(algos):
+        values = [100 * cells[(algo, t, s)]["success_rate"] if (algo, t, s) in cells else 0
+                  for t in (1, 2, 3) for s, _ in SETS]
+        ax.bar(x + i * width, values, width, label=ROW_NAMES[algo])
+    ax.bar(x + len(algos) * width, PAPER["sac"], width, label="paper: SAC", color="lightgrey", hatch="//")
+    ax.set_xticks(x + width * len(algos) / 2, labels)
+    ax.set_ylim(0, 100)
+    ax.set_ylabel("success %")
+    ax.legend(fontsize=7, ncol=4, loc="lower center")
+    ax.set_title("Throwing success in simulation (100 throws per object, 5 objects per cell)")
+    fig.tight_layout()
+    fig.savefig(docs / "results_bars.png", dpi=110)
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for name, rows in curves.items():
+        ax.plot([int(r["throws"]) for r in rows], [100 * float(r["eval_success"]) for r in rows], label=name)
+    ax.axhline(90, color="grey", lw=0.8, ls="--")
+    ax.set_xlabel("training throws")
+    ax.set_ylabel("success % (deterministic policy, 50 fixed seen-object throws)")
+    ax.set_ylim(0, 100)
+    ax.legend(fontsize=8)
+    ax.set_title("Learning curves")
+    fig.tight_layout()
+    fig.savefig(docs / "learning_curves.png", dpi=110)
+    plt.close(fig)
+
+
+def write_markdown(cells: dict, curves: dict, episodes: int, docs: Path):
+    lines = ["# Results", "",
+             "Regenerate with `python -m throw_policy.results` (or `make results`); every number below comes",
+             "from the JSON files in `results/` that this command writes. Simulation only: the full-stack",
+             "(U-R) column comes with the node suite.", "",
+             f"Protocol: {episodes} throws per object, five seen objects (S-S) or five unseen objects (U-S) per",
+             "cell, the same seeds for every row; success = the object comes to rest inside the cylinder fitted in",
+             "the basket. Models were trained on seen objects only.", "",
+             "## Table I — success % (ours, with the paper's numbers beside)", "",
+             "| method | T1 S-S | T1 U-S | T2 S-S | T2 U-S | T3 S-S | T3 U-S |", "|---|---|---|---|---|---|---|"]
+    for algo in ROWS:
+        values = [100 * cells[(algo, t, s)]["success_rate"] if (algo, t, s) in cells else None
+                  for t in (1, 2, 3) for s, _ in SETS]
+        lines.append(f"| {ROW_NAMES[algo]} | " + " | ".join(_fmt(v) for v in values) + " |")
+        if algo in PAPER:
+            lines.append(f"| *paper: {ROW_NAMES[algo]}* | " + " | ".join(f"*{v}*" for v in PAPER[algo]) + " |")
+    lines += ["", "![success per cell](results_bars.png)", "", "## Failures", "",
+              "| method | task | objects | " + " | ".join(FAILURES) + " | mean miss (cm) |",
+              "|---|---|---|" + "---|" * (len(FAILURES) + 1)]
+    for (algo, task, objects), r in sorted(cells.items(), key=lambda kv: (ROWS.index(kv[0][0]), kv[0][1], kv[0][2])):
+        lines.append(f"| {algo} | {task} | {objects} | " + " | ".join(str(r["failures"][f]) for f in FAILURES)
+                     + f" | {100 * r['mean_miss_distance_m']:.1f} |")
+    lines += ["", "## Learning curves", "", "![learning curves](learning_curves.png)", "",
+              "| model | throws trained | first eval >= 90% at | first eval >= 95% at | final eval |",
+              "|---|---|---|---|---|"]
+    for name, rows in curves.items():
+        if not rows:
+            continue
+        lines.append(f"| {name} | {rows[-1]['throws']} | {first_reaching(rows, 0.9) or '—'} | "
+                     f"{first_reaching(rows, 0.95) or '—'} | {100 * float(rows[-1]['eval_success']):.0f}% |")
+    (docs / "results.md").write_text("\n".join(lines) + "\n")
+
+
+def update_cards(cells: dict):
+    for (algo, task, objects), result in cells.items():
+        if algo == "analytic":
+            continue
+        card_path = default_model_dir(algo, task) / "card.json"
+        if not card_path.is_file():
+            continue
+        card = json.loads(card_path.read_text())
+        evaluation = card.setdefault("evaluation", {})
+        key = f"task{task} {dict(SETS)[objects]}" if algo == "multitask" else dict(SETS)[objects]
+        evaluation[key] = round(result["success_rate"], 4)
+        evaluation["episodes_per_object"] = result["episodes_per_object"]
+        card_path.write_text(json.dumps(card, indent=2) + "\n")
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--episodes-per-object", type=int, default=100)
+    parser.add_argument("--processes", type=int, default=2)
+    parser.add_argument("--only", help="comma-separated rows to re-evaluate; others come from the cache")
+    parser.add_argument("--force", action="store_true", help="re-evaluate every cell")
+    args = parser.parse_args(argv)
+    only = set(args.only.split(",")) if args.only else None
+    cells = collect(args.episodes_per_object, args.processes, only, args.force)
+    curves = _learning_curves()
+    docs = workspace() / "docs"
+    docs.mkdir(exist_ok=True)
+    plot(cells, curves, docs)
+    write_markdown(cells, curves, args.episodes_per_object, docs)
+    update_cards(cells)
+    print(f"wrote {docs / 'results.md'}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,235 @@
+"""Train a throwing policy with stable-baselines3.
+
+    python -m throw_policy.train --algo {sac,ddpg,residual} --task {1,2,3,all} --steps N --seed S --out DIR
+                                 [--n-envs K] [--objects seen]
+
+One env step is one throw. Writes to DIR: model.zip, card.json, progress.csv (success against
+throws: the training rate over the last 100 throws and the deterministic policy on fixed seeds),
+successes.npz (state-action pairs of the successful training throws, for behaviour cloning), and
+checkpoint/ (model + replay buffer every ``checkpoint_every`` throws). Run the same command again
+to resume from the checkpoint.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import hashlib
+import json
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import stable_baselines3
+import torch
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+
+from throw_sim.analytic import AnalyticThrower
+from throw_sim.config import config_hash, load_config, load_yaml, config_dir
+from throw_sim.env import ThrowEnv
+from throw_sim.kernel import ThrowKernel
+
+from .agents import SB3_CLASS, build_model
+from .envs import MixedTaskEnv, ResidualEnv, ResidualPhysics
+
+CSV_FIELDS = ("throws", "train_success_last100", "eval_success", "eval_mean_reward", "wall_s")
+
+
+def load_training_config() -> dict:
+    return load_yaml(config_dir() / "training.yaml")
+
+
+def make_env(task, objects: str, algo: str, residual_scale: float):
+    """A single env (not vectorised) for this task and algorithm."""
+    cfg = load_config()
+    env = MixedTaskEnv(objects=objects, cfg=cfg) if task == "all" else ThrowEnv(task=int(task), objects=objects, cfg=cfg)
+    if algo == "residual":
+        kernel = ThrowKernel(cfg["robot"], cfg["throw"])
+        env = ResidualEnv(env, ResidualPhysics(AnalyticThrower.from_config(kernel, cfg), residual_scale))
+    return env
+
+
+def _env_factory(task, objects, algo, residual_scale):
+    def factory():
+        torch.set_num_threads(1)
+        return Monitor(make_env(task, objects, algo, residual_scale), info_keywords=("is_success",))
+    return factory
+
+
+def evaluate_model(model, env, episodes: int, seed: int) -> tuple[float, float]:
+    """Success rate and mean reward of the deterministic policy on fixed seeds."""
+    successes, rewards = 0, []
+    for i in range(episodes):
+        obs, _ = env.reset(seed=seed + i)
+        action, _ = model.predict(obs, deterministic=True)
+        _, reward, _, _, info = env.step(action)
+        successes += bool(info["is_success"])
+        rewards.append(reward)
+    return successes / episodes, float(np.mean(rewards))
+
+
+class ThrowLog(BaseCallback):
+    """Learning curve to CSV, checkpoints with the replay buffer, successes for BC."""
+
+    def __init__(self, out: Path, eval_env, train_cfg: dict, wall_before: float):
+        super().__init__()
+        self.out = out
+        self.eval_env = eval_env
+        self.cfg = train_cfg
+        self.wall_before = wall_before
+        self.started = time.time()
+        self.next_eval = 0
+        self.next_checkpoint = 0
+
+    def wall(self) -> float:
+        return self.wall_before + time.time() - self.started
+
+    def _on_training_start(self):
+        every, ck = self.cfg["eval_every"], self.cfg["checkpoint_every"]
+        if self.num_timesteps == 0:
+            self.log_point()   # the curve starts at the untrained policy
+        self.next_eval = (self.num_timesteps // every + 1) * every
+        self.next_checkpoint = (self.num_timesteps // ck + 1) * ck
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps >= self.next_eval:
+            self.log_point()
+            self.next_eval += self.cfg["eval_every"]
+        if self.num_timesteps >= self.next_checkpoint:
+            self.checkpoint()
+            self.next_checkpoint += self.cfg["checkpoint_every"]
+        return True
+
+    def log_point(self):
+        recent = [e["is_success"] for e in list(self.model.ep_info_buffer)[-100:]]
+        rate, reward = evaluate_model(self.model, self.eval_env, self.cfg["eval_episodes"], self.cfg["eval_seed"])
+        row = {"throws": self.num_timesteps, "train_success_last100": round(float(np.mean(recent)), 4) if recent else "",
+               "eval_success": round(rate, 4), "eval_mean_reward": round(reward, 4), "wall_s": round(self.wall(), 1)}
+        path = self.out / "progress.csv"
+        new = not path.exists()
+        with path.open("a", newline="") as handle:
+            writer = csv.DictWriter(handle, CSV_FIELDS)
+            if new:
+                writer.writeheader()
+            writer.writerow(row)
+
+    def checkpoint(self):
+        ck = self.out / "checkpoint"
+        ck.mkdir(parents=True, exist_ok=True)
+        self.model.save(ck / "model.zip")
+        self.model.save_replay_buffer(ck / "replay_buffer.pkl")
+        (ck / "state.json").write_text(json.dumps({"throws": self.num_timesteps, "wall_s": self.wall()}))
+
+
+def successes_from_buffer(model) -> tuple[np.ndarray, np.ndarray]:
+    """(states, actions) of the successful throws in the replay buffer (reward == +1)."""
+    buf = model.replay_buffer
+    n = buf.buffer_size if buf.full else buf.pos
+    rewards = buf.rewards[:n].reshape(-1)
+    mask = rewards == 1.0
+    obs = buf.observations[:n].reshape(-1, buf.observations.shape[-1])[mask]
+    actions = buf.actions[:n].reshape(-1, buf.actions.shape[-1])[mask]
+    return obs.astype(np.float32), actions.astype(np.float32)
+
+
+def file_sha256(path: Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def _trim_progress(path: Path, throws: int):
+    """On resume, drop learning-curve rows written after the checkpoint."""
+    if not path.exists():
+        return
+    with path.open() as handle:
+        rows = [r for r in csv.DictReader(handle) if int(r["throws"]) <= throws]
+    with path.open("w", newline="") as handle:
+        writer = csv.DictWriter(handle, CSV_FIELDS)
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+def train(algo: str, task, steps: int, seed: int, out: Path, n_envs: int, objects: str = "seen",
+          progress_bar: bool = True, overrides: dict | None = None) -> dict:
+    """Train (or resume) and write the model, its card and its learning curve to ``out``.
+    ``overrides`` replaces training.yaml entries (``paper`` entries merge), e.g. for smoke runs."""
+    train_cfg = load_training_config()
+    for key, value in (overrides or {}).items():
+        train_cfg[key] = train_cfg[key] | value if key == "paper" else value
+    out.mkdir(parents=True, exist_ok=True)
+    torch.set_num_threads(1)
+    scale = float(train_cfg["residual_scale"])
+    factories = [_env_factory(task, objects, algo, scale) for _ in range(n_envs)]
+    vec = SubprocVecEnv(factories, start_method="spawn") if n_envs > 1 else DummyVecEnv(factories)
+    vec.seed(seed)
+    eval_env = make_env(task, objects, algo, scale)
+    ck = out / "checkpoint"
+    wall_before = 0.0
+    if (ck / "model.zip").is_file():
+        model = SB3_CLASS[algo].load(ck / "model.zip", env=vec, device="cpu")
+        model.load_replay_buffer(ck / "replay_buffer.pkl")
+        state = json.loads((ck / "state.json").read_text())
+        wall_before = float(state["wall_s"])
+        _trim_progress(out / "progress.csv", model.num_timesteps)
+        print(f"resuming {out} at {model.num_timesteps} throws", file=sys.stderr)
+    else:
+        model = build_model(algo, vec, train_cfg, seed)
+        (out / "progress.csv").unlink(missing_ok=True)
+    callback = ThrowLog(out, eval_env, train_cfg, wall_before)
+    remaining = max(0, steps - model.num_timesteps)
+    if remaining:
+        model.learn(remaining, callback=callback, reset_num_timesteps=False, progress_bar=progress_bar)
+        callback.log_point()
+        callback.checkpoint()
+    model.save(out / "model.zip")
+    obs, actions = successes_from_buffer(model)
+    np.savez_compressed(out / "successes.npz", obs=obs, actions=actions)
+    cfg = load_config()
+    last = list(csv.DictReader((out / "progress.csv").open()))[-1]
+    card = {
+        "algorithm": algo, "task": task, "objects": objects, "throws_trained": int(model.num_timesteps),
+        "seed": seed, "n_envs": n_envs, "wall_time_s": round(callback.wall(), 1),
+        "env_config_hash": config_hash(cfg), "model_file": "model.zip",
+        "model_sha256": file_sha256(out / "model.zip"),
+        "final_eval_success_seen": float(last["eval_success"]),
+        "final_eval_episodes": int(train_cfg["eval_episodes"]),
+        "successful_training_throws": int(len(obs)),
+        "hyperparameters": train_cfg["paper"] | {"learning_starts": train_cfg["learning_starts"]},
+        "versions": {"stable_baselines3": stable_baselines3.__version__, "torch": torch.__version__,
+                     "python": platform.python_version()},
+    }
+    if algo == "residual":
+        card["residual_scale"] = scale
+    if algo == "ddpg":
+        card["action_noise_std"] = train_cfg["ddpg_action_noise_std"]
+    (out / "card.json").write_text(json.dumps(card, indent=2) + "\n")
+    vec.close()
+    eval_env.close()
+    return card
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--algo", required=True, choices=("sac", "ddpg", "residual"))
+    parser.add_argument("--task", required=True, choices=("1", "2", "3", "all"))
+    parser.add_argument("--steps", type=int, required=True, help="training throws")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--out", required=True, type=Path)
+    parser.add_argument("--n-envs", type=int, default=os.cpu_count() or 1, help="parallel envs (processes)")
+    parser.add_argument("--objects", default="seen")
+    parser.add_argument("--no-progress", action="store_true")
+    args = parser.parse_args(argv)
+    if args.steps < 1 or args.n_envs < 1:
+        parser.error("--steps and --n-envs must be positive")
+    task = args.task if args.task == "all" else int(args.task)
+    card = train(args.algo, task, args.steps, args.seed, args.out, args.n_envs, args.objects,
+                 progress_bar=not args.no_progress)
+    print(json.dumps(card))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
