@@ -1,6 +1,6 @@
 """Train a throwing policy with stable-baselines3.
 
-    python -m throw_policy.train --algo {sac,ddpg,residual} --task {1,2,3,all} --steps N --seed S --out DIR
+    python -m throw_policy.train --algo {sac,ddpg,residual,multitask} --task {1,2,3,all} --steps N --seed S --out DIR
                                  [--n-envs K] [--objects seen]
 
 One env step is one throw. Writes to DIR: model.zip, card.json, progress.csv (success against
@@ -213,7 +213,8 @@ def train(algo: str, task, steps: int, seed: int, out: Path, n_envs: int, object
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--algo", required=True, choices=("sac", "ddpg", "residual"))
+    parser.add_argument("--algo", required=True, choices=("sac", "ddpg", "residual", "multitask"),
+                        help="multitask = SAC on --task all (one policy for Tasks 1-3)")
     parser.add_argument("--task", required=True, choices=("1", "2", "3", "all"))
     parser.add_argument("--steps", type=int, required=True, help="training throws")
     parser.add_argument("--seed", type=int, default=0)
@@ -224,6 +225,8 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     if args.steps < 1 or args.n_envs < 1:
         parser.error("--steps and --n-envs must be positive")
+    if (args.algo == "multitask") != (args.task == "all"):
+        parser.error("--algo multitask goes with --task all, and only with it")
     task = args.task if args.task == "all" else int(args.task)
     card = train(args.algo, task, args.steps, args.seed, args.out, args.n_envs, args.objects,
                  progress_bar=not args.no_progress)

@@ -153,3 +153,16 @@ def test_build_state_refuses_non_finite_input():
 def test_unknown_task_is_refused(cfg):
     with pytest.raises(ValueError):
         ThrowEnv(task=4, cfg=cfg)
+
+
+def test_measured_joint_speeds_stay_within_the_limit(cfg):
+    e = ThrowEnv(task=1, cfg=cfg)
+    try:
+        rng = np.random.default_rng(4)
+        actions = [[-1.0, 1.0, -1.0, 0.0], [-1.0, 1.0, -1.0, 1.0]] + list(rng.uniform(-1, 1, size=(10, 4)))
+        for i, action in enumerate(actions):
+            e.reset(seed=100 + i)
+            _, _, _, _, info = e.step(np.asarray(action, dtype=np.float32))
+            assert info["outcome"]["max_joint_speed"] <= math.pi * 1.01   # 180 deg/s, 1% tracking overshoot
+    finally:
+        e.close()
