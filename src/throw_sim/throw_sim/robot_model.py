@@ -12,8 +12,8 @@ import numpy as np
 
 from .kinematics import DHTable
 
-ARM_COLOUR = "0.55 0.62 0.70 1"
-JOINT_COLOUR = "0.20 0.35 0.55 1"
+ARM_COLOUR = "0.62 0.62 0.64 1"      # neutral greys: nothing on the robot looks like the blue basket
+JOINT_COLOUR = "0.30 0.30 0.32 1"
 GRIPPER_COLOUR = "0.15 0.15 0.15 1"
 
 
