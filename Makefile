@@ -7,6 +7,8 @@
 #                    fails on a failing test, on zero tests, on the unittest fallback
 #   make demo        bootstrap, then the throw_demo console script   DEMO_ARGS="--throws 5"
 #   make bench       bootstrap, then python -m throw_sim.bench       BENCH_ARGS=...
+#   make results     bootstrap, then docs/results.md from the shipped models (evaluates, ~10 min)
+#   make train       retrain every model, then BC and the results page (scripts/train_all.sh, ~2.5 h)
 #   make lock        rewrite requirements/constraints.txt from .venv
 #   make clean       remove build/ install/ log/ (not .venv)
 
@@ -24,8 +26,9 @@ COLCON_BUILD_ARGS ?= --symlink-install
 PYTEST_ARGS ?= -v -rfEs
 DEMO_ARGS ?=
 BENCH_ARGS ?=
+RESULTS_ARGS ?=
 
-.PHONY: help bootstrap build test demo bench lock clean
+.PHONY: help bootstrap build test demo bench results train lock clean
 
 help:
 	@sed -n 's/^#   //p' Makefile
@@ -57,6 +60,13 @@ demo: bootstrap
 bench: bootstrap
 	$(ENV)
 	exec python -m throw_sim.bench $(BENCH_ARGS)
+
+results: bootstrap
+	$(ENV)
+	exec python -m throw_policy.results $(RESULTS_ARGS)
+
+train: bootstrap
+	exec scripts/train_all.sh
 
 lock:
 	.venv/bin/python scripts/lock.py
