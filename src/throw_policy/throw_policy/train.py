@@ -157,6 +157,7 @@ def train(algo: str, task, steps: int, seed: int, out: Path, n_envs: int, object
     """Train (or resume) and write the model, its card and its learning curve to ``out``.
     ``overrides`` replaces training.yaml entries (``paper`` entries merge), e.g. for smoke runs."""
     train_cfg = load_training_config()
+    env_hash = config_hash(load_config())   # the configuration the model is trained on, read now
     for key, value in (overrides or {}).items():
         train_cfg[key] = train_cfg[key] | value if key == "paper" else value
     out.mkdir(parents=True, exist_ok=True)
@@ -187,12 +188,11 @@ def train(algo: str, task, steps: int, seed: int, out: Path, n_envs: int, object
     model.save(out / "model.zip")
     obs, actions = successes_from_buffer(model)
     np.savez_compressed(out / "successes.npz", obs=obs, actions=actions)
-    cfg = load_config()
     last = list(csv.DictReader((out / "progress.csv").open()))[-1]
     card = {
         "algorithm": algo, "task": task, "objects": objects, "throws_trained": int(model.num_timesteps),
         "seed": seed, "n_envs": n_envs, "wall_time_s": round(callback.wall(), 1),
-        "env_config_hash": config_hash(cfg), "model_file": "model.zip",
+        "env_config_hash": env_hash, "model_file": "model.zip",
         "model_sha256": file_sha256(out / "model.zip"),
         "final_eval_success_seen": float(last["eval_success"]),
         "final_eval_episodes": int(train_cfg["eval_episodes"]),
