@@ -75,8 +75,9 @@ def evaluate_model(model, env, episodes: int, seed: int) -> tuple[float, float]:
 class ThrowLog(BaseCallback):
     """Learning curve to CSV, checkpoints with the replay buffer, successes for BC."""
 
-    def __init__(self, out: Path, eval_env, train_cfg: dict, wall_before: float):
+    def __init__(self, out: Path, eval_env, train_cfg: dict, wall_before: float, env_hash: str):
         super().__init__()
+        self.env_hash = env_hash
         self.out = out
         self.eval_env = eval_env
         self.cfg = train_cfg
@@ -122,7 +123,8 @@ class ThrowLog(BaseCallback):
         ck.mkdir(parents=True, exist_ok=True)
         self.model.save(ck / "model.zip")
         self.model.save_replay_buffer(ck / "replay_buffer.pkl")
-        (ck / "state.json").write_text(json.dumps({"throws": self.num_timesteps, "wall_s": self.wall()}))
+        (ck / "state.json").write_text(json.dumps({"throws": self.num_timesteps, "wall_s": self.wall(),
+                                                   "env_config_hash": self.env_hash}))
 
 
 def successes_from_buffer(model) -> tuple[np.ndarray, np.ndarray]:
@@ -173,13 +175,16 @@ def train(algo: str, task, steps: int, seed: int, out: Path, n_envs: int, object
         model = SB3_CLASS[algo].load(ck / "model.zip", env=vec, device="cpu")
         model.load_replay_buffer(ck / "replay_buffer.pkl")
         state = json.loads((ck / "state.json").read_text())
+        if state.get("env_config_hash", env_hash) != env_hash:
+            raise SystemExit(f"{ck}: trained on env config {state['env_config_hash']}, the config is now {env_hash}; "
+                             "start a new run (another --out) instead of resuming")
         wall_before = float(state["wall_s"])
         _trim_progress(out / "progress.csv", model.num_timesteps)
         print(f"resuming {out} at {model.num_timesteps} throws", file=sys.stderr)
     else:
         model = build_model(algo, vec, train_cfg, seed)
         (out / "progress.csv").unlink(missing_ok=True)
-    callback = ThrowLog(out, eval_env, train_cfg, wall_before)
+    callback = ThrowLog(out, eval_env, train_cfg, wall_before, env_hash)
     remaining = max(0, steps - model.num_timesteps)
     if remaining:
         model.learn(remaining, callback=callback, reset_num_timesteps=False, progress_bar=progress_bar)
