@@ -393,7 +393,7 @@ class ThrowWorld:
             q, qd = quintic_scalar(params.j_i, params.j_f, params.tau, min(self.time + self.dt, kernel_end))
             self._command_joint(SHOULDER, q, qd)
 
-        watch = _Watch(self, record_every)
+        watch = FlightWatch(self, record_every)
         while self.time < release_at - 1e-9:
             drive_arm()
             self._step()
@@ -413,37 +413,22 @@ class ThrowWorld:
         self.pb.resetBasePositionAndOrientation(self.object_id, list(position), [0, 0, 0, 1])
         self.pb.resetBaseVelocity(self.object_id, list(velocity), list(angular_velocity))
         self._max_joint_speed = 0.0
-        return self.watch_flight(_Watch(self, record_every), lambda: None)
+        return self.watch_flight(FlightWatch(self, record_every), lambda: None)
 
     def _track_joint_speed(self):
         for state in pb.getJointStates(self.robot_id, self.arm_joints, physicsClientId=self.cid):
             if abs(state[1]) > self._max_joint_speed:
                 self._max_joint_speed = abs(state[1])
 
-    def watch_flight(self, watch: "_Watch", each_step) -> Outcome:
+    def watch_flight(self, watch: "FlightWatch", each_step) -> Outcome:
         """From the moment the object is free: step until it rests, falls off or times out."""
-        settle = self.cfg["scene"]["settle"]
         watch.release(self.time, *self.object_pose_velocity())
-        settled = False
-        still_for = 0.0
-        while True:
+        while not watch.finished:
             each_step()
             self._step()
             self._track_joint_speed()
-            pos, lin, ang = watch.observe(released=True)
-            if pos[2] < settle["fell_off_z"]:
-                break
-            if watch.landing is not None and math.hypot(*lin) < settle["speed"] \
-                    and math.hypot(*ang) < settle["angular_speed"]:
-                still_for += self.dt
-                if still_for >= settle["duration"]:
-                    settled = True
-                    break
-            else:
-                still_for = 0.0
-            if self.time - watch.release_time > settle["timeout_after_release"]:
-                break
-        return self._judge(watch, settled)
+            watch.observe(released=True)
+        return self._judge(watch, watch.settled)
 
     def object_pose_velocity(self):
         pos, _ = self.pb.getBasePositionAndOrientation(self.object_id)
@@ -455,7 +440,7 @@ class ThrowWorld:
         horizontal = math.hypot(position[0] - goal[0], position[1] - goal[1])
         return horizontal < self.success_radius and -0.02 < position[2] < self.basket_height
 
-    def _judge(self, watch: "_Watch", settled: bool) -> Outcome:
+    def _judge(self, watch: "FlightWatch", settled: bool) -> Outcome:
         final, _ = self.object_pose()
         goal = self.basket_centre()
         success = bool(self.inside_basket(final))
@@ -527,12 +512,15 @@ class ThrowWorld:
             pass
 
 
-class _Watch:
-    """What is seen of the object during one throw: obstacle contact, landing, trajectory."""
+class FlightWatch:
+    """What is seen of the object during one throw: obstacle contact, landing, trajectory, and
+    when the throw is over (at rest, off the table, or timed out). Fed one step at a time, so the
+    env's blocking throw and the sim node's free-running clock share it."""
 
     def __init__(self, world: ThrowWorld, record_every: int):
         self.world = world
         self.record_every = record_every
+        self.settle = world.cfg["scene"]["settle"]
         self.steps = 0
         self.obstacle_present = world.episode is not None and world.episode.obstacle_xy is not None
         self.obstacle_contact = False
@@ -542,6 +530,9 @@ class _Watch:
         self.release_position = None
         self.release_velocity = None
         self.trajectory = []
+        self.still_for = 0.0
+        self.finished = False
+        self.settled = False
 
     def release(self, t: float, position, velocity):
         self.release_time, self.release_position, self.release_velocity = t, position, velocity
@@ -552,16 +543,29 @@ class _Watch:
         if self.obstacle_present and not self.obstacle_contact:
             self.obstacle_contact = bool(pb.getContactPoints(w.object_id, w.obstacle_id, physicsClientId=cid))
         if not released and not self.record_every:
-            return None, None, None
+            return
         pos, _ = pb.getBasePositionAndOrientation(w.object_id, physicsClientId=cid)
         if self.record_every and self.steps % self.record_every == 0:
             self.trajectory.append(list(pos))
         if not released:
-            return pos, None, None
+            return
         if self.landing is None:
             contacts = pb.getContactPoints(bodyA=w.object_id, physicsClientId=cid)
             if contacts:
                 self.landing = list(contacts[0][5])
                 self.flight_time = w.time - self.release_time
         lin, ang = pb.getBaseVelocity(w.object_id, physicsClientId=cid)
-        return pos, lin, ang
+        settle = self.settle
+        if pos[2] < settle["fell_off_z"]:
+            self.finished = True
+            return
+        if self.landing is not None and math.hypot(*lin) < settle["speed"] \
+                and math.hypot(*ang) < settle["angular_speed"]:
+            self.still_for += w.dt
+            if self.still_for >= settle["duration"]:
+                self.finished = self.settled = True
+                return
+        else:
+            self.still_for = 0.0
+        if w.time - self.release_time > settle["timeout_after_release"]:
+            self.finished = True
