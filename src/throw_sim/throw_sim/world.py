@@ -450,7 +450,9 @@ class ThrowWorld:
         elif success:
             category = "success"
         else:
-            category = self._miss_category(watch.landing if watch.landing is not None else final.tolist(), goal)
+            landed = watch.landing is not None
+            category = self._miss_category(watch.landing if landed else final.tolist(),
+                                           watch.goal_at_landing if landed else goal)
         return Outcome(success=success, obstacle_contact=watch.obstacle_contact, category=category,
                        final_position=final.tolist(), goal_position=goal.tolist(), miss_vector=miss,
                        distance_to_goal=float(np.linalg.norm(final - goal)), landing_point=watch.landing,
@@ -530,6 +532,7 @@ class FlightWatch:
         self.release_position = None
         self.release_velocity = None
         self.trajectory = []
+        self.goal_at_landing = None    # a moving basket's centre when the object first touched down
         self.still_for = 0.0
         self.finished = False
         self.settled = False
@@ -554,6 +557,7 @@ class FlightWatch:
             if contacts:
                 self.landing = list(contacts[0][5])
                 self.flight_time = w.time - self.release_time
+                self.goal_at_landing = w.basket_centre()
         lin, ang = pb.getBaseVelocity(w.object_id, physicsClientId=cid)
         settle = self.settle
         if pos[2] < settle["fell_off_z"]:
