@@ -101,7 +101,46 @@ EOF
   say "dependencies installed ($((SECONDS - t0)) s)"
 fi
 
-# 3. colcon build -------------------------------------------------------------------
+# 3. the message wheels' CMake exports ----------------------------------------------
+# The *_msgs wheels were built in a manylinux container; their CMake export files
+# (share/<pkg>/cmake/export_<pkg>__rosidl_generator_pyExport.cmake) list that build's
+# Python include dir and numpy include dir under /opt/python/cp311-cp311/. CMake
+# refuses an imported target with a non-existent include path, so any interface
+# package (src/throw_interfaces) that depends on them fails to configure. Of the two
+# fixes (make those paths exist as links, or rewrite the export files) we rewrite the
+# files: it stays inside .venv (no writes under /opt, two venvs cannot collide) and
+# points at this venv's real headers. Idempotent: only files that still name the
+# build prefix are touched, so this runs every time, also after a pip reinstall.
+"$PY" - "$VENV" <<'EOF'
+import pathlib, sys, sysconfig
+import numpy
+venv = pathlib.Path(sys.argv[1])
+build = '/opt/python/cp311-cp311'
+# build path -> (this venv's path, a header that must be there)
+subst = {
+    f'{build}/include/python3.11': (sysconfig.get_paths()['include'], 'Python.h'),
+    f'{build}/lib/python3.11/site-packages/numpy/_core/include':
+        (numpy.get_include(), 'numpy/arrayobject.h'),
+}
+for real, header in subst.values():
+    if not pathlib.Path(real, header).is_file():
+        sys.exit(f'bootstrap: error: no {header} in {real} (needed by the ROS CMake exports)')
+patched = 0
+for f in sorted(venv.glob('share/*/cmake/*Export.cmake')):
+    text = f.read_text()
+    if build not in text:
+        continue
+    for old, (new, _) in sorted(subst.items(), key=lambda kv: -len(kv[0])):
+        text = text.replace(old, new)
+    if build in text:
+        sys.exit(f'bootstrap: error: {f} names {build} in a way this script does not know')
+    f.write_text(text)
+    patched += 1
+if patched:
+    print(f'bootstrap: pointed {patched} CMake export files at this venv\'s Python/numpy headers')
+EOF
+
+# 4. colcon build -------------------------------------------------------------------
 if [ "${BOOTSTRAP_NO_BUILD:-0}" != 1 ]; then
   # shellcheck source=../env.sh
   . "$ROOT/env.sh"

@@ -20,6 +20,43 @@ from .world import EpisodeSpec, ThrowWorld
 OBS_BOUND = 20.0   # every state entry stays well inside this (metres, m/s, rad, s)
 
 
+def sample_episode(rng: np.random.Generator, throw_cfg: dict, task: int, object_names) -> EpisodeSpec:
+    """One episode of a task with the paper's randomisation (the env and the sim node use it)."""
+    region = throw_cfg["goal_region"]
+    task_cfg = throw_cfg["tasks"][task]
+    grasp_jitter = float(throw_cfg["gripper"]["grasp_jitter"])
+    low, high = region["radius"]
+    for _ in range(1000):
+        radius = rng.uniform(low, high)
+        azimuth = math.radians(rng.uniform(*region["azimuth_deg"]))
+        reference = np.array([radius * math.cos(azimuth), radius * math.sin(azimuth)])
+        velocity = np.zeros(2)
+        if task_cfg.get("moving_basket"):
+            speed = rng.uniform(*task_cfg["speed_range"])
+            heading = rng.uniform(-math.pi, math.pi)
+            velocity = speed * np.array([math.cos(heading), math.sin(heading)])
+        # The region must hold the basket from the decision until the object arrives:
+        # it is there at the reference time and at the start of its straight path.
+        start = reference - velocity * float(region["reference_time"])
+        if low <= np.linalg.norm(start) <= high:
+            break
+    else:
+        raise RuntimeError("goal_region: no basket path fits the region; widen it or slow the basket")
+    obstacle_xy, obstacle_yaw = None, 0.0
+    if task_cfg.get("obstacle"):
+        line = start / np.linalg.norm(start)
+        centre = start - line * float(task_cfg["obstacle_before_goal"])
+        centre[0] += rng.uniform(-1.0, 1.0) * float(task_cfg["obstacle_jitter_x"])
+        obstacle_xy, obstacle_yaw = (float(centre[0]), float(centre[1])), math.atan2(line[1], line[0])
+    name = object_names[int(rng.integers(len(object_names)))]
+    jitter = rng.normal(0.0, grasp_jitter, size=3) if grasp_jitter > 0 else np.zeros(3)
+    jitter[2] *= 0.5   # the fingertips' depth varies less than the position across the top
+    return EpisodeSpec(object_name=name, basket_xy=(float(start[0]), float(start[1])),
+                       basket_velocity=(float(velocity[0]), float(velocity[1])),
+                       obstacle_xy=obstacle_xy, obstacle_yaw=obstacle_yaw,
+                       grasp_offset=tuple(float(v) for v in jitter))
+
+
 class ThrowEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
@@ -30,15 +67,12 @@ class ThrowEnv(gym.Env):
             raise ValueError(f"task must be 1, 2 or 3, got {task!r}")
         self.cfg = cfg if cfg is not None else load_config(config_dir, objects_file)
         self.task = task
-        self.task_cfg = self.cfg["throw"]["tasks"][task]
         self.use_objects(objects)
         self.render_mode = render_mode
         self.world = ThrowWorld(self.cfg)
         self.kernel = self.world.kernel
         throw = self.cfg["throw"]
         self.open_latency = float(throw["gripper"]["open_latency"])
-        self.grasp_jitter = float(throw["gripper"]["grasp_jitter"])
-        self.region = throw["goal_region"]
         self.rewards = throw["reward"]
         self.ready_shoulder = math.radians(throw["kernel"]["ready_shoulder_deg"])
         self.observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, shape=(STATE_SIZE,), dtype=np.float32)
@@ -52,37 +86,7 @@ class ThrowEnv(gym.Env):
 
     # --- sampling ---------------------------------------------------------------------------
     def sample_episode(self) -> EpisodeSpec:
-        rng = self.np_random
-        low, high = self.region["radius"]
-        for _ in range(1000):
-            radius = rng.uniform(low, high)
-            azimuth = math.radians(rng.uniform(*self.region["azimuth_deg"]))
-            reference = np.array([radius * math.cos(azimuth), radius * math.sin(azimuth)])
-            velocity = np.zeros(2)
-            if self.task_cfg.get("moving_basket"):
-                speed = rng.uniform(*self.task_cfg["speed_range"])
-                heading = rng.uniform(-math.pi, math.pi)
-                velocity = speed * np.array([math.cos(heading), math.sin(heading)])
-            # The region must hold the basket from the decision until the object arrives:
-            # it is there at the reference time and at the start of its straight path.
-            start = reference - velocity * float(self.region["reference_time"])
-            if low <= np.linalg.norm(start) <= high:
-                break
-        else:
-            raise RuntimeError("goal_region: no basket path fits the region; widen it or slow the basket")
-        obstacle_xy, obstacle_yaw = None, 0.0
-        if self.task_cfg.get("obstacle"):
-            line = start / np.linalg.norm(start)
-            centre = start - line * float(self.task_cfg["obstacle_before_goal"])
-            centre[0] += rng.uniform(-1.0, 1.0) * float(self.task_cfg["obstacle_jitter_x"])
-            obstacle_xy, obstacle_yaw = (float(centre[0]), float(centre[1])), math.atan2(line[1], line[0])
-        name = self.object_names[int(rng.integers(len(self.object_names)))]
-        jitter = rng.normal(0.0, self.grasp_jitter, size=3) if self.grasp_jitter > 0 else np.zeros(3)
-        jitter[2] *= 0.5   # the fingertips' depth varies less than the position across the top
-        return EpisodeSpec(object_name=name, basket_xy=(float(start[0]), float(start[1])),
-                           basket_velocity=(float(velocity[0]), float(velocity[1])),
-                           obstacle_xy=obstacle_xy, obstacle_yaw=obstacle_yaw,
-                           grasp_offset=tuple(float(v) for v in jitter))
+        return sample_episode(self.np_random, self.cfg["throw"], self.task, self.object_names)
 
     def ready_object_position(self, goal_xy) -> np.ndarray:
         """Where the object is before the throw: in the hand, arm straight up, aimed at the goal."""
