@@ -8,6 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 
 @dataclass(frozen=True)
@@ -64,3 +65,37 @@ def joint_axis_jacobian_column(dh: DHTable, q, joint: int, point: np.ndarray,
     axis_frame = frames[joint]
     z_axis, origin = axis_frame[:3, 2], axis_frame[:3, 3]
     return np.cross(z_axis, np.asarray(point, dtype=float) - origin)
+
+
+class IKError(ValueError):
+    """No joint solution reaches the target pose within tolerance."""
+
+
+def _rotation_error(target: np.ndarray, current: np.ndarray) -> np.ndarray:
+    """Rotation vector taking ``current`` to ``target`` (both 3x3), in the base frame."""
+    return Rotation.from_matrix(target @ current.T).as_rotvec()
+
+
+def inverse_kinematics(dh: DHTable, target: np.ndarray, q_start, tcp_offset: float, limits=None,
+                       iterations: int = 300, tolerance: float = 1e-4, damping: float = 0.02) -> np.ndarray:
+    """Joint angles putting the tool centre point at ``target`` (4x4), found by damped least squares
+    from ``q_start`` (so the solution stays on the start's branch: elbow, wrist). Raises IKError."""
+    q = np.asarray(q_start, dtype=float).copy()
+    target = np.asarray(target, dtype=float)
+    for _ in range(iterations):
+        pose = tool_pose(dh, q, tcp_offset)
+        error = np.concatenate([target[:3, 3] - pose[:3, 3], _rotation_error(target[:3, :3], pose[:3, :3])])
+        if np.linalg.norm(error[:3]) < tolerance and np.linalg.norm(error[3:]) < 10 * tolerance:
+            if limits is not None and np.any(np.abs(q) > np.asarray(limits)):
+                raise IKError("the solution lies outside the joint limits")
+            return q
+        jac = np.zeros((6, 6))
+        for j in range(6):   # numerical Jacobian: 6 extra FK calls, cheap next to physics
+            dq = np.zeros(6)
+            dq[j] = 1e-6
+            p2 = tool_pose(dh, q + dq, tcp_offset)
+            jac[:3, j] = (p2[:3, 3] - pose[:3, 3]) / 1e-6
+            jac[3:, j] = _rotation_error(p2[:3, :3], pose[:3, :3]) / 1e-6
+        step = jac.T @ np.linalg.solve(jac @ jac.T + damping ** 2 * np.eye(6), error)
+        q += np.clip(step, -0.3, 0.3)
+    raise IKError(f"no solution within {iterations} iterations (position error {np.linalg.norm(error[:3]):.4f} m)")
