@@ -39,3 +39,8 @@ settle:
   duration: 0.1                   # s ... for this long
   timeout_after_release: 3.0      # s: judged as it lies then
   fell_off_z: -0.2                # below the table top: off the table, a miss at once
+# Where the sim node puts the object to pick at the start of an episode (in view of the camera,
+# inside the arm's reach, away from the throwing path).
+pick_area:
+  centre: [0.45, -0.35]
+  jitter: 0.03                    # m, uniform in x and y

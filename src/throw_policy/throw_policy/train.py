@@ -29,7 +29,7 @@ from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
 from throw_sim.analytic import AnalyticThrower
-from throw_sim.config import config_hash, load_config, load_yaml, config_dir
+from throw_sim.config import analytic_config_hash, config_dir, config_hash, load_config, load_yaml
 from throw_sim.env import ThrowEnv
 from throw_sim.kernel import ThrowKernel
 
@@ -208,6 +208,7 @@ def train(algo: str, task, steps: int, seed: int, out: Path, n_envs: int, object
     }
     if algo == "residual":
         card["residual_scale"] = scale
+        card["prior_config_hash"] = analytic_config_hash(load_config())
     if algo == "ddpg":
         card["action_noise_std"] = train_cfg["ddpg_action_noise_std"]
     (out / "card.json").write_text(json.dumps(card, indent=2) + "\n")

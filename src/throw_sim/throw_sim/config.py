@@ -63,10 +63,27 @@ def load_config(directory: str | os.PathLike | None = None, objects: str | os.Pa
     return cfg
 
 
+# What a trained policy depends on: the world's physics and the env's kernel, tasks and rewards.
+# Not the camera, the sim node's pick area or the analytic baseline's settings.
+SCENE_KEYS_OF_THE_ENV = ("physics", "table", "basket", "obstacle", "settle")
+THROW_KEYS_NOT_OF_THE_ENV = ("analytic",)
+
+
+def _short_hash(value) -> str:
+    return hashlib.sha256(json.dumps(value, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
 def config_hash(cfg: dict) -> str:
-    """A short stable hash of a loaded configuration (for model cards)."""
-    blob = json.dumps(cfg, sort_keys=True, default=str).encode()
-    return hashlib.sha256(blob).hexdigest()[:16]
+    """A short stable hash of the configuration the env runs on (for model cards)."""
+    return _short_hash({
+        "robot": cfg["robot"], "objects": cfg["objects"],
+        "scene": {k: cfg["scene"][k] for k in SCENE_KEYS_OF_THE_ENV},
+        "throw": {k: v for k, v in cfg["throw"].items() if k not in THROW_KEYS_NOT_OF_THE_ENV}})
+
+
+def analytic_config_hash(cfg: dict) -> str:
+    """Hash of the analytic baseline's settings (the residual learner's prior depends on them)."""
+    return _short_hash(cfg["throw"]["analytic"])
 
 
 def _number_list(value, length: int, where: str) -> list[float]:
