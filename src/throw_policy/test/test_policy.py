@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from stable_baselines3 import SAC
 
-from throw_sim.config import config_dir, config_hash, load_config
+from throw_sim.config import analytic_config_hash, config_dir, config_hash, load_config
 from throw_sim.env import ThrowEnv
 from throw_policy.agents import load_controller
 from throw_policy.bc import build_dataset, train_bc
@@ -102,6 +102,8 @@ def test_model_cards_match_their_files(model_dir):
     card = json.loads((model_dir / "card.json").read_text())
     assert file_sha256(model_dir / card["model_file"]) == card["model_sha256"]
     assert card["env_config_hash"] == config_hash(load_config()), "trained on another env config: retrain"
+    if "prior_config_hash" in card:
+        assert card["prior_config_hash"] == analytic_config_hash(load_config()), "the analytic prior changed"
 
 
 SAC_MODELS = [p for p in SHIPPED if p.name.startswith("sac_task")]
