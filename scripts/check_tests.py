@@ -11,6 +11,10 @@ Reads `colcon list` from stdin (lines "name<TAB>path<TAB>(type)") to know the pa
 Exit status 1 when
   * a Python package (ament_python / python) has no build/<pkg>/pytest.xml from this
     run or its test log shows the unittest fallback,
+  * a CMake package (ament_cmake / cmake) registers CTest tests (add_test in
+    build/<pkg>/CTestTestfile.cmake) but wrote no junit file under
+    build/<pkg>/test_results/ in this run (ament_add_pytest_test, ament_add_gtest,
+    ... write one per test there; `make test` deletes the old ones first),
   * the junit files of this run hold zero tests that ran (skipped ones do not count).
 Failures and errors inside the results are `colcon test-result`'s job, not this one's.
 """
@@ -20,6 +24,13 @@ import sys
 import xml.etree.ElementTree as ET
 
 PYTHON_TYPES = {'ros.ament_python', 'ament_python', 'python'}  # colcon list's type names
+CMAKE_TYPES = {'ros.ament_cmake', 'ament_cmake', 'ros.cmake', 'cmake'}
+
+
+def ctest_registers_tests(build_dir):
+    """True when CTest files of this build directory declare at least one test."""
+    return any('add_test(' in path.read_text(errors='replace')
+               for path in build_dir.rglob('CTestTestfile.cmake'))
 
 
 def suites(path):
@@ -71,6 +82,11 @@ def main():
                     f"extras_require={{'test': ['pytest']}} in its setup.py")
             elif not pytest_xml.is_file():
                 errors.append(f'{name}: pytest wrote no {pytest_xml} in this run')
+        elif build_type in CMAKE_TYPES:
+            if ctest_registers_tests(args.build_base / name) and not results:
+                errors.append(
+                    f'{name}: CTest has tests but no junit file was written under '
+                    f'{args.build_base / name / "test_results"} in this run')
 
         total = skipped = bad = 0
         for path in results:
@@ -84,7 +100,7 @@ def main():
         ran_total += ran
         print(f'check_tests: {name} ({build_type}): {ran} tests ran, {skipped} skipped, '
               f'{bad} failed or errored')
-        if build_type in PYTHON_TYPES and results and ran == 0:
+        if build_type in PYTHON_TYPES | CMAKE_TYPES and results and ran == 0:
             print(f'check_tests: warning: {name} ran no tests', file=sys.stderr)
 
     if ran_total == 0:

@@ -61,6 +61,9 @@ class EpisodeSpec:
     obstacle_xy: tuple[float, float] | None = None
     obstacle_yaw: float = 0.0
     grasp_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)   # grasp error in the object frame
+    # None: the basket moves on a straight line (the env: one throw). A length: it goes back and
+    # forth this far either side of basket_xy (the sim node: a basket pushed to and fro).
+    basket_path_half_length: float | None = None
 
 
 @dataclass
@@ -270,15 +273,36 @@ class ThrowWorld:
         return body
 
     # --- episode ----------------------------------------------------------------------------
+    def _basket_travel(self, t: float) -> tuple[float, float]:
+        """Distance along the basket's heading from basket_xy at time t, and the sign of its motion."""
+        ep = self.episode
+        speed = math.hypot(*ep.basket_velocity)
+        if ep.basket_path_half_length is None or speed == 0.0:
+            return speed * t, 1.0
+        half = ep.basket_path_half_length
+        u = (speed * t) % (4 * half)           # triangle wave: 0 -> +half -> -half -> 0
+        if u <= half:
+            return u, 1.0
+        if u <= 3 * half:
+            return 2 * half - u, -1.0
+        return u - 4 * half, 1.0
+
     def basket_centre(self, t: float | None = None) -> np.ndarray:
         """Commanded basket centre (the goal) at sim time t."""
         ep = self.episode
         t = self.time if t is None else t
-        return np.array([ep.basket_xy[0] + ep.basket_velocity[0] * t,
-                         ep.basket_xy[1] + ep.basket_velocity[1] * t, self.basket_height / 2])
+        if ep.basket_path_half_length is None:
+            return np.array([ep.basket_xy[0] + ep.basket_velocity[0] * t,
+                             ep.basket_xy[1] + ep.basket_velocity[1] * t, self.basket_height / 2])
+        speed = math.hypot(*ep.basket_velocity)
+        travel, _ = self._basket_travel(t)
+        direction = (np.asarray(ep.basket_velocity) / speed) if speed > 0 else np.zeros(2)
+        return np.array([ep.basket_xy[0] + direction[0] * travel, ep.basket_xy[1] + direction[1] * travel,
+                         self.basket_height / 2])
 
-    def basket_velocity(self) -> np.ndarray:
-        return np.array([self.episode.basket_velocity[0], self.episode.basket_velocity[1], 0.0])
+    def basket_velocity(self, t: float | None = None) -> np.ndarray:
+        _, sign = self._basket_travel(self.time if t is None else t)
+        return np.array([sign * self.episode.basket_velocity[0], sign * self.episode.basket_velocity[1], 0.0])
 
     def obstacle_centre(self) -> np.ndarray | None:
         ep = self.episode
@@ -484,6 +508,25 @@ class ThrowWorld:
         view = self.pb.computeViewMatrix(cam["position"], cam["target"], cam["up"])
         proj = self.pb.computeProjectionMatrixFOV(vfov, aspect, cam["near"], cam["far"])
         return width, height, view, proj
+
+    def camera_intrinsics(self, width: int | None = None, height: int | None = None) -> dict:
+        """Pinhole intrinsics of the rendered images (pixel centres at integer coordinates)."""
+        width, height, _, _ = self.camera_matrices(width, height)
+        cam = self.cfg["scene"]["camera"]
+        fx = width / (2 * math.tan(math.radians(cam["horizontal_fov_deg"]) / 2))
+        return {"width": width, "height": height, "fx": fx, "fy": fx, "cx": width / 2 - 0.5, "cy": height / 2 - 0.5}
+
+    def camera_pose(self) -> np.ndarray:
+        """4x4 pose of the camera's optical frame (z forward, x right, y down) in the base frame."""
+        cam = self.cfg["scene"]["camera"]
+        position, target, up = (np.asarray(cam[k], dtype=float) for k in ("position", "target", "up"))
+        z = (target - position) / np.linalg.norm(target - position)
+        x = np.cross(z, up)
+        x /= np.linalg.norm(x)
+        pose = np.eye(4)
+        pose[:3, :3] = np.column_stack([x, np.cross(z, x), z])
+        pose[:3, 3] = position
+        return pose
 
     def render(self, width: int | None = None, height: int | None = None):
         """RGB (H, W, 3) uint8 and depth (H, W) float32 metres from the scene camera."""
