@@ -52,3 +52,7 @@ analytic:
   obstacle_clearance: 0.08         # m above the obstacle top, for the object's own size
   speed_margin: 0.95               # share of the kernel's top shoulder speed it may use
   release_angles_deg: [-150.0, -60.0, 1.0]   # candidate shoulder angles at release: start, stop, step
+# The sim node's moving basket goes back and forth (a basket pushed to and fro) at the sampled
+# speed, this far either side of the middle of its path (shortened to stay in the goal region).
+sim:
+  basket_path_half_length: 0.3

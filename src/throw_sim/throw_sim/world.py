@@ -166,6 +166,7 @@ class ThrowWorld:
         self.grasp_constraint: int | None = None
         self.episode: EpisodeSpec | None = None
         self.time = 0.0
+        self._max_joint_speed = 0.0   # rad/s, the largest arm joint speed seen since the last reset of it
 
     # --- construction -----------------------------------------------------------------------
     def _build_table(self):

@@ -1,0 +1,143 @@
+"""The free-running sim behind the sim node: trajectory refusals, execution, gripper latency,
+grasping, and a whole pick-and-throw that lands."""
+import math
+
+import numpy as np
+import pytest
+
+from throw_sim.kinematics import inverse_kinematics
+from throw_sim.sim_runner import CommandError, SimRunner
+
+
+@pytest.fixture(scope="module")
+def runner(cfg):
+    r = SimRunner(cfg)
+    yield r
+    r.close()
+
+
+def run_for(runner, seconds):
+    for _ in range(int(round(seconds / runner.world.dt))):
+        runner.step()
+
+
+def move(runner, q_goal, duration):
+    q_goal = np.asarray(q_goal, dtype=float)
+    runner.command_trajectory(runner.joint_names, [(duration, q_goal, np.zeros(6))])
+    run_for(runner, duration + 0.3)
+
+
+@pytest.mark.parametrize("make_points, reason", [
+    (lambda q: [(1.0, q + np.r_[0, 0, 0, 0, 0, 7.0], None)], "beyond"),                  # past +-360 deg
+    (lambda q: [(0.1, q + np.r_[0, 1.0, 0, 0, 0, 0], None)], "over the limit"),          # 10 rad/s
+    (lambda q: [(1.0, q, np.r_[0, 4.0, 0, 0, 0, 0])], "exceeds"),                        # commanded 4 rad/s
+    (lambda q: [(0.5, q, None), (0.5, q, None)], "increase"),
+    (lambda q: [(0.0, q + 0.5, None)], "jump"),
+    (lambda q: [(1.0, q[:5], None)], "6 finite"),
+    (lambda q: [(1.0, q + np.r_[np.nan, 0, 0, 0, 0, 0], None)], "6 finite"),
+    (lambda q: [], "no points"),
+])
+def test_over_limit_or_malformed_trajectories_are_refused_and_nothing_moves(runner, make_points, reason):
+    runner.start_episode(task=1, object_name="apple", seed=0)
+    q0 = runner.arm_positions()
+    with pytest.raises(CommandError, match=reason):
+        runner.command_trajectory(runner.joint_names, make_points(q0))
+    run_for(runner, 0.3)
+    assert np.allclose(runner.arm_positions(), q0, atol=2e-3)
+
+
+def test_wrong_joint_names_are_refused(runner):
+    with pytest.raises(CommandError, match="six arm joints"):
+        runner.command_trajectory(["a", "b", "c", "d", "e", "f"], [(1.0, np.zeros(6), None)])
+
+
+def test_a_valid_trajectory_is_executed_within_the_speed_limit(runner):
+    runner.start_episode(task=1, object_name="apple", seed=0)
+    q0 = runner.arm_positions()
+    goal = q0 + np.radians([30, -20, 25, 10, -15, 40])
+    runner.world._max_joint_speed = 0.0
+    move(runner, goal, 1.5)
+    assert np.allclose(runner.arm_positions(), goal, atol=0.01)
+    assert runner.world._max_joint_speed <= math.pi * 1.01
+
+
+def test_joint_names_in_another_order_are_mapped(runner):
+    runner.start_episode(task=1, object_name="apple", seed=0)
+    q0 = runner.arm_positions()
+    goal = q0 + np.radians([10, 0, 0, 0, 0, -20])
+    names = list(reversed(runner.joint_names))
+    runner.command_trajectory(names, [(1.0, goal[::-1], None)])
+    run_for(runner, 1.3)
+    assert np.allclose(runner.arm_positions(), goal, atol=0.01)
+
+
+def test_gripper_commands_apply_after_the_latency(cfg):
+    r = SimRunner(cfg, gripper_latency=0.05)
+    try:
+        r.start_episode(task=1, object_name="apple", seed=0)
+        start = r._finger_opening()
+        r.command_gripper(0.0)
+        run_for(r, 0.045)
+        assert r._finger_opening() == pytest.approx(start, abs=1e-4)     # not yet
+        run_for(r, 0.1)
+        assert r._finger_opening() < start - 0.005                        # closing after 50 ms
+        with pytest.raises(CommandError):
+            r.command_gripper(0.5)
+        with pytest.raises(CommandError):
+            r.command_gripper(float("nan"))
+    finally:
+        r.close()
+
+
+def pick(runner):
+    """Top-down grasp of the object on the table with the DH IK (test's own planner)."""
+    truth = runner.ground_truth()["object"]["position"]
+    k = runner.kernel
+    seed = np.radians([math.degrees(math.atan2(truth[1], truth[0])) + 180, -80, 100, -110, -90, 0])
+    down = np.diag([1.0, -1.0, -1.0])
+    poses = []
+    for height in (0.15, 0.0):
+        target = np.eye(4)
+        target[:3, :3] = down
+        target[:3, 3] = [truth[0], truth[1], truth[2] + height]
+        seed = inverse_kinematics(k.dh, target, seed, k.tcp_offset)
+        poses.append(seed)
+    move(runner, poses[0], 2.0)
+    move(runner, poses[1], 1.0)
+    runner.command_gripper(0.0)
+    run_for(runner, 1.0)
+    return poses
+
+
+def test_closing_on_an_object_grasps_it_and_lifting_carries_it(runner):
+    runner.start_episode(task=1, object_name="coke_can", seed=1)
+    poses = pick(runner)
+    assert runner.held
+    move(runner, poses[0], 1.0)
+    assert runner.ground_truth()["object"]["position"][2] > 0.12      # lifted off the table
+
+
+def test_pick_and_kernel_throw_through_the_runner_lands_in_a_static_basket(runner, cfg):
+    from throw_sim.analytic import AnalyticThrower
+    runner.start_episode(task=1, object_name="coke_can", seed=2, basket_position=(1.2, 0.1))
+    pick(runner)
+    assert runner.held
+    goal = runner.world.basket_centre()
+    params = AnalyticThrower.from_config(runner.kernel, cfg).solve(goal)
+    pan = runner.kernel.pan_for_aim(runner.kernel.aim_point(goal, np.zeros(3), params.t_r)[:2])
+    start_q, _ = runner.kernel.sample(params, pan, 0.0)
+    move(runner, runner.kernel.joint_positions(pan, -math.pi / 2), 3.0)   # the ready pose first
+    move(runner, start_q, 2.0)
+    times, q, qd = runner.kernel.trajectory(params, pan, 0.01)
+    runner.command_trajectory(runner.joint_names, list(zip(times[1:], q[1:], qd[1:])))
+    start = runner.time
+    released = False
+    outcome = None
+    while runner.time - start < 6.0 and outcome is None:
+        if not released and runner.time - start >= params.t_r:
+            runner.command_gripper(0.14)
+            released = True
+        runner.step()
+        outcome = runner.poll_outcome()
+    assert outcome is not None and outcome.release_time is not None
+    assert outcome.success, outcome.category

@@ -1,0 +1,347 @@
+"""The throwing world on a free-running clock: what the sim node adapts to ROS (ROS-free).
+
+The env plays a whole throw in one call; here time advances one physics step at a time while
+commands arrive: joint trajectories (followed like a joint trajectory controller, refused when
+they break the UR5e's limits), gripper commands (applied after the gripper's latency; closing on
+an object between the pads grasps it), and episodes. Each release of the object starts a
+FlightWatch; its outcome is ground truth, for evaluation only.
+"""
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from .config import select_objects
+from .env import sample_episode
+from .world import GRASP_ROTATION, EpisodeSpec, FlightWatch, Outcome, ThrowWorld, _quat_from_matrix, object_extent
+
+
+class CommandError(ValueError):
+    """A command the simulated robot refuses (it does not move)."""
+
+
+@dataclass
+class TrajectoryPoint:
+    time: float                       # s from the trajectory's start
+    positions: np.ndarray             # (6,) rad
+    velocities: np.ndarray | None     # (6,) rad/s, or None: straight lines between points
+
+
+def _hermite(t, t0, t1, q0, q1, v0, v1):
+    """Cubic Hermite position and velocity on [t0, t1]."""
+    h = t1 - t0
+    s = (t - t0) / h
+    h00, h10, h01, h11 = 2 * s ** 3 - 3 * s ** 2 + 1, s ** 3 - 2 * s ** 2 + s, -2 * s ** 3 + 3 * s ** 2, s ** 3 - s ** 2
+    d00, d10, d01, d11 = 6 * s ** 2 - 6 * s, 3 * s ** 2 - 4 * s + 1, -6 * s ** 2 + 6 * s, 3 * s ** 2 - 2 * s
+    q = h00 * q0 + h10 * h * v0 + h01 * q1 + h11 * h * v1
+    qd = (d00 * q0 + d01 * q1) / h + d10 * v0 + d11 * v1
+    return q, qd
+
+
+class TrajectoryFollower:
+    """Validates and samples joint trajectories for the six arm joints."""
+
+    SAMPLES_PER_SEGMENT = 8   # where the Hermite curve's speed is checked against the limit
+
+    def __init__(self, joint_names, position_limit, velocity_limit):
+        self.joint_names = list(joint_names)
+        self.position_limit = np.asarray(position_limit, dtype=float)
+        self.velocity_limit = np.asarray(velocity_limit, dtype=float)
+        self.segments: list[tuple] = []
+        self.end_time = -math.inf
+        self.hold = None
+
+    def validate(self, joint_names, points, q_now) -> list[TrajectoryPoint]:
+        """Reorder to the arm's joint order and check limits; raises CommandError with the reason."""
+        names = list(joint_names)
+        if sorted(names) != sorted(self.joint_names) or len(set(names)) != len(names):
+            raise CommandError(f"joint_names must be the six arm joints {self.joint_names}, got {names}")
+        if not points:
+            raise CommandError("the trajectory has no points")
+        order = [names.index(n) for n in self.joint_names]
+        out, last_t = [], 0.0
+        last_q = np.asarray(q_now, dtype=float)
+        for i, (t, positions, velocities) in enumerate(points):
+            q = np.asarray(positions, dtype=float)
+            if q.shape != (6,) or not np.all(np.isfinite(q)) or not math.isfinite(t):
+                raise CommandError(f"point {i}: needs 6 finite positions and a finite time")
+            q = q[order]
+            qd = None
+            if velocities is not None and len(velocities):
+                qd = np.asarray(velocities, dtype=float)
+                if qd.shape != (6,) or not np.all(np.isfinite(qd)):
+                    raise CommandError(f"point {i}: velocities must be 6 finite numbers or none")
+                qd = qd[order]
+                if np.any(np.abs(qd) > self.velocity_limit * (1 + 1e-6)):
+                    j = int(np.argmax(np.abs(qd) / self.velocity_limit))
+                    raise CommandError(f"point {i}: {self.joint_names[j]} velocity {qd[j]:.3f} rad/s exceeds "
+                                       f"the limit {self.velocity_limit[j]:.3f}")
+            if np.any(np.abs(q) > self.position_limit):
+                j = int(np.argmax(np.abs(q) / self.position_limit))
+                raise CommandError(f"point {i}: {self.joint_names[j]} position {q[j]:.3f} rad is beyond "
+                                   f"+-{self.position_limit[j]:.3f}")
+            dt = t - last_t
+            if dt < 0 or (dt == 0 and i > 0):
+                raise CommandError(f"point {i}: time_from_start must increase")
+            step = np.abs(q - last_q)
+            if dt == 0:
+                if np.any(step > 1e-3):
+                    raise CommandError("point 0 at time 0 is away from where the arm is: it would jump")
+            elif np.any(step / dt > self.velocity_limit * (1 + 1e-6)):
+                j = int(np.argmax(step / dt / self.velocity_limit))
+                raise CommandError(f"point {i}: {self.joint_names[j]} would move at {step[j] / dt:.3f} rad/s, "
+                                   f"over the limit {self.velocity_limit[j]:.3f}")
+            out.append(TrajectoryPoint(float(t), q, qd))
+            last_t, last_q = t, q
+        self._check_curve(out, np.asarray(q_now, dtype=float))
+        return out
+
+    def _segments(self, points, q_now, qd_now, t0):
+        segments, prev_t, prev_q, prev_v = [], t0, q_now, qd_now
+        for p in points:
+            t = t0 + p.time
+            v = p.velocities
+            if t > prev_t:
+                segments.append((prev_t, t, prev_q, p.positions, prev_v, v))
+            prev_t, prev_q, prev_v = t, p.positions, (v if v is not None else None)
+        return segments
+
+    def _check_curve(self, points, q_now):
+        for seg in self._segments(points, q_now, np.zeros(6), 0.0):
+            t0, t1, q0, q1, v0, v1 = seg
+            if v0 is None or v1 is None:
+                continue   # straight line: its speed was checked above
+            for s in np.linspace(0, 1, self.SAMPLES_PER_SEGMENT):
+                _, qd = _hermite(t0 + s * (t1 - t0), t0, t1, q0, q1, v0, v1)
+                if np.any(np.abs(qd) > self.velocity_limit * 1.01):
+                    raise CommandError("the curve through the points and their velocities exceeds the speed limit")
+
+    def start(self, points, t0: float, q_now):
+        self.segments = self._segments(points, np.asarray(q_now, dtype=float), np.zeros(6), t0)
+        self.end_time = t0 + points[-1].time
+        self.hold = points[-1].positions
+
+    def stop(self, q_now):
+        """Hold where the arm is now (a protective stop, or a cancelled goal)."""
+        self.segments, self.end_time, self.hold = [], -math.inf, np.asarray(q_now, dtype=float)
+
+    def setpoint(self, t: float):
+        while self.segments and t > self.segments[0][1]:
+            self.segments.pop(0)
+        if not self.segments:
+            return self.hold, np.zeros(6)
+        t0, t1, q0, q1, v0, v1 = self.segments[0]
+        t = max(t, t0)
+        if v0 is None or v1 is None:
+            s = (t - t0) / (t1 - t0)
+            return q0 + s * (q1 - q0), (q1 - q0) / (t1 - t0)
+        return _hermite(t, t0, t1, q0, q1, v0, v1)
+
+    @property
+    def active(self) -> bool:
+        return bool(self.segments)
+
+
+class SimRunner:
+    def __init__(self, cfg: dict, gripper_latency: float | None = None, object_set: str = "all"):
+        self.cfg = cfg
+        self.world = ThrowWorld(cfg)
+        self.kernel = self.world.kernel
+        arm = cfg["robot"]["ur5e"]
+        self.joint_names = list(arm["joint_names"])
+        self.finger_names = ["left_finger_joint", "right_finger_joint"]
+        self.follower = TrajectoryFollower(self.joint_names, arm["position_limit"], arm["velocity_limit"])
+        self.gripper_latency = float(cfg["throw"]["gripper"]["open_latency"] if gripper_latency is None
+                                     else gripper_latency)
+        self.catalog = cfg["objects"]
+        self.object_set = object_set
+        self.pending_gripper: deque = deque()
+        self.finger_target = self.world.finger_open
+        self.held = False
+        self.watch: FlightWatch | None = None
+        self.outcomes: deque[Outcome] = deque()
+        self.episode_count = 0
+        self.home = self.kernel.joint_positions(self.kernel.pan_for_aim((1.0, 0.0)),
+                                                math.radians(cfg["throw"]["kernel"]["ready_shoulder_deg"]))
+        self.world.episode = EpisodeSpec(object_name="", basket_xy=(1.2, 0.0))
+        self._reset_arm(self.home)
+
+    @property
+    def time(self) -> float:
+        return self.world.time
+
+    # --- episodes -------------------------------------------------------------------------------
+    def start_episode(self, task: int, object_name: str = "", object_set: str | None = None, seed: int = 0,
+                      basket_position=None, basket_velocity=None) -> dict:
+        """Lay out a new scene: basket (moving back and forth in Task 2), obstacle (Task 3) and the
+        object on the table's pick area; the arm goes home, the gripper opens."""
+        if task not in (1, 2, 3):
+            raise CommandError(f"task must be 1, 2 or 3, got {task}")
+        objects = select_objects(self.catalog, object_set or self.object_set)
+        if object_name:
+            if object_name not in self.catalog:
+                raise CommandError(f"unknown object {object_name!r}; the catalog has {sorted(self.catalog)}")
+            objects = {object_name: self.catalog[object_name]}
+        rng = np.random.default_rng(seed)
+        spec = sample_episode(rng, self.cfg["throw"], task, sorted(objects))
+        centre = np.asarray(spec.basket_xy) + np.asarray(spec.basket_velocity) * self.cfg["throw"]["goal_region"]["reference_time"]
+        half = None
+        if any(spec.basket_velocity):
+            half = self._path_half_length(centre, np.asarray(spec.basket_velocity))
+        spec.basket_xy = (float(centre[0]), float(centre[1]))
+        spec.basket_path_half_length = half
+        if basket_position is not None:
+            spec.basket_xy = (float(basket_position[0]), float(basket_position[1]))
+            spec.basket_velocity = tuple(float(v) for v in (basket_velocity if basket_velocity is not None else (0, 0))[:2])
+            spec.basket_path_half_length = (self.cfg["throw"]["sim"]["basket_path_half_length"] if any(spec.basket_velocity)
+                                            else None)
+            if task == 3:
+                line = np.asarray(spec.basket_xy) / np.linalg.norm(spec.basket_xy)
+                obstacle = np.asarray(spec.basket_xy) - line * self.cfg["throw"]["tasks"][3]["obstacle_before_goal"]
+                spec.obstacle_xy, spec.obstacle_yaw = (float(obstacle[0]), float(obstacle[1])), math.atan2(line[1], line[0])
+        self.clear_object()
+        self.world.setup(spec, objects | {spec.object_name: self.catalog[spec.object_name]})
+        self._reset_arm(self.home)
+        self.world.object_id = self._place_on_table(self.catalog[spec.object_name], rng)
+        self.episode_count += 1
+        return {"episode": self.episode_count, "object_name": spec.object_name, "spec": spec}
+
+    def _path_half_length(self, centre, velocity) -> float:
+        """Longest back-and-forth path (up to the configured one) whose ends stay in the goal region."""
+        low, high = self.cfg["throw"]["goal_region"]["radius"]
+        direction = velocity / np.linalg.norm(velocity)
+        half = float(self.cfg["throw"]["sim"]["basket_path_half_length"])
+        while half > 0.02:
+            ends = [np.linalg.norm(centre + sign * half * direction) for sign in (-1, 1)]
+            if all(low <= e <= high for e in ends):
+                return half
+            half *= 0.8
+        return 0.02
+
+    def _place_on_table(self, spec: dict, rng) -> int:
+        area = self.cfg["scene"]["pick_area"]
+        low, _ = object_extent(spec)
+        xy = np.asarray(area["centre"]) + rng.uniform(-1, 1, size=2) * area["jitter"]
+        frame = np.array([xy[0], xy[1], -low[2] + 1e-3])
+        body = self.world.spawn_object(spec, [0, 0, -5])
+        # pybullet reuses the ids of removed bodies, and with them their collision filters:
+        # the fingers must touch this object to grasp it.
+        for link in self.world.robot_links:
+            self.world.pb.setCollisionFilterPair(self.world.robot_id, body, link, -1, 1)
+        com = frame + np.asarray(spec["com_offset"])
+        self.world.pb.resetBasePositionAndOrientation(body, com.tolist(), [0, 0, 0, 1])
+        return body
+
+    def clear_object(self):
+        self.world.clear_object()
+        self.held = False
+        self.watch = None
+
+    def _reset_arm(self, q):
+        self.world._set_arm(q)
+        self.follower.stop(q)
+        self.pending_gripper.clear()
+        self.finger_target = self.world.finger_open
+        for joint in self.world.finger_joints:
+            self.world.pb.resetJointState(self.world.robot_id, joint, self.world.finger_open, 0.0)
+
+    # --- commands -------------------------------------------------------------------------------
+    def command_trajectory(self, joint_names, points, start_time: float | None = None):
+        """points: [(time_from_start, positions, velocities or None), ...]. Replaces the active one."""
+        q_now = self.arm_positions()
+        checked = self.follower.validate(joint_names, points, q_now)
+        start = self.time if start_time is None or start_time < self.time else float(start_time)
+        self.follower.start(checked, start, q_now)
+
+    def stop_arm(self):
+        self.follower.stop(self.arm_positions())
+
+    def command_gripper(self, position: float, max_effort: float | None = None):
+        """Opening between the pads (0 .. stroke); applied ``gripper_latency`` later."""
+        if not math.isfinite(position) or not 0.0 <= position <= 2 * self.world.finger_open + 1e-9:
+            raise CommandError(f"gripper position must lie in [0, {2 * self.world.finger_open:.3f}] m, got {position}")
+        if max_effort is not None and (not math.isfinite(max_effort) or max_effort < 0):
+            raise CommandError(f"gripper max_effort must be a non-negative number, got {max_effort}")
+        self.pending_gripper.append((self.time + self.gripper_latency, position / 2))
+
+    # --- stepping -------------------------------------------------------------------------------
+    def step(self):
+        w = self.world
+        q, qd = self.follower.setpoint(self.time + w.dt)
+        w._command_arm(q, qd)
+        while self.pending_gripper and self.pending_gripper[0][0] <= self.time + 1e-12:
+            _, self.finger_target = self.pending_gripper.popleft()
+            if self.held and self.finger_target > self._finger_opening() + 1e-4:
+                self._release()
+        w._command_fingers(self.finger_target)
+        w._step()
+        w._track_joint_speed()
+        if not self.held and w.object_id is not None and self.finger_target < self._finger_opening() - 1e-4:
+            self._try_grasp()
+        if self.watch is not None:
+            self.watch.observe(released=True)
+            if self.watch.finished:
+                self.outcomes.append(w._judge(self.watch, self.watch.settled))
+                self.watch = None
+
+    def _finger_opening(self) -> float:
+        return float(np.mean([s[0] for s in self.world.pb.getJointStates(self.world.robot_id, self.world.finger_joints)]))
+
+    def _try_grasp(self):
+        """Both pads touching the object: hold it where it is (the grasp plugin's rule)."""
+        w = self.world
+        touching = [bool(w.pb.getContactPoints(w.robot_id, w.object_id, linkIndexA=j)) for j in w.finger_joints]
+        if not all(touching):
+            return
+        tcp_pos, tcp_orn = w.pb.getLinkState(w.robot_id, w.tcp_link, computeForwardKinematics=1)[4:6]
+        obj_pos, obj_orn = w.pb.getBasePositionAndOrientation(w.object_id)
+        inv_pos, inv_orn = w.pb.invertTransform(tcp_pos, tcp_orn)
+        rel_pos, rel_orn = w.pb.multiplyTransforms(inv_pos, inv_orn, obj_pos, obj_orn)
+        for link in w.robot_links:
+            w.pb.setCollisionFilterPair(w.robot_id, w.object_id, link, -1, 0)
+        w.grasp_constraint = w.pb.createConstraint(w.robot_id, w.tcp_link, w.object_id, -1, pb.JOINT_FIXED,
+                                                   [0, 0, 0], rel_pos, [0, 0, 0], rel_orn, [0, 0, 0, 1])
+        w.pb.changeConstraint(w.grasp_constraint, maxForce=5000.0)
+        self.held = True
+        self.finger_target = self._finger_opening()   # the pads rest on the object
+
+    def _release(self):
+        w = self.world
+        w.pb.removeConstraint(w.grasp_constraint)
+        w.grasp_constraint = None
+        self.held = False
+        self.watch = FlightWatch(w, record_every=0)
+        self.watch.release(self.time, *w.object_pose_velocity())
+
+    # --- state ----------------------------------------------------------------------------------
+    def arm_positions(self) -> np.ndarray:
+        return np.array([s[0] for s in self.world.pb.getJointStates(self.world.robot_id, self.world.arm_joints)])
+
+    def joint_state(self):
+        """Names, positions, velocities and efforts of the arm and finger joints."""
+        joints = self.world.arm_joints + self.world.finger_joints
+        states = self.world.pb.getJointStates(self.world.robot_id, joints)
+        return (self.joint_names + self.finger_names, [s[0] for s in states], [s[1] for s in states],
+                [s[3] for s in states])
+
+    def poll_outcome(self) -> Outcome | None:
+        return self.outcomes.popleft() if self.outcomes else None
+
+    def ground_truth(self) -> dict:
+        """For evaluation only (never for perception, policy or executor)."""
+        w = self.world
+        truth = {"time": self.time, "basket": w.basket_centre().tolist(), "basket_velocity": w.basket_velocity().tolist(),
+                 "obstacle": None if w.obstacle_centre() is None else w.obstacle_centre().tolist(), "object": None,
+                 "held": self.held}
+        if w.object_id is not None:
+            pos, orn = w.pb.getBasePositionAndOrientation(w.object_id)
+            truth["object"] = {"name": w.object_spec["name"] if w.object_spec else "", "position": list(pos),
+                               "orientation": list(orn)}
+        return truth
+
+    def close(self):
+        self.world.close()
