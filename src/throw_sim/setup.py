@@ -35,6 +35,7 @@ setup(
         'console_scripts': [
             'throw_bench = throw_sim.bench:main',
             'throw_demo = throw_sim.demo:main',
+            'sim_node = throw_sim.sim_node:main',
         ],
     },
 )

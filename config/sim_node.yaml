@@ -1,0 +1,12 @@
+# Parameters of `ros2 run throw_sim sim_node --ros-args --params-file config/sim_node.yaml`.
+sim_node:
+  ros__parameters:
+    real_time_factor: 1.0      # sim seconds per wall second; 0 = as fast as the machine goes
+    camera_rate: 30.0          # Hz of sim time, colour + depth + camera info
+    image_width: 640           # the Asus Xtion's resolution
+    image_height: 480
+    joint_state_rate: 120.0    # Hz of sim time (every second 240 Hz physics step)
+    gripper_latency: 0.02      # s from a gripper command to the fingers acting on it
+    object_set: all            # objects an episode draws from: seen, unseen, all or a catalog path
+    start_task: 0              # 1-3: start an episode of this task at launch; 0: wait for /sim/start_episode
+    start_seed: 0

@@ -1,0 +1,142 @@
+"""sim_node through ROS: images, joint states, refusals and execution of trajectories, episodes,
+and the installed executable starting and publishing. Own domain id, localhost discovery."""
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.parameter import Parameter
+from rclpy.qos import qos_profile_sensor_data
+from sensor_msgs.msg import CameraInfo, Image, JointState
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from throw_interfaces.srv import StartEpisode
+from throw_sim.sim_node import SimNode
+
+DOMAIN_ID = 111
+os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+
+
+@pytest.fixture(scope="module")
+def ros():
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=DOMAIN_ID)
+    sim = SimNode(context=context, parameter_overrides=[
+        Parameter("image_width", value=160), Parameter("image_height", value=120),
+        Parameter("real_time_factor", value=0.0), Parameter("start_task", value=1)])
+    probe = rclpy.create_node("probe", context=context)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(sim)
+    executor.add_node(probe)
+    inbox = {"rgb": [], "depth": [], "info": [], "joints": []}
+    probe.create_subscription(Image, "/camera/color/image_raw", inbox["rgb"].append, qos_profile_sensor_data)
+    probe.create_subscription(Image, "/camera/depth/image_raw", inbox["depth"].append, qos_profile_sensor_data)
+    probe.create_subscription(CameraInfo, "/camera/color/camera_info", inbox["info"].append, qos_profile_sensor_data)
+    probe.create_subscription(JointState, "/joint_states", inbox["joints"].append, 10)
+    trajectory_pub = probe.create_publisher(JointTrajectory, "/arm/joint_trajectory", 10)
+    yield sim, probe, executor, inbox, trajectory_pub
+    executor.shutdown()
+    probe.destroy_node()
+    sim.destroy_node()
+    rclpy.try_shutdown(context=context)
+
+
+def spin_until(executor, condition, timeout=15.0):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        executor.spin_once(timeout_sec=0.01)
+        if condition():
+            return True
+    return False
+
+
+def test_images_carry_the_right_encodings_sizes_and_frames(ros):
+    sim, probe, executor, inbox, _ = ros
+    assert spin_until(executor, lambda: inbox["rgb"] and inbox["depth"] and inbox["info"])
+    rgb, depth, info = inbox["rgb"][-1], inbox["depth"][-1], inbox["info"][-1]
+    assert (rgb.encoding, rgb.width, rgb.height, rgb.step, len(rgb.data)) == ("rgb8", 160, 120, 480, 160 * 120 * 3)
+    assert (depth.encoding, depth.width, depth.height, len(depth.data)) == ("32FC1", 160, 120, 160 * 120 * 4)
+    assert rgb.header.frame_id == depth.header.frame_id == info.header.frame_id == "camera_color_optical_frame"
+    values = np.frombuffer(bytes(depth.data), dtype=np.float32)
+    finite = values[np.isfinite(values)]
+    assert finite.size > 0.5 * values.size and 0.3 <= finite.min() and finite.max() <= 6.0   # metres
+    fx = info.k[0]
+    assert fx == pytest.approx(160 / (2 * np.tan(np.radians(58.0) / 2)))
+    assert (info.width, info.height) == (160, 120)
+
+
+def _arm(msg: JointState, names):
+    return np.array([msg.position[msg.name.index(n)] for n in names])
+
+
+def _send(pub, names, q, seconds):
+    msg = JointTrajectory(joint_names=names)
+    point = JointTrajectoryPoint(positions=[float(v) for v in q], velocities=[0.0] * 6)
+    point.time_from_start.sec = int(seconds)
+    point.time_from_start.nanosec = int((seconds % 1) * 1e9)
+    msg.points = [point]
+    pub.publish(msg)
+
+
+def test_over_limit_trajectory_is_refused_and_a_valid_one_executed(ros):
+    sim, probe, executor, inbox, pub = ros
+    names = sim.runner.joint_names
+    assert spin_until(executor, lambda: len(inbox["joints"]) > 3)
+    q0 = _arm(inbox["joints"][-1], names)
+    too_fast = q0 + np.r_[0.0, 1.5, 0, 0, 0, 0]            # 1.5 rad in 0.2 s: 7.5 rad/s
+    _send(pub, names, too_fast, 0.2)
+    t_sent = sim.runner.time
+    assert spin_until(executor, lambda: sim.runner.time > t_sent + 1.0)
+    assert np.allclose(_arm(inbox["joints"][-1], names), q0, atol=2e-3)   # refused: did not move
+    goal = q0 + np.radians([20, 10, -15, 0, 0, 30])
+    _send(pub, names, goal, 1.0)
+    t_sent = sim.runner.time
+    assert spin_until(executor, lambda: sim.runner.time > t_sent + 1.5)
+    assert np.allclose(_arm(inbox["joints"][-1], names), goal, atol=0.01)
+
+
+def test_start_episode_service_answers_and_refuses_bad_requests(ros):
+    sim, probe, executor, _, _ = ros
+    client = probe.create_client(StartEpisode, "/sim/start_episode")
+    assert client.wait_for_service(timeout_sec=5.0)
+    for request, ok in ((StartEpisode.Request(task=2, object_name="soap", seed=3), True),
+                        (StartEpisode.Request(task=7), False),
+                        (StartEpisode.Request(task=1, object_name="anvil"), False)):
+        future = client.call_async(request)
+        assert spin_until(executor, future.done)
+        assert future.result().success is ok, future.result().message
+    assert sim.runner.world.episode.basket_velocity != (0.0, 0.0)   # the Task 2 episode moves
+
+
+def test_the_installed_sim_node_starts_and_publishes(tmp_path):
+    workspace = Path(__file__).resolve().parents[3]
+    exe = workspace / "install" / "throw_sim" / "lib" / "throw_sim" / "sim_node"
+    if not exe.exists():
+        pytest.fail(f"{exe} missing: colcon build first")
+    env = dict(os.environ, ROS_DOMAIN_ID=str(DOMAIN_ID + 1), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    proc = subprocess.Popen([str(exe), "--ros-args", "-p", "image_width:=64", "-p", "image_height:=48",
+                             "-p", "start_task:=1"], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    try:
+        context = rclpy.Context()
+        rclpy.init(context=context, domain_id=DOMAIN_ID + 1)
+        node = rclpy.create_node("probe_exe", context=context)
+        got = []
+        node.create_subscription(JointState, "/joint_states", got.append, 10)
+        executor = SingleThreadedExecutor(context=context)
+        executor.add_node(node)
+        assert spin_until(executor, lambda: len(got) > 5, timeout=30.0), "no joint states from the sim_node process"
+        assert proc.poll() is None
+        node.destroy_node()
+        rclpy.try_shutdown(context=context)
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()

@@ -1,0 +1,247 @@
+"""sim_node: the PyBullet throwing world as a ROS 2 node (a thin adapter over SimRunner).
+
+Publishes /clock (sim time), the camera's colour (rgb8) and depth (32FC1, metres, REP 118)
+images with CameraInfo, /joint_states, and each throw's ground-truth outcome on
+/sim/throw_outcome (for evaluation only). Follows trajectory_msgs/JointTrajectory on
+/arm/joint_trajectory (refusing, with a logged error and no motion, anything beyond the UR5e's
+limits), takes gripper commands on /gripper/command, and starts episodes on /sim/start_episode.
+"""
+from __future__ import annotations
+
+import array
+import math
+import time
+
+import numpy as np
+import rclpy
+from builtin_interfaces.msg import Time
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import QoSDurabilityPolicy, QoSProfile, QoSReliabilityPolicy, qos_profile_sensor_data
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import CameraInfo, Image, JointState
+from std_srvs.srv import Trigger
+from trajectory_msgs.msg import JointTrajectory
+
+from throw_interfaces.msg import GripperCommand, ThrowOutcome
+from throw_interfaces.srv import StartEpisode
+
+from .config import ConfigError, load_config
+from .sim_runner import CommandError, SimRunner
+
+OPTICAL_FRAME = "camera_color_optical_frame"   # depth is registered to colour: one frame
+MAX_WALL_PER_TICK = 0.02                        # s of stepping per timer callback, so commands get served
+
+
+def stamp(seconds: float) -> Time:
+    sec = int(math.floor(seconds))
+    return Time(sec=sec, nanosec=int(round((seconds - sec) * 1e9)) % 1_000_000_000)
+
+
+class SimNode(Node):
+    def __init__(self, **kwargs):
+        super().__init__("sim_node", **kwargs)
+        self._declare("real_time_factor", 1.0, "sim seconds per wall second; 0 = as fast as possible",
+                      FloatingPointRange(from_value=0.0, to_value=100.0))
+        self._declare("camera_rate", 30.0, "camera frames per second of sim time",
+                      FloatingPointRange(from_value=0.1, to_value=120.0))
+        self._declare("image_width", 640, "image width (px)", read_only=True,
+                      integer_range=IntegerRange(from_value=16, to_value=4096))
+        self._declare("image_height", 480, "image height (px)", read_only=True,
+                      integer_range=IntegerRange(from_value=16, to_value=4096))
+        self._declare("joint_state_rate", 120.0, "joint state messages per second of sim time",
+                      FloatingPointRange(from_value=1.0, to_value=240.0))
+        self._declare("gripper_latency", 0.02, "s from a gripper command to the fingers acting on it",
+                      FloatingPointRange(from_value=0.0, to_value=1.0))
+        self._declare("object_set", "all", "objects an episode draws from: seen, unseen, all, or a catalog path",
+                      read_only=True)
+        self._declare("start_task", 0, "start an episode of this task at launch (0 = none)", read_only=True,
+                      integer_range=IntegerRange(from_value=0, to_value=3))
+        self._declare("start_seed", 0, "seed of that first episode", read_only=True)
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+
+        self.runner = SimRunner(load_config(), gripper_latency=self._param("gripper_latency"),
+                                object_set=self._param("object_set"))
+        self.width, self.height = self._param("image_width"), self._param("image_height")
+        self.intrinsics = self.runner.world.camera_intrinsics(self.width, self.height)
+        latched = QoSProfile(depth=100, reliability=QoSReliabilityPolicy.RELIABLE,
+                             durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
+        self.clock_pub = self.create_publisher(Clock, "/clock", 10)
+        self.rgb_pub = self.create_publisher(Image, "/camera/color/image_raw", qos_profile_sensor_data)
+        self.depth_pub = self.create_publisher(Image, "/camera/depth/image_raw", qos_profile_sensor_data)
+        self.info_pub = self.create_publisher(CameraInfo, "/camera/color/camera_info", qos_profile_sensor_data)
+        self.depth_info_pub = self.create_publisher(CameraInfo, "/camera/depth/camera_info", qos_profile_sensor_data)
+        self.joint_pub = self.create_publisher(JointState, "/joint_states", 10)
+        self.outcome_pub = self.create_publisher(ThrowOutcome, "/sim/throw_outcome", latched)
+        self.create_subscription(JointTrajectory, "/arm/joint_trajectory", self._on_trajectory, 10)
+        self.create_subscription(GripperCommand, "/gripper/command", self._on_gripper, 10)
+        self.create_service(StartEpisode, "/sim/start_episode", self._on_start_episode)
+        self.create_service(Trigger, "/sim/stop_arm", self._on_stop_arm)
+        self.next_camera = 0.0
+        self.next_joint_state = 0.0
+        self.episode = 0
+        self.object_name = ""
+        self.wall_origin, self.sim_origin = time.monotonic(), self.runner.time
+        if self._param("start_task"):
+            info = self.runner.start_episode(self._param("start_task"), seed=self._param("start_seed"))
+            self.episode, self.object_name = info["episode"], info["object_name"]
+        self.timer = self.create_timer(0.005, self._tick)
+        self.get_logger().info(f"sim_node up: {self.width}x{self.height} camera at {self._param('camera_rate')} Hz, "
+                               f"real-time factor {self._param('real_time_factor')}")
+
+    # --- parameters -----------------------------------------------------------------------------
+    def _declare(self, name, default, description, floating_point_range=None, integer_range=None, read_only=False):
+        descriptor = ParameterDescriptor(description=description, read_only=read_only)
+        if floating_point_range is not None:
+            descriptor.floating_point_range = [floating_point_range]
+        if integer_range is not None:
+            descriptor.integer_range = [integer_range]
+        self.declare_parameter(name, default, descriptor)
+
+    def _param(self, name):
+        return self.get_parameter(name).value
+
+    def _on_set_parameters(self, params) -> SetParametersResult:
+        for p in params:
+            if p.name == "gripper_latency" and hasattr(self, "runner"):
+                self.runner.gripper_latency = float(p.value)
+            if p.name == "real_time_factor":   # restart the pacing from here
+                self.wall_origin, self.sim_origin = time.monotonic(), self.runner.time if hasattr(self, "runner") else 0.0
+        return SetParametersResult(successful=True)
+
+    # --- commands -------------------------------------------------------------------------------
+    def _on_trajectory(self, msg: JointTrajectory):
+        points = [(p.time_from_start.sec + p.time_from_start.nanosec * 1e-9, list(p.positions),
+                   list(p.velocities) or None) for p in msg.points]
+        start = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        try:
+            self.runner.command_trajectory(list(msg.joint_names), points, start_time=start if start > 0 else None)
+        except CommandError as exc:
+            self.get_logger().error(f"trajectory refused, the arm does not move: {exc}")
+
+    def _on_gripper(self, msg: GripperCommand):
+        try:
+            self.runner.command_gripper(msg.position, msg.max_effort)
+        except CommandError as exc:
+            self.get_logger().error(f"gripper command refused: {exc}")
+
+    def _on_start_episode(self, request, response):
+        try:
+            custom = request.custom_basket
+            info = self.runner.start_episode(
+                int(request.task), request.object_name, request.object_set or None, int(request.seed),
+                basket_position=(request.basket_position.x, request.basket_position.y) if custom else None,
+                basket_velocity=(request.basket_velocity.x, request.basket_velocity.y) if custom else None)
+        except (CommandError, ConfigError, ValueError) as exc:
+            response.success, response.message = False, str(exc)
+            self.get_logger().error(f"start_episode refused: {exc}")
+            return response
+        self.episode, self.object_name = info["episode"], info["object_name"]
+        response.success, response.episode, response.object_name = True, info["episode"], info["object_name"]
+        response.message = f"episode {info['episode']}: task {request.task}, {info['object_name']}"
+        self.get_logger().info(response.message)
+        return response
+
+    def _on_stop_arm(self, request, response):
+        self.runner.stop_arm()
+        response.success, response.message = True, "arm holding where it is"
+        return response
+
+    # --- the clock ------------------------------------------------------------------------------
+    def _tick(self):
+        rtf = self._param("real_time_factor")
+        deadline = time.monotonic() + MAX_WALL_PER_TICK
+        target = math.inf if rtf == 0 else self.sim_origin + (time.monotonic() - self.wall_origin) * rtf
+        dt = self.runner.world.dt
+        while self.runner.time + dt <= target and time.monotonic() < deadline:
+            self.runner.step()
+            now = self.runner.time
+            self.clock_pub.publish(Clock(clock=stamp(now)))
+            if now + 1e-9 >= self.next_joint_state:
+                self._publish_joint_state(now)
+                self.next_joint_state += 1.0 / self._param("joint_state_rate")
+            if now + 1e-9 >= self.next_camera:
+                self._publish_camera(now)
+                self.next_camera += 1.0 / self._param("camera_rate")
+            outcome = self.runner.poll_outcome()
+            if outcome is not None:
+                self._publish_outcome(outcome, now)
+        if rtf > 0 and target - self.runner.time > 0.5:
+            # Rendering cannot keep up: do not race to catch up, let sim time run slower.
+            self.wall_origin, self.sim_origin = time.monotonic(), self.runner.time
+
+    def _publish_joint_state(self, now: float):
+        names, positions, velocities, efforts = self.runner.joint_state()
+        msg = JointState(name=names, position=positions, velocity=velocities, effort=efforts)
+        msg.header.stamp = stamp(now)
+        msg.header.frame_id = "base_link"
+        self.joint_pub.publish(msg)
+
+    def _camera_info(self, now: float) -> CameraInfo:
+        k = self.intrinsics
+        info = CameraInfo(width=self.width, height=self.height, distortion_model="plumb_bob", d=[0.0] * 5)
+        info.k = [k["fx"], 0.0, k["cx"], 0.0, k["fy"], k["cy"], 0.0, 0.0, 1.0]
+        info.r = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+        info.p = [k["fx"], 0.0, k["cx"], 0.0, 0.0, k["fy"], k["cy"], 0.0, 0.0, 0.0, 1.0, 0.0]
+        info.header.stamp = stamp(now)
+        info.header.frame_id = OPTICAL_FRAME
+        return info
+
+    def _publish_camera(self, now: float):
+        rgb, depth = self.runner.world.render(self.width, self.height)
+        header_stamp = stamp(now)
+        # array('B') goes into the message as it is; a bytes or list value is checked element by element.
+        colour = Image(height=self.height, width=self.width, encoding="rgb8", is_bigendian=0, step=3 * self.width,
+                       data=array.array("B", np.ascontiguousarray(rgb).tobytes()))
+        far = self.runner.cfg["scene"]["camera"]["far"]
+        depth = np.where(depth >= far * 0.999, np.nan, depth).astype(np.float32)   # no return: NaN (REP 118)
+        depth_msg = Image(height=self.height, width=self.width, encoding="32FC1", is_bigendian=0,
+                          step=4 * self.width, data=array.array("B", depth.tobytes()))
+        for msg in (colour, depth_msg):
+            msg.header.stamp = header_stamp
+            msg.header.frame_id = OPTICAL_FRAME
+        info = self._camera_info(now)
+        self.rgb_pub.publish(colour)
+        self.depth_pub.publish(depth_msg)
+        self.info_pub.publish(info)
+        self.depth_info_pub.publish(info)
+
+    def _publish_outcome(self, outcome, now: float):
+        msg = ThrowOutcome(episode=self.episode, object_name=self.object_name, success=outcome.success,
+                           obstacle_contact=outcome.obstacle_contact, category=outcome.category)
+        msg.header.stamp = stamp(now)
+        msg.header.frame_id = "base_link"
+        for field, value in (("final_position", outcome.final_position), ("landing_point", outcome.landing_point),
+                             ("goal_position", outcome.goal_position)):
+            point = getattr(msg, field)
+            if value is not None:
+                point.x, point.y, point.z = (float(v) for v in value[:3])
+        msg.flight_time = float(outcome.flight_time if outcome.flight_time is not None else -1.0)
+        msg.release_time = float(outcome.release_time if outcome.release_time is not None else -1.0)
+        if outcome.release_velocity is not None:
+            msg.release_velocity.x, msg.release_velocity.y, msg.release_velocity.z = map(float, outcome.release_velocity)
+        self.outcome_pub.publish(msg)
+        self.get_logger().info(f"throw outcome: {outcome.category}")
+
+    def destroy_node(self):
+        self.runner.close()
+        super().destroy_node()
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = SimNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()
