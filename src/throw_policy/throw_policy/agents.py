@@ -13,9 +13,11 @@ from throw_sim.analytic import AnalyticThrower
 
 from .envs import ResidualPhysics
 
-LEARNED = ("sac", "ddpg", "bc", "residual", "multitask")
+LEARNED = ("sac", "sac_dr", "ddpg", "bc", "residual", "multitask")
 ALGOS = LEARNED + ("analytic",)
-SB3_CLASS = {"sac": SAC, "ddpg": DDPG, "bc": SAC, "residual": SAC, "multitask": SAC}
+SB3_CLASS = {"sac": SAC, "sac_dr": SAC, "ddpg": DDPG, "bc": SAC, "residual": SAC, "multitask": SAC}
+# sac_dr: SAC trained with the "objects" domain randomisation (config/randomization.yaml).
+DEFAULT_RANDOMIZATION = {"sac_dr": "objects"}
 
 
 def build_model(algo: str, env, train_cfg: dict, seed: int):

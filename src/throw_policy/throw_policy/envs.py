@@ -48,9 +48,9 @@ class MixedTaskEnv(gym.Env):
 
     metadata = {"render_modes": []}
 
-    def __init__(self, objects: str = "seen", cfg: dict | None = None, tasks=(1, 2, 3)):
+    def __init__(self, objects: str = "seen", cfg: dict | None = None, tasks=(1, 2, 3), randomization=None):
         super().__init__()
-        self.envs = [ThrowEnv(task=t, objects=objects, cfg=cfg) for t in tasks]
+        self.envs = [ThrowEnv(task=t, objects=objects, cfg=cfg, randomization=randomization) for t in tasks]
         self.observation_space = self.envs[0].observation_space
         self.action_space = self.envs[0].action_space
         self.current = self.envs[0]

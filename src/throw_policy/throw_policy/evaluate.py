@@ -28,10 +28,11 @@ OBJECT_SEED_STRIDE = 100_000
 
 
 def evaluate(algo: str, task: int, objects: str = "seen", episodes_per_object: int = 100, seed: int = 0,
-             model_dir: str | None = None, progress: bool = True, cfg: dict | None = None) -> dict:
+             model_dir: str | None = None, progress: bool = True, cfg: dict | None = None,
+             randomization: str | None = None) -> dict:
     cfg = cfg or load_config()
     chosen = select_objects(cfg["objects"], objects)
-    env = ThrowEnv(task=task, objects=chosen, cfg=cfg)
+    env = ThrowEnv(task=task, objects=chosen, cfg=cfg, randomization=randomization)
     controller = load_controller(algo, cfg, env.kernel, model_dir, task)
     per_object = {}
     failures = collections.Counter()
@@ -59,6 +60,7 @@ def evaluate(algo: str, task: int, objects: str = "seen", episodes_per_object: i
     successes = sum(p["outcomes"].get("success", 0) for p in per_object.values())
     result = {
         "algo": algo, "task": task, "objects": objects, "episodes_per_object": episodes_per_object, "seed": seed,
+        "randomization": randomization or "none",
         "success_rate": successes / total, "episodes": total, "per_object": per_object,
         "failures": {name: failures.get(name, 0) for name in FAILURES},
         "mean_miss_distance_m": float(np.mean(misses)) if misses else 0.0,
@@ -80,11 +82,13 @@ def main(argv=None) -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", type=Path, help="write the result here")
     parser.add_argument("--model", help="model folder (default models/<algo>_task<N>)")
+    parser.add_argument("--randomization", help="evaluate under a domain randomisation profile")
     args = parser.parse_args(argv)
     if args.episodes_per_object < 1:
         parser.error("--episodes-per-object must be positive")
     try:
-        result = evaluate(args.algo, args.task, args.objects, args.episodes_per_object, args.seed, args.model)
+        result = evaluate(args.algo, args.task, args.objects, args.episodes_per_object, args.seed, args.model,
+                          randomization=args.randomization)
     except (FileNotFoundError, ValueError) as exc:
         print(f"evaluate: error: {exc}", file=sys.stderr)
         return 2

@@ -33,7 +33,7 @@ from throw_sim.config import analytic_config_hash, config_dir, config_hash, load
 from throw_sim.env import ThrowEnv
 from throw_sim.kernel import ThrowKernel
 
-from .agents import SB3_CLASS, build_model
+from .agents import DEFAULT_RANDOMIZATION, SB3_CLASS, build_model
 from .envs import MixedTaskEnv, ResidualEnv, ResidualPhysics
 
 CSV_FIELDS = ("throws", "train_success_last100", "eval_success", "eval_mean_reward", "wall_s")
@@ -43,20 +43,23 @@ def load_training_config() -> dict:
     return load_yaml(config_dir() / "training.yaml")
 
 
-def make_env(task, objects: str, algo: str, residual_scale: float):
+def make_env(task, objects: str, algo: str, residual_scale: float, randomization: str | None = None):
     """A single env (not vectorised) for this task and algorithm."""
     cfg = load_config()
-    env = MixedTaskEnv(objects=objects, cfg=cfg) if task == "all" else ThrowEnv(task=int(task), objects=objects, cfg=cfg)
+    if task == "all":
+        env = MixedTaskEnv(objects=objects, cfg=cfg, randomization=randomization)
+    else:
+        env = ThrowEnv(task=int(task), objects=objects, cfg=cfg, randomization=randomization)
     if algo == "residual":
         kernel = ThrowKernel(cfg["robot"], cfg["throw"])
         env = ResidualEnv(env, ResidualPhysics(AnalyticThrower.from_config(kernel, cfg), residual_scale))
     return env
 
 
-def _env_factory(task, objects, algo, residual_scale):
+def _env_factory(task, objects, algo, residual_scale, randomization):
     def factory():
         torch.set_num_threads(1)
-        return Monitor(make_env(task, objects, algo, residual_scale), info_keywords=("is_success",))
+        return Monitor(make_env(task, objects, algo, residual_scale, randomization), info_keywords=("is_success",))
     return factory
 
 
@@ -155,7 +158,7 @@ def _trim_progress(path: Path, throws: int):
 
 
 def train(algo: str, task, steps: int, seed: int, out: Path, n_envs: int, objects: str = "seen",
-          progress_bar: bool = True, overrides: dict | None = None) -> dict:
+          progress_bar: bool = True, overrides: dict | None = None, randomization: str | None = None) -> dict:
     """Train (or resume) and write the model, its card and its learning curve to ``out``.
     ``overrides`` replaces training.yaml entries (``paper`` entries merge), e.g. for smoke runs."""
     train_cfg = load_training_config()
@@ -165,10 +168,11 @@ def train(algo: str, task, steps: int, seed: int, out: Path, n_envs: int, object
     out.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(1)
     scale = float(train_cfg["residual_scale"])
-    factories = [_env_factory(task, objects, algo, scale) for _ in range(n_envs)]
+    randomization = randomization or DEFAULT_RANDOMIZATION.get(algo)
+    factories = [_env_factory(task, objects, algo, scale, randomization) for _ in range(n_envs)]
     vec = SubprocVecEnv(factories, start_method="spawn") if n_envs > 1 else DummyVecEnv(factories)
     vec.seed(seed)
-    eval_env = make_env(task, objects, algo, scale)
+    eval_env = make_env(task, objects, algo, scale)   # the learning curve: clean sim, seen objects
     ck = out / "checkpoint"
     wall_before = 0.0
     if (ck / "model.zip").is_file():
@@ -195,7 +199,8 @@ def train(algo: str, task, steps: int, seed: int, out: Path, n_envs: int, object
     np.savez_compressed(out / "successes.npz", obs=obs, actions=actions)
     last = list(csv.DictReader((out / "progress.csv").open()))[-1]
     card = {
-        "algorithm": algo, "task": task, "objects": objects, "throws_trained": int(model.num_timesteps),
+        "algorithm": algo, "task": task, "objects": objects, "randomization": randomization or "none",
+        "throws_trained": int(model.num_timesteps),
         "seed": seed, "n_envs": n_envs, "wall_time_s": round(callback.wall(), 1),
         "env_config_hash": env_hash, "model_file": "model.zip",
         "model_sha256": file_sha256(out / "model.zip"),
@@ -219,8 +224,10 @@ def train(algo: str, task, steps: int, seed: int, out: Path, n_envs: int, object
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--algo", required=True, choices=("sac", "ddpg", "residual", "multitask"),
-                        help="multitask = SAC on --task all (one policy for Tasks 1-3)")
+    parser.add_argument("--algo", required=True, choices=("sac", "sac_dr", "ddpg", "residual", "multitask"),
+                        help="multitask = SAC on --task all (one policy for Tasks 1-3); "
+                             "sac_dr = SAC with the 'objects' randomisation")
+    parser.add_argument("--randomization", help="domain randomisation profile (config/randomization.yaml)")
     parser.add_argument("--task", required=True, choices=("1", "2", "3", "all"))
     parser.add_argument("--steps", type=int, required=True, help="training throws")
     parser.add_argument("--seed", type=int, default=0)
@@ -235,7 +242,7 @@ def main(argv=None) -> int:
         parser.error("--algo multitask goes with --task all, and only with it")
     task = args.task if args.task == "all" else int(args.task)
     card = train(args.algo, task, args.steps, args.seed, args.out, args.n_envs, args.objects,
-                 progress_bar=not args.no_progress)
+                 progress_bar=not args.no_progress, randomization=args.randomization)
     print(json.dumps(card))
     return 0
 

@@ -166,3 +166,25 @@ def test_measured_joint_speeds_stay_within_the_limit(cfg):
             assert info["outcome"]["max_joint_speed"] <= math.pi * 1.01   # 180 deg/s, 1% tracking overshoot
     finally:
         e.close()
+
+
+def test_randomisation_changes_the_object_per_throw_reproducibly(cfg):
+    from throw_sim.config import ConfigError
+    e1 = ThrowEnv(task=1, cfg=cfg, randomization="objects")
+    e2 = ThrowEnv(task=1, cfg=cfg, randomization="objects")
+    try:
+        masses = []
+        for seed in range(6):
+            _, info1 = e1.reset(seed=seed)
+            _, info2 = e2.reset(seed=seed)
+            assert info1["randomization"] == info2["randomization"]
+            name = e1.world.episode.object_name
+            assert e1.world.object_spec["mass"] == pytest.approx(
+                cfg["objects"][name]["mass"] * info1["randomization"]["mass_scale"])
+            masses.append(info1["randomization"]["mass_scale"])
+        assert 0.8 <= min(masses) and max(masses) <= 1.2 and np.std(masses) > 0.01
+    finally:
+        e1.close()
+        e2.close()
+    with pytest.raises(ConfigError):
+        ThrowEnv(task=1, cfg=cfg, randomization="no_such_profile")

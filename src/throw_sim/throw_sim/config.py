@@ -174,3 +174,35 @@ def select_objects(catalog: dict[str, dict], which: str) -> dict[str, dict]:
     if not chosen:
         raise ConfigError(f"object selection {which!r} is empty")
     return chosen
+
+
+RANDOMIZATION_KEYS = ("mass_scale", "friction_scale", "restitution_add", "open_latency")
+
+
+def load_randomization(profile: str | dict | None, directory: str | os.PathLike | None = None) -> dict:
+    """A randomisation profile by name (config/randomization.yaml) or as a dict: {key: [low, high]}."""
+    if profile is None or profile == "none":
+        return {}
+    if isinstance(profile, str):
+        profiles = load_yaml(Path(directory or config_dir()) / "randomization.yaml").get("profiles", {})
+        if profile not in profiles:
+            raise ConfigError(f"unknown randomisation profile {profile!r}; randomization.yaml has {sorted(profiles)}")
+        profile = profiles[profile] or {}
+    out = {}
+    for key, bounds in profile.items():
+        if key not in RANDOMIZATION_KEYS:
+            raise ConfigError(f"randomisation: unknown key {key!r}; known: {RANDOMIZATION_KEYS}")
+        low, high = _number_list(bounds, 2, f"randomisation.{key}")
+        if low > high:
+            raise ConfigError(f"randomisation.{key}: low {low} above high {high}")
+        out[key] = (low, high)
+    return out
+
+
+def randomized_object(spec: dict, draws: dict) -> dict:
+    """A catalog entry with the drawn mass, friction and restitution (shapes unchanged)."""
+    out = dict(spec)
+    out["mass"] = spec["mass"] * draws.get("mass_scale", 1.0)
+    out["friction"] = spec["friction"] * draws.get("friction_scale", 1.0)
+    out["restitution"] = float(min(1.0, max(0.0, spec["restitution"] + draws.get("restitution_add", 0.0))))
+    return out

@@ -13,7 +13,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from .config import load_config, select_objects
+from .config import load_config, load_randomization, randomized_object, select_objects
 from .state import STATE_SIZE, build_state
 from .world import EpisodeSpec, ThrowWorld
 
@@ -61,13 +61,15 @@ class ThrowEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
     def __init__(self, task: int = 1, objects: str | dict = "seen", config_dir: str | None = None,
-                 objects_file: str | None = None, render_mode: str | None = None, cfg: dict | None = None):
+                 objects_file: str | None = None, render_mode: str | None = None, cfg: dict | None = None,
+                 randomization: str | dict | None = None):
         super().__init__()
         if task not in (1, 2, 3):
             raise ValueError(f"task must be 1, 2 or 3, got {task!r}")
         self.cfg = cfg if cfg is not None else load_config(config_dir, objects_file)
         self.task = task
         self.use_objects(objects)
+        self.randomization = load_randomization(randomization, config_dir)
         self.render_mode = render_mode
         self.world = ThrowWorld(self.cfg)
         self.kernel = self.world.kernel
@@ -78,6 +80,7 @@ class ThrowEnv(gym.Env):
         self.observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, shape=(STATE_SIZE,), dtype=np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(4,), dtype=np.float32)
         self._pre_throw = None
+        self.draws = {}
 
     def use_objects(self, objects: str | dict):
         """Throw these objects from now on: a selection (see ``select_objects``) or a catalog dict."""
@@ -101,12 +104,17 @@ class ThrowEnv(gym.Env):
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         episode = (options or {}).get("episode") or self.sample_episode()
-        self.world.setup(episode, self.objects)
+        # Drawn after the episode, and only when randomising: without it the seeds give the same scenes.
+        self.draws = {k: float(self.np_random.uniform(*b)) for k, b in self.randomization.items()}
+        objects = self.objects
+        if self.draws:
+            objects = {episode.object_name: randomized_object(self.objects[episode.object_name], self.draws)}
+        self.world.setup(episode, objects)
         goal = self.world.basket_centre()
         obs = self._observe((self.ready_shoulder, self.ready_shoulder), self.ready_object_position(goal[:2]),
                             (0.0, 0.0))
         self._pre_throw = obs
-        return obs, {"episode": episode.__dict__.copy(), "task": self.task}
+        return obs, {"episode": episode.__dict__.copy(), "task": self.task, "randomization": dict(self.draws)}
 
     def step(self, action):
         if self._pre_throw is None:
@@ -115,7 +123,7 @@ class ThrowEnv(gym.Env):
         goal, velocity = self.world.basket_centre(), self.world.basket_velocity()
         aim = self.kernel.aim_point(goal, velocity, params.t_r)
         pan = self.kernel.pan_for_aim(aim[:2])
-        outcome = self.world.throw(params, pan, self.open_latency)
+        outcome = self.world.throw(params, pan, self.draws.get("open_latency", self.open_latency))
         if outcome.obstacle_contact:
             reward = float(self.rewards["obstacle_contact"])
         elif outcome.success:
