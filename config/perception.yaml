@@ -1,0 +1,69 @@
+# RGB-D perception and tracking (throw_perception). Metres, seconds, radians; base frame (REP 103).
+# The camera pose, the table, the basket and obstacle boxes and their colours come from scene.yaml,
+# the arm from robot.yaml and the object catalog from objects.yaml (or any file of that schema).
+segmentation:
+  min_height: 0.012         # m above the table top: a point lower than this is table. Over 1 px of
+                            # depth quantisation at 3 m, under the 3 cm of the flattest object (soap).
+  max_height: 1.5           # m: nothing to pick or hit above this (the raised arm is masked anyway)
+  max_range: 4.5            # m along the optical axis: the table's far corner is 4.1 m away;
+                            # beyond is background (the renderer's far plane is 6 m)
+  table_margin: 0.02        # m a point may lie outside the table's footprint (edge pixels)
+  min_pixels: 25            # smaller blobs are noise: the soap, the smallest object, covers ~250 px
+                            # at the far end of the table
+  depth_split: 0.05         # m depth jump between neighbouring pixels that splits a blob in two
+                            # (an object seen in front of another); under the 6.6 cm of a can
+colour:
+  # A pixel is basket- (or obstacle-) coloured when its hue is within hue_tolerance of the
+  # configured colour's hue (OpenCV hue units, 0..180 = 0..360 deg) and its saturation is at least
+  # min_saturation_ratio of that colour's. Diffuse shading changes value, not hue or saturation.
+  # The nearest catalog hues: bottle 10 units from the basket, pringles 10 and peach 8 from the
+  # obstacle (the coke can's red does fall in the obstacle's class: size tells them apart).
+  hue_tolerance: 6
+  min_saturation_ratio: 0.6
+  min_value: 25             # 0..255: darker pixels have no reliable hue
+robot:
+  # Points within a link's radius + margin of the arm (forward kinematics of the measured joint
+  # positions, DH from robot.yaml) are the robot's. The margin covers the joint housings' corners
+  # and a joint reading a frame late (180 deg/s x 1/30 s at 0.5 m is 5 cm during a swing: give the
+  # arm's pose at the frame's stamp).
+  margin: 0.02
+  # Without joint positions: grey blobs (saturation below this) that reach the base are dropped.
+  fallback_max_saturation: 60
+  fallback_base_radius: 0.15
+known_boxes:
+  # Basket and obstacle: a blob of their colour whose footprint is at least min_fraction of the box's
+  # long side is that box (a partly hidden basket still counts); its pose is fitted with the box's
+  # known size, from the edges that are really seen (not cut by the image border or an occluder).
+  min_fraction: 0.4
+  size_tolerance: 0.03      # m: a blob up to this much larger than the box still fits it
+  full_extent_tolerance: 0.02   # m: a side seen this close to its known length is seen whole
+                                # (pixels at 3 m are 5 mm, and 8 mm foreshortened on the table)
+labelling:
+  # Features: chromaticity (r, g) / (r + g + b) of the blob's median colour (shading-invariant for the
+  # diffuse renderer: measured within 0.01 of the catalog's colour), top height and the footprint's
+  # long and short sides. Gaussian likelihoods; an "unknown" hypothesis with a fixed distance.
+  chroma_sigma: 0.02
+  shading: 0.72             # brightness seen / catalog colour's: 0.67-0.81 over the ten objects
+  brightness_sigma: 0.3     # in log units: loose, tells the white milk box from grey and black
+  size_sigma_abs: 0.01      # m, plus ...
+  size_sigma_rel: 0.12      # ... this share of the catalog's size: a sphere's far side is hidden
+                            # and its footprint looks up to 25 % short along the view
+  unknown_distance2: 16.0   # squared Mahalanobis distance of "unknown" (chi2, 5 dof: 99 % at 15.1)
+  certain: 0.8              # posterior above which the label's catalog geometry corrects the pose
+tracking:
+  # Constant-velocity Kalman filter per track, state (x, y, z, vx, vy, vz).
+  process_accel_std: 0.5    # m/s^2 white-noise acceleration: a basket carried by hand turns and
+                            # speeds up at this order; smaller lags a manoeuvre, larger is noisier
+  measurement_std:          # m, per axis, of one detection's centre; from the tests' errors
+    basket: 0.004           # box fit with the known size: 2-4 mm
+    obstacle: 0.004
+    object: 0.006           # footprint and top height: up to 1 cm for spheres
+  initial_speed_std: 0.5    # m/s: prior of a new track's speed (the basket moves at <= 0.3 m/s)
+  gate_chi2: 16.3           # squared Mahalanobis gate on the innovation (3 dof, 99.9 %)
+  gate_distance: 0.25       # m: and never farther than this from the prediction (1/30 s at 0.3 m/s
+                            # is 1 cm; this still holds a track over a 0.5 s gap at 0.5 m/s)
+  stale_after: 0.2          # s: a track not updated for this long is reported tracked = false even
+                            # without a new frame (6 frames at 30 Hz)
+  timeout: 1.0              # s unseen until a track is dropped: bridges a short occlusion, forgets
+                            # a basket carried out of view before the next throw decision
+  label_smoothing: 0.3      # weight of a new frame's label posterior in the track's running label

@@ -1,0 +1,449 @@
+"""One RGB-D frame in, detections out: basket, obstacle and objects on the table (ROS-free).
+
+Pipeline per frame (``Perception.process``):
+ 1. Back-project the depth through the camera intrinsics and the camera-to-base transform; keep the
+    points above the table plane (z = 0), inside the table's footprint and within range.
+ 2. Remove the arm: points near its links (forward kinematics of the measured joint positions).
+ 3. Classify each point's colour: the basket's blue, the obstacle's red, or other (HSV, from the
+    colours in scene.yaml); connected components per class in the image, split at depth jumps.
+ 4. A blob of the basket's (obstacle's) colour with a footprint of that box is the basket
+    (obstacle): its pose is fitted with the box's known size to the edges that are really seen.
+    Every other blob is an object: top height, footprint and colour, labelled against the catalog;
+    when the label is certain its catalog footprint corrects the centre for the hidden far side.
+ 5. A top-down grasp over the footprint's centre, as deep as a 2F-140 reaches (throw_sim's rule).
+
+Nothing here reads the simulator: only the images, the intrinsics, the camera pose from scene.yaml
+and (optionally) the arm's joint positions.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from .camera import Intrinsics, RayCache, scene_camera
+from .geometry import axes, footprint, grasp_height, top_down_grasp_quaternion, wrap_half_turn, yaw_quaternion
+from .labelling import Labeller
+from .robot_mask import RobotModel
+
+BASKET, OBSTACLE, OBJECT = "basket", "obstacle", "object"
+_CLASS_BASKET, _CLASS_OBSTACLE, _CLASS_OTHER = 1, 2, 3
+_PROBE = 0.015        # m beyond a seen edge where we look for what ended it (border, occluder)
+_OCCLUDER = 0.02      # m nearer than the probe point: something in front hides the edge
+
+
+@dataclass
+class Detection:
+    """One segment of one frame, in the base frame (metres, radians; quaternions xyzw).
+
+    ``size`` holds the extents along the object's own x, y, z axes; ``yaw`` turns x about the base z
+    (objects: x = the footprint's long side; basket and obstacle: x = the first side in scene.yaml).
+    ``grasp_*`` are None for the basket and the obstacle."""
+
+    kind: str                         # basket | obstacle | object
+    label: str                        # "basket", "obstacle", a catalog name or "unknown"
+    label_confidence: float
+    position: np.ndarray              # centre of the object's bounding box
+    size: np.ndarray
+    yaw: float
+    orientation: np.ndarray
+    grasp_position: np.ndarray | None
+    grasp_orientation: np.ndarray | None
+    grasp_width: float | None         # the short side the fingers close across
+    graspable: bool
+    position_std: np.ndarray          # per axis, for the tracker's measurement noise
+    pixels: int
+    bbox: tuple[int, int, int, int]   # u, v, width, height in the image
+    colour: np.ndarray                # median RGB 0..255
+    truncated: bool = False           # an edge cut by the image border or an occluder
+    label_scores: dict[str, float] = field(default_factory=dict)
+
+
+def _config_hsv(colour) -> np.ndarray:
+    rgb = np.clip(np.asarray(colour[:3], dtype=float) * 255.0, 0, 255).astype(np.uint8).reshape(1, 1, 3)
+    return cv2.cvtColor(rgb, cv2.COLOR_RGB2HSV).reshape(3).astype(float)
+
+
+def _check_image(name: str, array, dtype, ndim: int) -> np.ndarray:
+    if not isinstance(array, np.ndarray):
+        raise ValueError(f"{name} must be a numpy array, got {type(array).__name__}")
+    if array.size == 0:
+        raise ValueError(f"{name} is empty (shape {array.shape})")
+    if array.dtype != dtype:
+        hint = " (metres; convert 16UC1 millimetres with .astype(np.float32) / 1000)" if name == "depth" else ""
+        raise ValueError(f"{name} must have dtype {np.dtype(dtype).name}{hint}, got {array.dtype}")
+    if array.ndim != ndim or (ndim == 3 and array.shape[2] != 3):
+        want = "(H, W, 3)" if ndim == 3 else "(H, W)"
+        raise ValueError(f"{name} must have shape {want}, got {array.shape}")
+    return array
+
+
+class Perception:
+    """Segmentation, pose, size, label and grasp of everything on the table, per RGB-D frame."""
+
+    def __init__(self, cfg: dict, perception_cfg: dict, catalog: dict[str, dict] | None = None,
+                 camera_to_base: np.ndarray | None = None):
+        """``cfg``: throw_sim's ``load_config()`` (scene, robot, objects); ``perception_cfg``:
+        ``load_perception_config()``; ``catalog`` overrides ``cfg["objects"]``; ``camera_to_base``
+        overrides the camera pose of scene.yaml (4x4, optical frame)."""
+        self.cfg = cfg
+        self.pcfg = perception_cfg
+        scene = cfg["scene"]
+        self.camera_to_base = (scene_camera(scene)[1] if camera_to_base is None
+                               else np.asarray(camera_to_base, dtype=float))
+        if self.camera_to_base.shape != (4, 4) or not np.all(np.isfinite(self.camera_to_base)):
+            raise ValueError("camera_to_base must be a finite 4x4 transform")
+        self.labeller = Labeller(cfg["objects"] if catalog is None else catalog, perception_cfg["labelling"])
+        self.robot = RobotModel(cfg["robot"], perception_cfg["robot"]["margin"])
+        self.gripper_cfg = cfg["robot"]["gripper"]
+        seg = perception_cfg["segmentation"]
+        table = scene["table"]
+        margin = seg["table_margin"]
+        half = np.asarray(table["size"][:2], dtype=float) / 2
+        centre = np.asarray(table["centre_xy"], dtype=float)
+        self.table_low = (centre - half - margin).astype(np.float32)
+        self.table_high = (centre + half + margin).astype(np.float32)
+        col = perception_cfg["colour"]
+        self.class_colours = {_CLASS_BASKET: _config_hsv(scene["basket"]["colour"]),
+                              _CLASS_OBSTACLE: _config_hsv(scene["obstacle"]["colour"])}
+        self.known = {BASKET: np.asarray(scene["basket"]["size"], dtype=float),
+                      OBSTACLE: np.asarray(scene["obstacle"]["size"], dtype=float)}
+        self.known_chroma = {BASKET: np.asarray(scene["basket"]["colour"][:3]),
+                             OBSTACLE: np.asarray(scene["obstacle"]["colour"][:3])}
+        self.hue_tolerance = col["hue_tolerance"]
+        self._rays: RayCache | None = None
+
+    @classmethod
+    def from_config(cls, config_dir=None, objects_file=None, perception_file=None) -> "Perception":
+        from throw_sim.config import load_config
+
+        from .config import load_perception_config
+        return cls(load_config(config_dir, objects_file), load_perception_config(perception_file))
+
+    # --- inputs -------------------------------------------------------------------------------
+    def _validate(self, rgb, depth, intrinsics, stamp, joint_positions):
+        _check_image("rgb", rgb, np.uint8, 3)
+        _check_image("depth", depth, np.float32, 2)
+        if rgb.shape[:2] != depth.shape:
+            raise ValueError(f"rgb {rgb.shape[:2]} and depth {depth.shape} differ in size: register depth to colour")
+        k = Intrinsics.parse(intrinsics)
+        if (k.height, k.width) != depth.shape:
+            raise ValueError(f"intrinsics are for {k.width}x{k.height}, the images are "
+                             f"{depth.shape[1]}x{depth.shape[0]}")
+        if isinstance(stamp, bool) or not isinstance(stamp, (int, float, np.floating, np.integer)) \
+                or not math.isfinite(float(stamp)):
+            raise ValueError(f"stamp must be finite seconds, got {stamp!r}")
+        q = None
+        if joint_positions is not None:
+            try:
+                q = np.asarray(joint_positions, dtype=float).reshape(-1)
+            except (TypeError, ValueError):
+                q = np.full(1, np.nan)
+            if q.shape != (6,) or not np.all(np.isfinite(q)):
+                raise ValueError(f"joint_positions must be 6 finite arm joint angles (rad), got {joint_positions!r}")
+        return k, q
+
+    def rays(self, k: Intrinsics) -> RayCache:
+        if self._rays is None or not self._rays.matches(k, self.camera_to_base):
+            self._rays = RayCache(k, self.camera_to_base)
+        return self._rays
+
+    # --- the pipeline -------------------------------------------------------------------------
+    def process(self, rgb: np.ndarray, depth: np.ndarray, intrinsics, stamp: float,
+                joint_positions=None) -> list[Detection]:
+        """Detections of one registered RGB-D frame (rgb (H, W, 3) uint8, depth (H, W) float32 z-depth
+        in metres, NaN or 0 where unknown). ValueError on unusable input."""
+        k, q = self._validate(rgb, depth, intrinsics, stamp, joint_positions)
+        rays = self.rays(k)
+        seg = self.pcfg["segmentation"]
+        height, width = depth.shape
+        flat_depth = depth.reshape(-1)
+
+        # 1. points above the table, in range
+        with np.errstate(invalid="ignore"):
+            z = rays.rays[2] * depth
+            z += rays.origin[2]
+            fg = (depth > 0) & (depth < seg["max_range"]) & (z > seg["min_height"]) & (z < seg["max_height"])
+        idx = np.flatnonzero(fg)
+        if not len(idx):
+            if not np.isfinite(depth).any():
+                raise ValueError("depth has no finite value: no depth image (all NaN or inf)")
+            return []
+        pts = rays.points(idx, flat_depth[idx])
+        keep = np.all((pts[:, :2] >= self.table_low) & (pts[:, :2] <= self.table_high), axis=1)
+        # 2. the arm
+        if q is not None:
+            keep &= ~self.robot.mask(pts, q)
+        idx = idx[keep]
+        if not len(idx):
+            return []
+        # 3. colour classes, blobs
+        colours = rgb.reshape(-1, 3)[idx]
+        hsv = cv2.cvtColor(colours.reshape(-1, 1, 3), cv2.COLOR_RGB2HSV).reshape(-1, 3)
+        classes = self._colour_classes(hsv)
+        class_image = np.zeros(height * width, dtype=np.uint8)
+        class_image[idx] = classes
+        class_image = class_image.reshape(height, width)
+        rows, cols = idx // width, idx % width
+        v0, v1, u0, u1 = int(rows.min()), int(rows.max()) + 1, int(cols.min()), int(cols.max()) + 1
+        crop = class_image[v0:v1, u0:u1]
+        depth_crop = depth[v0:v1, u0:u1]
+        blobs = {c: [] for c in (_CLASS_BASKET, _CLASS_OBSTACLE, _CLASS_OTHER)}
+        for c in blobs:
+            blobs[c] = self._components(crop == c, depth_crop, (u0, v0), split=c != _CLASS_BASKET, width=width)
+
+        detections = []
+        frame = _Frame(rgb, depth, k, rays)
+        for kind, c in ((BASKET, _CLASS_BASKET), (OBSTACLE, _CLASS_OBSTACLE)):
+            group, rest = self._known_group(blobs[c], kind, frame)
+            if group is not None:
+                detections.append(self._known_detection(group, kind, frame))
+            blobs[_CLASS_OTHER].extend(rest)
+        for blob in sorted(blobs[_CLASS_OTHER], key=lambda b: -len(b)):
+            if q is None and self._looks_like_robot(blob, frame):
+                continue
+            detections.append(self._object_detection(blob, frame))
+        return detections
+
+    def _colour_classes(self, hsv: np.ndarray) -> np.ndarray:
+        col = self.pcfg["colour"]
+        h, s, v = hsv[:, 0].astype(np.int16), hsv[:, 1].astype(np.int16), hsv[:, 2].astype(np.int16)
+        out = np.full(len(hsv), _CLASS_OTHER, dtype=np.uint8)
+        bright = v >= col["min_value"]
+        for c, ref in self.class_colours.items():
+            dh = np.abs(h - int(round(ref[0])))
+            dh = np.minimum(dh, 180 - dh)
+            out[bright & (dh <= self.hue_tolerance) & (s >= col["min_saturation_ratio"] * ref[1])] = c
+        return out
+
+    def _components(self, mask: np.ndarray, depth: np.ndarray, offset, split: bool, width: int) -> list[np.ndarray]:
+        """Flat pixel indices of each connected blob of ``mask`` (a crop at ``offset``) with enough
+        pixels; with ``split`` a blob is cut where neighbouring depths jump (one object in front of
+        another: the farther side of the jump is dropped)."""
+        seg = self.pcfg["segmentation"]
+        min_pixels = seg["min_pixels"]
+        if not mask.any():
+            return []
+        mask8 = mask.view(np.uint8)
+        n, labels, stats, _ = cv2.connectedComponentsWithStats(mask8, connectivity=8)
+        out = []
+        for label in range(1, n):
+            x, y, w, h, area = stats[label]
+            if area < min_pixels:
+                continue
+            sub = labels[y:y + h, x:x + w] == label
+            pieces = [sub]
+            if split and w > 1 and h > 1:
+                pieces = self._split_at_depth_jumps(sub, depth[y:y + h, x:x + w], seg["depth_split"])
+            for piece in pieces:
+                ys, xs = np.nonzero(piece)
+                if len(ys) >= min_pixels:
+                    out.append((ys + y + offset[1]) * width + (xs + x + offset[0]))
+        return out
+
+    @staticmethod
+    def _split_at_depth_jumps(sub: np.ndarray, depth: np.ndarray, jump: float) -> list[np.ndarray]:
+        d = np.where(sub, depth, np.nan)
+        cut = np.zeros_like(sub)
+        with np.errstate(invalid="ignore"):
+            dx = d[:, 1:] - d[:, :-1]            # > 0: the right pixel is farther
+            cut[:, 1:] |= dx > jump
+            cut[:, :-1] |= dx < -jump
+            dy = d[1:, :] - d[:-1, :]
+            cut[1:, :] |= dy > jump
+            cut[:-1, :] |= dy < -jump
+            # diagonal neighbours too: 8-connectivity would join across a diagonal jump
+            dd = d[1:, 1:] - d[:-1, :-1]
+            cut[1:, 1:] |= dd > jump
+            cut[:-1, :-1] |= dd < -jump
+            da = d[1:, :-1] - d[:-1, 1:]
+            cut[1:, :-1] |= da > jump
+            cut[:-1, 1:] |= da < -jump
+        if not cut.any():
+            return [sub]
+        rest = (sub & ~cut).view(np.uint8)
+        n, labels = cv2.connectedComponents(rest, connectivity=8)
+        return [labels == i for i in range(1, n)]
+
+    # --- basket and obstacle --------------------------------------------------------------------
+    def _known_group(self, blobs: list[np.ndarray], kind: str, frame: "_Frame"):
+        """The largest blob of the box's colour plus the fragments (the box seen around an occluder)
+        that fit in the box's footprint with it; (group or None, the blobs left over)."""
+        if not blobs:
+            return None, []
+        kb = self.pcfg["known_boxes"]
+        size = self.known[kind]
+        long_k, short_k = max(size[:2]), min(size[:2])
+        blobs = sorted(blobs, key=lambda b: -len(b))
+        group, rest = blobs[0], []
+        group_xy = frame.points(group)[:, :2]
+        for blob in blobs[1:]:
+            xy = np.vstack([group_xy, frame.points(blob)[:, :2]])
+            _, long_m, short_m, _ = footprint(xy)
+            if long_m <= long_k + kb["size_tolerance"] and short_m <= short_k + kb["size_tolerance"]:
+                group, group_xy = np.concatenate([group, blob]), xy
+            else:
+                rest.append(blob)
+        _, long_m, short_m, _ = footprint(group_xy)
+        fits = (long_m >= kb["min_fraction"] * long_k and long_m <= long_k + kb["size_tolerance"]
+                and short_m <= short_k + kb["size_tolerance"])
+        # The top is seen even when a side is hidden: it must be the box's (a red can is no obstacle).
+        top = float(np.percentile(frame.points(group)[:, 2], 99.5))
+        fits = fits and abs(top - size[2]) <= kb["size_tolerance"]
+        if not fits:
+            return None, blobs
+        return group, rest
+
+    def _fit_sides(self, xy: np.ndarray, known_sides, probe_z: float, frame: "_Frame"):
+        """Centre and sides of a footprint of known side lengths (long, short) from the points seen:
+        a side seen whole is centred; a side seen short keeps the end that is really an edge (the
+        other is cut by the image border or an occluder, or -- when neither is -- hidden behind the
+        object: the end nearer the camera is the edge). Returns centre, (long, short), yaw, truncated."""
+        tol = self.pcfg["known_boxes"]["full_extent_tolerance"]
+        centre, long_m, short_m, yaw = footprint(xy)
+        ax = axes(yaw)
+        rel = (xy - centre) @ ax.T
+        lo, hi = rel.min(axis=0), rel.max(axis=0)
+        sides = [long_m, short_m]
+        shift = np.zeros(2)
+        truncated = False
+        camera_xy = frame.rays.origin[:2].astype(float)
+        for a, known in enumerate(known_sides):
+            seen = hi[a] - lo[a]
+            if seen >= known - tol:
+                shift[a] = (lo[a] + hi[a]) / 2
+                continue
+            ends = [centre + ax[a] * lo[a], centre + ax[a] * hi[a]]
+            cut_lo = frame.edge_cut(ends[0] - ax[a] * _PROBE, probe_z)
+            cut_hi = frame.edge_cut(ends[1] + ax[a] * _PROBE, probe_z)
+            truncated |= cut_lo or cut_hi
+            if cut_lo and not cut_hi:
+                shift[a] = hi[a] - known / 2
+            elif cut_hi and not cut_lo:
+                shift[a] = lo[a] + known / 2
+            elif cut_lo and cut_hi:
+                shift[a] = (lo[a] + hi[a]) / 2
+            else:
+                near_lo = np.linalg.norm(ends[0] - camera_xy) < np.linalg.norm(ends[1] - camera_xy)
+                shift[a] = lo[a] + known / 2 if near_lo else hi[a] - known / 2
+            sides[a] = known
+        return centre + shift @ ax, sides, yaw, truncated
+
+    @staticmethod
+    def _fit_round(xy: np.ndarray, diameter: float, frame: "_Frame"):
+        """Centre of a round footprint of known diameter: across the view the silhouette is whole,
+        along it the far side is hidden -- the nearest point seen is the near edge."""
+        centroid = xy.mean(axis=0)
+        along = centroid - frame.rays.origin[:2].astype(float)
+        along /= max(float(np.linalg.norm(along)), 1e-9)
+        across = np.array([-along[1], along[0]])
+        a, c = xy @ along, xy @ across
+        centre = (a.min() + diameter / 2) * along + (c.min() + c.max()) / 2 * across
+        return centre, [diameter, diameter]
+
+    def _known_detection(self, pixels: np.ndarray, kind: str, frame: "_Frame") -> Detection:
+        pts = frame.points(pixels)
+        size = self.known[kind]
+        top = float(np.percentile(pts[:, 2], 99.5))
+        long_k, short_k = max(size[:2]), min(size[:2])
+        centre, _, yaw, truncated = self._fit_sides(pts[:, :2], (long_k, short_k), top, frame)
+        if size[0] < size[1]:            # report the yaw of the box's own x side (scene.yaml order)
+            yaw = wrap_half_turn(yaw + math.pi / 2)
+        bottom = max(0.0, top - size[2])
+        colour = frame.median_colour(pixels)
+        chroma_d = np.linalg.norm(_chroma(colour) - _chroma(self.known_chroma[kind]))
+        confidence = float(math.exp(-0.5 * (chroma_d / self.pcfg["labelling"]["chroma_sigma"]) ** 2))
+        std = self.pcfg["tracking"]["measurement_std"][kind]
+        return Detection(kind=kind, label=kind, label_confidence=confidence,
+                         position=np.array([centre[0], centre[1], bottom + size[2] / 2]),
+                         size=size.copy(), yaw=yaw, orientation=yaw_quaternion(yaw),
+                         grasp_position=None, grasp_orientation=None, grasp_width=None, graspable=False,
+                         position_std=np.full(3, std), pixels=int(len(pixels)), bbox=frame.bbox(pixels),
+                         colour=colour, truncated=truncated, label_scores={kind: confidence})
+
+    # --- objects --------------------------------------------------------------------------------
+    def _looks_like_robot(self, pixels: np.ndarray, frame: "_Frame") -> bool:
+        """Without joint positions: a grey blob that reaches the robot's base, or floats above
+        anything it could rest on (the basket's and obstacle's tops), is the arm."""
+        rc = self.pcfg["robot"]
+        colours = frame.rgb.reshape(-1, 3)[pixels]
+        hsv = cv2.cvtColor(colours.reshape(-1, 1, 3), cv2.COLOR_RGB2HSV).reshape(-1, 3)
+        if np.median(hsv[:, 1]) > rc["fallback_max_saturation"]:
+            return False
+        pts = frame.points(pixels)
+        floating = float(np.percentile(pts[:, 2], 0.5)) > max(self.known[BASKET][2], self.known[OBSTACLE][2]) + 0.05
+        return floating or bool(np.any(np.hypot(pts[:, 0], pts[:, 1]) < rc["fallback_base_radius"]))
+
+    def _object_detection(self, pixels: np.ndarray, frame: "_Frame") -> Detection:
+        lab = self.pcfg["labelling"]
+        pts = frame.points(pixels)
+        top = float(np.percentile(pts[:, 2], 99.5))
+        low_seen = float(np.percentile(pts[:, 2], 0.5))
+        # Resting on the table, the lowest visible points are just above the height threshold.
+        bottom = 0.0 if low_seen < 2.5 * self.pcfg["segmentation"]["min_height"] else low_seen
+        centre, long_m, short_m, yaw = footprint(pts[:, :2])
+        colour = frame.median_colour(pixels)
+        label, confidence, scores = self.labeller.classify(colour, (top - bottom, long_m, short_m))
+        sides = [long_m, short_m]
+        truncated = False
+        entry = self.labeller.entry(label) if confidence >= lab["certain"] else None
+        if entry is not None:
+            extent = entry.high - entry.low
+            # Boxes and cylinders show their whole top: the footprint is whole. A sphere hides its
+            # far side; a capsule's (banana's) low rounded ends hide symmetrically (no shift).
+            if entry.round_footprint:
+                centre, sides = self._fit_round(pts[:, :2], float(max(extent[:2])), frame)
+            com_z = bottom + (entry.com[2] - entry.low[2])
+        else:
+            com_z = (top + bottom) / 2
+        grasp_z = grasp_height(com_z, top, self.gripper_cfg)
+        stroke = float(self.gripper_cfg["stroke"])
+        std = self.pcfg["tracking"]["measurement_std"][OBJECT]
+        return Detection(kind=OBJECT, label=label, label_confidence=confidence,
+                         position=np.array([centre[0], centre[1], (top + bottom) / 2]),
+                         size=np.array([sides[0], sides[1], top - bottom]), yaw=yaw,
+                         orientation=yaw_quaternion(yaw),
+                         grasp_position=np.array([centre[0], centre[1], grasp_z]),
+                         grasp_orientation=top_down_grasp_quaternion(yaw), grasp_width=float(sides[1]),
+                         graspable=bool(sides[1] < stroke), position_std=np.full(3, std),
+                         pixels=int(len(pixels)), bbox=frame.bbox(pixels), colour=colour,
+                         truncated=truncated, label_scores=scores)
+
+
+def _chroma(rgb) -> np.ndarray:
+    rgb = np.asarray(rgb, dtype=float)
+    return rgb[:2] / max(float(rgb.sum()), 1e-9)
+
+
+class _Frame:
+    """The images of the frame being processed, with per-pixel lookups."""
+
+    def __init__(self, rgb: np.ndarray, depth: np.ndarray, k: Intrinsics, rays: RayCache):
+        self.rgb, self.depth, self.k, self.rays = rgb, depth, k, rays
+        self.flat_depth = depth.reshape(-1)
+
+    def points(self, pixels: np.ndarray) -> np.ndarray:
+        return self.rays.points(pixels, self.flat_depth[pixels]).astype(np.float64)
+
+    def median_colour(self, pixels: np.ndarray) -> np.ndarray:
+        return np.median(self.rgb.reshape(-1, 3)[pixels], axis=0).astype(float)
+
+    def bbox(self, pixels: np.ndarray) -> tuple[int, int, int, int]:
+        rows, cols = pixels // self.k.width, pixels % self.k.width
+        return int(cols.min()), int(rows.min()), int(cols.max() - cols.min() + 1), int(rows.max() - rows.min() + 1)
+
+    def edge_cut(self, xy, z: float) -> bool:
+        """Is a seen edge's end cut: the probe point just beyond it outside the image, or hidden by
+        something nearer than itself?"""
+        uv, cam_z = self.rays.project([[xy[0], xy[1], z]])
+        u, v = uv[0]
+        if not (cam_z[0] > 0 and math.isfinite(u) and math.isfinite(v)):
+            return True
+        ui, vi = int(round(u)), int(round(v))
+        if ui < 1 or vi < 1 or ui >= self.k.width - 1 or vi >= self.k.height - 1:
+            return True
+        window = self.depth[vi - 1:vi + 2, ui - 1:ui + 2]
+        with np.errstate(invalid="ignore"):
+            return bool(np.nanmin(np.where(np.isfinite(window), window, np.inf)) < cam_z[0] - _OCCLUDER)
