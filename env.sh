@@ -39,6 +39,15 @@ _tb_env() {
     . "$THROW_WS/install/setup.$_shell" || return 1
   fi
 
+  # `ros2`: the PyPI wheels have no ros2cli. src/throw_cli installs a small stand-in
+  # as install/throw_cli/lib/throw_cli/ros2; put it on PATH only when no `ros2` is
+  # there, so that a real ROS 2 install's ros2cli always wins (also when it is
+  # sourced after this file: its setup prepends its bin/).
+  local _tb_cli="$THROW_WS/install/throw_cli/lib/throw_cli"
+  if [ -x "$_tb_cli/ros2" ] && ! command -v ros2 >/dev/null 2>&1; then
+    export PATH="$_tb_cli:$PATH"
+  fi
+
   export RMW_IMPLEMENTATION=rmw_fastrtps_cpp   # the only rmw the wheels provide
   export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
   export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-42}"
