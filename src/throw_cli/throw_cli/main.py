@@ -49,6 +49,12 @@ def main(argv=None):
     except BrokenPipeError:  # e.g. `ros2 topic echo /x | head`
         sys.stderr.close()
         return 0
+    except Exception as exc:
+        # Ctrl-C while rclpy spins: its SIGINT handler shuts the context down
+        executors = sys.modules.get('rclpy.executors')
+        if executors is not None and isinstance(exc, executors.ExternalShutdownException):
+            return 0
+        raise
     if isinstance(rc, str):
         print(rc, file=sys.stderr)
         return 1

@@ -80,16 +80,18 @@ def list_main(args):
     return 0
 
 
-def _topic_type(node, topic, spin_time, what):
-    """The topic's type from the graph, waiting for it to appear (warns once)."""
+def _topic_type(node, topic, spin_time, timeout=None):
+    """The topic's type from the graph, waiting for it to appear (warns once).
+    None when `timeout` s passed (None: wait until shut down)."""
     def lookup():
         types = dict(node.get_topic_names_and_types()).get(topic)
         return types[0] if types else None
-    found = node.wait_for(lookup, max(spin_time, 1.0))
+    first = max(spin_time, 1.0) if timeout is None else min(max(spin_time, 1.0), timeout)
+    found = node.wait_for(lookup, first)
     if not found:
         print(f'WARNING: topic [{topic}] does not appear to be published yet', file=sys.stderr,
               flush=True)
-        found = node.wait_for(lookup, None)
+        found = node.wait_for(lookup, None if timeout is None else max(0.0, timeout - first))
     return found
 
 
@@ -141,7 +143,7 @@ def echo_main(args):
     topic = _absolute(args.topic_name)
     with cli_node('echo') as node:
         if msg_class is None:
-            type_string = _topic_type(node, topic, args.spin_time, 'echo')
+            type_string = _topic_type(node, topic, args.spin_time)
             if type_string is None:
                 return 0  # shut down while waiting
             try:
@@ -195,7 +197,7 @@ def hz_main(args):
     topic = _absolute(args.topic_name)
     start = time.monotonic()
     with cli_node('hz') as node:
-        type_string = _topic_type(node, topic, args.spin_time, 'hz')
+        type_string = _topic_type(node, topic, args.spin_time, args.duration)
         if type_string is None:
             return 0
         try:
