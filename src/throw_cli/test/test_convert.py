@@ -223,3 +223,17 @@ def test_yaml_round_trip():
 def test_type_names():
     assert type_name(Pose) == 'geometry_msgs/msg/Pose'
     assert type_name(Trigger.Request()) == 'std_srvs/srv/Trigger_Request'
+
+
+def test_bounded_and_wide_types_from_their_definitions():
+    # none of the installed messages has these; the converter works on rosidl types
+    from rosidl_parser.definition import (BasicType, BoundedSequence, BoundedString,
+                                          UnboundedWString)
+    from throw_cli.convert import _convert
+    assert _convert(UnboundedWString(), 'grüß', '', 'w') == 'grüß'
+    assert _convert(BoundedString(3), 'abc', '', 's') == 'abc'
+    with pytest.raises(FieldError, match="'s'.*longer than string<=3"):
+        _convert(BoundedString(3), 'abcd', '', 's')
+    assert _convert(BoundedSequence(BasicType('int32'), 2), [1, 2], [], 'q') == [1, 2]
+    with pytest.raises(FieldError, match="'q'.*at most 2 elements"):
+        _convert(BoundedSequence(BasicType('int32'), 2), [1, 2, 3], [], 'q')

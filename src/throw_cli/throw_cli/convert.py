@@ -23,9 +23,9 @@ import time
 import numpy
 import yaml
 from rosidl_parser.definition import (
+    AbstractGenericString,
     AbstractNestedType,
     AbstractSequence,
-    AbstractString,
     AbstractWString,
     Array,
     BasicType,
@@ -82,7 +82,7 @@ def slot_type_name(slot_type):
         return f'wstring<={slot_type.maximum_size}'
     if isinstance(slot_type, AbstractWString):
         return 'wstring'
-    if isinstance(slot_type, AbstractString):
+    if isinstance(slot_type, AbstractGenericString):
         return 'string'
     if isinstance(slot_type, Array):
         return f'{slot_type_name(slot_type.value_type)}[{slot_type.size}]'
@@ -175,7 +175,7 @@ def _convert_single(slot_type, value, path):
         if special is not None:
             return special
         return fill_message(cls(), value, path)
-    if isinstance(slot_type, AbstractString):
+    if isinstance(slot_type, AbstractGenericString):  # string, wstring, bounded or not
         if isinstance(value, (dict, list)) or value is None:
             raise FieldError(path, f'expected a string ({slot_type_name(slot_type)}), '
                                    f'got {describe(value)}')
