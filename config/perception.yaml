@@ -35,6 +35,9 @@ known_boxes:
   # long side is that box (a partly hidden basket still counts); its pose is fitted with the box's
   # known size, from the edges that are really seen (not cut by the image border or an occluder).
   min_fraction: 0.4
+  # A box cut by the image border or an occluder counts with measurement std / (share of its
+  # footprint seen)^2; below this share it is not reported at all: a sliver's yaw follows the cut.
+  min_visible: 0.25
   size_tolerance: 0.03      # m: a blob up to this much larger than the box still fits it
   full_extent_tolerance: 0.02   # m: a side seen this close to its known length is seen whole
                                 # (pixels at 3 m are 5 mm, and 8 mm foreshortened on the table)
@@ -66,4 +69,5 @@ tracking:
                             # without a new frame (6 frames at 30 Hz)
   timeout: 1.0              # s unseen until a track is dropped: bridges a short occlusion, forgets
                             # a basket carried out of view before the next throw decision
-  label_smoothing: 0.3      # weight of a new frame's label posterior in the track's running label
+  label_smoothing: 0.2      # weight of a new frame's label posterior in the track's running label:
+                            # a confident label holds against one odd frame, turns in ~5 frames

@@ -21,7 +21,7 @@ _SCHEMA: dict[str, dict[str, str]] = {
                      "min_pixels": "int", "depth_split": "pos"},
     "colour": {"hue_tolerance": "pos", "min_saturation_ratio": "frac", "min_value": "nonneg"},
     "robot": {"margin": "nonneg", "fallback_max_saturation": "nonneg", "fallback_base_radius": "pos"},
-    "known_boxes": {"min_fraction": "frac", "size_tolerance": "nonneg", "full_extent_tolerance": "nonneg"},
+    "known_boxes": {"min_fraction": "frac", "min_visible": "frac", "size_tolerance": "nonneg", "full_extent_tolerance": "nonneg"},
     "labelling": {"chroma_sigma": "pos", "shading": "pos", "brightness_sigma": "pos", "size_sigma_abs": "pos", "size_sigma_rel": "nonneg",
                   "unknown_distance2": "pos", "certain": "frac"},
     "tracking": {"process_accel_std": "pos", "measurement_std": "kinds", "initial_speed_std": "pos",

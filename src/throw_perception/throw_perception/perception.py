@@ -199,10 +199,13 @@ class Perception:
         for kind, c in ((BASKET, _CLASS_BASKET), (OBSTACLE, _CLASS_OBSTACLE)):
             group, rest = self._known_group(blobs[c], kind, frame)
             if group is not None:
-                detections.append(self._known_detection(group, kind, frame))
+                det = self._known_detection(group, kind, frame)
+                if det is not None:
+                    detections.append(det)
             blobs[_CLASS_OTHER].extend(rest)
         for blob in sorted(blobs[_CLASS_OTHER], key=lambda b: -len(b)):
-            if q is None and self._looks_like_robot(blob, frame):
+            # An object cut by the image border cannot be measured (nor a box's sliver labelled).
+            if frame.touches_border(blob) or (q is None and self._looks_like_robot(blob, frame)):
                 continue
             detections.append(self._object_detection(blob, frame))
         return detections
@@ -329,7 +332,7 @@ class Perception:
                 near_lo = np.linalg.norm(ends[0] - camera_xy) < np.linalg.norm(ends[1] - camera_xy)
                 shift[a] = lo[a] + known / 2 if near_lo else hi[a] - known / 2
             sides[a] = known
-        return centre + shift @ ax, sides, yaw, truncated
+        return centre + shift @ ax, sides, yaw, truncated, hi - lo
 
     @staticmethod
     def _fit_round(xy: np.ndarray, diameter: float, frame: "_Frame"):
@@ -343,19 +346,26 @@ class Perception:
         centre = (a.min() + diameter / 2) * along + (c.min() + c.max()) / 2 * across
         return centre, [diameter, diameter]
 
-    def _known_detection(self, pixels: np.ndarray, kind: str, frame: "_Frame") -> Detection:
+    def _known_detection(self, pixels: np.ndarray, kind: str, frame: "_Frame") -> Detection | None:
         pts = frame.points(pixels)
         size = self.known[kind]
         top = float(np.percentile(pts[:, 2], 99.5))
         long_k, short_k = max(size[:2]), min(size[:2])
-        centre, _, yaw, truncated = self._fit_sides(pts[:, :2], (long_k, short_k), top, frame)
+        centre, _, yaw, truncated, seen = self._fit_sides(pts[:, :2], (long_k, short_k), top, frame)
+        # A box cut by the border or an occluder is fitted from fewer edges: trust it less (std over
+        # the seen share squared), and not at all when little of its footprint is left (its yaw then
+        # follows the cut, not the box: 3 cm off with a third of the basket seen).
+        visible = float(np.clip(seen[0] / long_k, 0, 1) * np.clip(seen[1] / short_k, 0, 1))
+        kb = self.pcfg["known_boxes"]
+        if truncated and visible < kb["min_visible"]:
+            return None
         if size[0] < size[1]:            # report the yaw of the box's own x side (scene.yaml order)
             yaw = wrap_half_turn(yaw + math.pi / 2)
         bottom = max(0.0, top - size[2])
         colour = frame.median_colour(pixels)
         chroma_d = np.linalg.norm(_chroma(colour) - _chroma(self.known_chroma[kind]))
         confidence = float(math.exp(-0.5 * (chroma_d / self.pcfg["labelling"]["chroma_sigma"]) ** 2))
-        std = self.pcfg["tracking"]["measurement_std"][kind]
+        std = self.pcfg["tracking"]["measurement_std"][kind] / (visible ** 2 if truncated else 1.0)
         return Detection(kind=kind, label=kind, label_confidence=confidence,
                          position=np.array([centre[0], centre[1], bottom + size[2] / 2]),
                          size=size.copy(), yaw=yaw, orientation=yaw_quaternion(yaw),
@@ -433,6 +443,10 @@ class _Frame:
     def bbox(self, pixels: np.ndarray) -> tuple[int, int, int, int]:
         rows, cols = pixels // self.k.width, pixels % self.k.width
         return int(cols.min()), int(rows.min()), int(cols.max() - cols.min() + 1), int(rows.max() - rows.min() + 1)
+
+    def touches_border(self, pixels: np.ndarray) -> bool:
+        u, v, w, h = self.bbox(pixels)
+        return u == 0 or v == 0 or u + w == self.k.width or v + h == self.k.height
 
     def edge_cut(self, xy, z: float) -> bool:
         """Is a seen edge's end cut: the probe point just beyond it outside the image, or hidden by

@@ -1,0 +1,163 @@
+"""Perception against the simulator's ground truth (which only the tests read).
+
+Tolerances, and why:
+* basket and obstacle centres: 5 mm. A pixel covers 4-5 mm at the 2.3-2.9 m these boxes stand from
+  the camera; the known-size box fit places the seen edges to a pixel (measured: under 1 mm on the
+  renderer's exact depth, also when the obstacle hides part of the basket or the image border cuts it).
+* objects on the table: 1 cm. The footprint and top height of the visible surface give the centre to
+  a pixel for boxes and cylinders; a sphere hides its far side (corrected with the catalog diameter
+  once labelled) and the banana's low rounded ends hide unevenly (measured worst 7 mm along the view).
+"""
+import math
+
+import numpy as np
+import pytest
+from throw_sim.config import load_objects
+from throw_sim.world import EpisodeSpec, grasp_point, object_extent
+
+from throw_perception import Perception
+from throw_perception.geometry import catalog_extent, top_down_grasp_quaternion, yaw_quaternion
+from throw_perception.labelling import UNKNOWN
+
+BOX_TOL = 0.005
+OBJECT_TOL = 0.010
+PICK_XY = (0.45, -0.35)          # where the robot would pick from: in front of it, in view
+
+
+def _quat_matrix(q) -> np.ndarray:
+    x, y, z, w = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def _task3_layout(basket_xy, before=0.30):
+    """Obstacle on the robot-basket line, ``before`` metres short of the basket (as ThrowEnv)."""
+    line = np.asarray(basket_xy) / np.linalg.norm(basket_xy)
+    centre = np.asarray(basket_xy) - line * before
+    return (float(centre[0]), float(centre[1])), math.atan2(line[1], line[0])
+
+
+@pytest.fixture(scope="module")
+def scene(sim, cfg):
+    """Basket, obstacle in front of it and the milk box where the robot picks; one frame."""
+    basket_xy = (1.25, 0.20)
+    obstacle_xy, obstacle_yaw = _task3_layout(basket_xy)
+    sim.world.setup(EpisodeSpec("milk_box", basket_xy, obstacle_xy=obstacle_xy, obstacle_yaw=obstacle_yaw),
+                    cfg["objects"])
+    body = sim.place("milk_box", PICK_XY, yaw=0.4)
+    sim.step(0.2)
+    truth = {"basket": np.array([*basket_xy, cfg["scene"]["basket"]["size"][2] / 2]),
+             "obstacle": np.array([*obstacle_xy, cfg["scene"]["obstacle"]["size"][2] / 2]),
+             "obstacle_yaw": obstacle_yaw, "object": sim.object_centre(body, "milk_box"), "object_yaw": 0.4}
+    assert sim.in_view([truth["basket"], truth["obstacle"], truth["object"]]), "move the scene into view"
+    frame = sim.frame()
+    sim.world.pb.removeBody(body)
+    return frame, truth
+
+
+def test_catalog_extent_matches_the_simulator(cfg):
+    for name, spec in cfg["objects"].items():
+        low, high = catalog_extent(spec)
+        sim_low, sim_high = object_extent(spec)
+        np.testing.assert_allclose(low, sim_low, atol=1e-9, err_msg=name)
+        np.testing.assert_allclose(high, sim_high, atol=1e-9, err_msg=name)
+
+
+def test_quaternions_are_what_they_say():
+    for yaw in (-1.2, 0.0, 0.7, 1.5):
+        r = _quat_matrix(yaw_quaternion(yaw))
+        np.testing.assert_allclose(r[:, 0], [math.cos(yaw), math.sin(yaw), 0], atol=1e-12)
+        g = _quat_matrix(top_down_grasp_quaternion(yaw))
+        np.testing.assert_allclose(g[:, 2], [0, 0, -1], atol=1e-12)                       # tool z down
+        np.testing.assert_allclose(g[:, 0], [math.cos(yaw), math.sin(yaw), 0], atol=1e-12)  # along long side
+        np.testing.assert_allclose(np.linalg.det(g), 1.0, atol=1e-12)
+
+
+def test_world_model_finds_basket_obstacle_and_object(perception, intrinsics, scene):
+    (rgb, depth, stamp, q), truth = scene
+    detections = perception.process(rgb, depth, intrinsics, stamp, q)
+    kinds = sorted(d.kind for d in detections)
+    assert kinds == ["basket", "object", "obstacle"], [(d.kind, d.label, d.position) for d in detections]
+    by_kind = {d.kind: d for d in detections}
+    basket, obstacle, milk = by_kind["basket"], by_kind["obstacle"], by_kind["object"]
+    assert np.linalg.norm(basket.position - truth["basket"]) <= BOX_TOL
+    assert np.linalg.norm(obstacle.position - truth["obstacle"]) <= BOX_TOL
+    assert np.linalg.norm(milk.position - truth["object"]) <= OBJECT_TOL
+    # obstacle yaw: its x side (0.10 m, along the throw line) faces the basket; symmetric by half a turn
+    assert abs(math.remainder(obstacle.yaw - truth["obstacle_yaw"], math.pi)) < math.radians(2)
+    assert abs(math.remainder(milk.yaw - truth["object_yaw"], math.pi)) < math.radians(5)
+    np.testing.assert_allclose(basket.size, [0.30, 0.30, 0.15])
+    np.testing.assert_allclose(obstacle.size, [0.10, 0.15, 0.22])
+    np.testing.assert_allclose(milk.size, [0.065, 0.045, 0.11], atol=0.008)
+    assert milk.label == "milk_box" and milk.label_confidence > 0.9
+    assert basket.grasp_position is None and not basket.graspable and milk.graspable
+
+
+def test_without_joint_positions_the_grey_arm_is_still_left_out(perception, intrinsics, scene):
+    (rgb, depth, stamp, _), _ = scene
+    detections = perception.process(rgb, depth, intrinsics, stamp, None)
+    assert sorted(d.kind for d in detections) == ["basket", "object", "obstacle"]
+
+
+@pytest.mark.parametrize("index", range(10))
+def test_each_catalog_object_alone_is_labelled(sim, cfg, perception, intrinsics, index):
+    names = list(cfg["objects"])
+    assert len(names) == 10
+    name = names[index]
+    yaw = 0.35 * index                     # a different heading each
+    sim.world.setup(EpisodeSpec(name, (5.0, 5.0)), cfg["objects"])   # basket far out of view
+    body = sim.place(name, PICK_XY, yaw=yaw)
+    try:
+        sim.step(0.15)
+        truth = sim.object_centre(body, name)
+        assert sim.in_view([truth])
+        rgb, depth, stamp, q = sim.frame()
+        detections = perception.process(rgb, depth, intrinsics, stamp, q)
+        assert len(detections) == 1, [(d.kind, d.label, d.position) for d in detections]
+        det = detections[0]
+        assert (det.kind, det.label) == ("object", name), det.label_scores
+        assert det.label_confidence > 0.9
+        assert np.linalg.norm(det.position - truth) <= OBJECT_TOL
+        # grasp: the simulator's rule with the object's true geometry, in the world
+        spec = cfg["objects"][name]
+        com, orn = sim.world.pb.getBasePositionAndOrientation(body)
+        info = sim.world.pb.getDynamicsInfo(body, -1)
+        rot = np.array(sim.world.pb.getMatrixFromQuaternion(orn)).reshape(3, 3) @ \
+            np.array(sim.world.pb.getMatrixFromQuaternion(info[4])).reshape(3, 3).T
+        origin = np.asarray(com) - rot @ np.asarray(info[3])
+        intended = origin + rot @ grasp_point(spec, cfg["robot"])
+        # xy: over the centroid (the catalog's CoM offset is at most 12 mm off it); z: the rule
+        assert np.linalg.norm(det.grasp_position[:2] - intended[:2]) <= OBJECT_TOL + 0.012
+        assert abs(det.grasp_position[2] - intended[2]) <= OBJECT_TOL
+        low, high = catalog_extent(spec)
+        assert det.graspable and det.grasp_width <= cfg["robot"]["gripper"]["stroke"]
+        assert abs(det.grasp_width - (high[1] - low[1])) <= 0.012     # the fingers close across y
+        tool = _quat_matrix(det.grasp_orientation)
+        np.testing.assert_allclose(tool[:, 2], [0, 0, -1], atol=1e-9)
+    finally:
+        sim.world.pb.removeBody(body)
+
+
+def test_another_catalog_and_an_unknown_object(sim, cfg, pcfg, intrinsics, tmp_path):
+    """Labels come from whichever catalog file is given; what is in none is "unknown"."""
+    cube = {"set": "unseen", "mass": 0.2, "colour": [0.45, 0.15, 0.60, 1.0],
+            "shapes": [{"type": "box", "size": [0.08, 0.08, 0.08]}]}
+    text = "objects:\n  purple_cube: " + repr(cube).replace("'", "") + "\n"
+    path = tmp_path / "objects.yaml"
+    path.write_text(text)
+    other = load_objects(path)
+    both = dict(cfg["objects"], **other)
+    sim.world.setup(EpisodeSpec("coke_can", (5.0, 5.0)), cfg["objects"])
+    cube_spec = dict(other["purple_cube"], name="purple_cube")
+    low, _ = catalog_extent(cube_spec)
+    body = sim.world.spawn_object(cube_spec, [PICK_XY[0], PICK_XY[1], -low[2] + 0.001])
+    try:
+        sim.step(0.15)
+        rgb, depth, stamp, q = sim.frame()
+        seen_default = Perception(cfg, pcfg).process(rgb, depth, intrinsics, stamp, q)
+        seen_other = Perception(cfg, pcfg, catalog=both).process(rgb, depth, intrinsics, stamp, q)
+    finally:
+        sim.world.pb.removeBody(body)
+    assert [d.label for d in seen_default] == [UNKNOWN]
+    assert [d.label for d in seen_other] == ["purple_cube"] and seen_other[0].label_confidence > 0.9
