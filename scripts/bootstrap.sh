@@ -110,7 +110,9 @@ fi
 # fixes (make those paths exist as links, or rewrite the export files) we rewrite the
 # files: it stays inside .venv (no writes under /opt, two venvs cannot collide) and
 # points at this venv's real headers. Idempotent: only files that still name the
-# build prefix are touched, so this runs every time, also after a pip reinstall.
+# build prefix are touched, so this runs every time, also after a pip reinstall
+# (a grep when there is nothing to do).
+if grep -qsF /opt/python/cp311-cp311 "$VENV"/share/*/cmake/*Export.cmake; then
 "$PY" - "$VENV" <<'EOF'
 import pathlib, sys, sysconfig
 import numpy
@@ -139,6 +141,7 @@ for f in sorted(venv.glob('share/*/cmake/*Export.cmake')):
 if patched:
     print(f'bootstrap: pointed {patched} CMake export files at this venv\'s Python/numpy headers')
 EOF
+fi
 
 # 4. colcon build -------------------------------------------------------------------
 if [ "${BOOTSTRAP_NO_BUILD:-0}" != 1 ]; then
