@@ -117,9 +117,36 @@ class RayCache:
     def matches(self, intrinsics: Intrinsics, camera_to_base: np.ndarray) -> bool:
         return intrinsics == self.intrinsics and np.array_equal(camera_to_base, self.camera_to_base)
 
+    def height_band(self, low: float, high: float, max_range: float) -> tuple[np.ndarray, np.ndarray]:
+        """Per-pixel depth interval (lo, hi) within which the pixel's point lies between heights
+        ``low`` and ``high`` above the base plane and closer than ``max_range`` (empty: lo > hi).
+        Cached: a frame's mask is then one ``cv2.inRange(depth, lo, hi)``."""
+        key = (low, high, max_range)
+        if getattr(self, "_band_key", None) != key:
+            rz = self.rays[2].astype(np.float64)
+            oz = float(self.origin[2])
+            with np.errstate(divide="ignore", invalid="ignore"):
+                a, b = (low - oz) / rz, (high - oz) / rz
+            lo = np.where(rz < 0, b, a)            # z falls with depth on a downward ray
+            hi = np.where(rz < 0, a, b)
+            flat = rz == 0
+            inside = low < oz < high
+            lo[flat], hi[flat] = (0.0, np.inf) if inside else (np.inf, -np.inf)
+            lo = np.maximum(lo, 1e-6)              # depth 0 = no return
+            hi = np.minimum(hi, max_range)
+            empty = lo > hi
+            lo[empty], hi[empty] = 1.0, 0.0
+            self._band = (lo.astype(np.float32), hi.astype(np.float32))
+            self._band_key = key
+        return self._band
+
     def points(self, flat_index: np.ndarray, depth_values: np.ndarray) -> np.ndarray:
-        """(N, 3) base-frame points of the pixels ``flat_index`` with these depths."""
-        return self.origin[None, :] + depth_values[:, None] * self.flat_rays[:, flat_index].T
+        """(N, 3) base-frame points of the pixels ``flat_index`` with these depths (a transposed
+        (3, N) array: each coordinate is contiguous)."""
+        pts = np.take(self.flat_rays, flat_index, axis=1)
+        pts *= depth_values
+        pts += self.origin[:, None]
+        return pts.T
 
     def project(self, points) -> tuple[np.ndarray, np.ndarray]:
         """Pixel coordinates (N, 2) as (u, v) and z-depths (N,) of base-frame points."""

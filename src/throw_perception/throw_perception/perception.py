@@ -18,6 +18,7 @@ and (optionally) the arm's joint positions.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
 
 import cv2
@@ -114,6 +115,7 @@ class Perception:
                              OBSTACLE: np.asarray(scene["obstacle"]["colour"][:3])}
         self.hue_tolerance = col["hue_tolerance"]
         self._rays: RayCache | None = None
+        self.last_timings: dict[str, float] = {}   # seconds per stage of the latest process()
 
     @classmethod
     def from_config(cls, config_dir=None, objects_file=None, perception_file=None) -> "Perception":
@@ -155,28 +157,42 @@ class Perception:
                 joint_positions=None) -> list[Detection]:
         """Detections of one registered RGB-D frame (rgb (H, W, 3) uint8, depth (H, W) float32 z-depth
         in metres, NaN or 0 where unknown). ValueError on unusable input."""
+        clock = [time.perf_counter()]
+        timings = self.last_timings = {}
+
+        def lap(stage: str):
+            now = time.perf_counter()
+            timings[stage] = now - clock[0]
+            clock[0] = now
+
         k, q = self._validate(rgb, depth, intrinsics, stamp, joint_positions)
         rays = self.rays(k)
+        lap("validate")
         seg = self.pcfg["segmentation"]
         height, width = depth.shape
         flat_depth = depth.reshape(-1)
 
-        # 1. points above the table, in range
-        with np.errstate(invalid="ignore"):
-            z = rays.rays[2] * depth
-            z += rays.origin[2]
-            fg = (depth > 0) & (depth < seg["max_range"]) & (z > seg["min_height"]) & (z < seg["max_height"])
-        idx = np.flatnonzero(fg)
+        # 1. points above the table, in range: a per-pixel depth interval (NaN falls outside)
+        lo, hi = rays.height_band(seg["min_height"], seg["max_height"], seg["max_range"])
+        nonzero = cv2.findNonZero(cv2.inRange(depth, lo, hi))      # u, v pairs in row order
+        if nonzero is None:
+            idx = np.zeros(0, np.int64)
+        else:
+            uv = nonzero.reshape(-1, 2)
+            idx = uv[:, 1].astype(np.int64) * width + uv[:, 0]
         if not len(idx):
             if not np.isfinite(depth).any():
                 raise ValueError("depth has no finite value: no depth image (all NaN or inf)")
             return []
         pts = rays.points(idx, flat_depth[idx])
-        keep = np.all((pts[:, :2] >= self.table_low) & (pts[:, :2] <= self.table_high), axis=1)
+        keep = (pts[:, 0] >= self.table_low[0]) & (pts[:, 0] <= self.table_high[0])
+        keep &= (pts[:, 1] >= self.table_low[1]) & (pts[:, 1] <= self.table_high[1])
+        lap("points")
         # 2. the arm
         if q is not None:
             keep &= ~self.robot.mask(pts, q)
         idx = idx[keep]
+        lap("robot")
         if not len(idx):
             return []
         # 3. colour classes, blobs
@@ -190,12 +206,14 @@ class Perception:
         v0, v1, u0, u1 = int(rows.min()), int(rows.max()) + 1, int(cols.min()), int(cols.max()) + 1
         crop = class_image[v0:v1, u0:u1]
         depth_crop = depth[v0:v1, u0:u1]
+        frame = _Frame(rgb, depth, k, rays)
         blobs = {c: [] for c in (_CLASS_BASKET, _CLASS_OBSTACLE, _CLASS_OTHER)}
         for c in blobs:
-            blobs[c] = self._components(crop == c, depth_crop, (u0, v0), split=c != _CLASS_BASKET, width=width)
+            blobs[c] = [_Blob(pixels, frame) for pixels in
+                        self._components(crop == c, depth_crop, (u0, v0), split=c != _CLASS_BASKET, width=width)]
+        lap("segment")
 
         detections = []
-        frame = _Frame(rgb, depth, k, rays)
         for kind, c in ((BASKET, _CLASS_BASKET), (OBSTACLE, _CLASS_OBSTACLE)):
             group, rest = self._known_group(blobs[c], kind, frame)
             if group is not None:
@@ -203,11 +221,13 @@ class Perception:
                 if det is not None:
                     detections.append(det)
             blobs[_CLASS_OTHER].extend(rest)
+        lap("boxes")
         for blob in sorted(blobs[_CLASS_OTHER], key=lambda b: -len(b)):
             # An object cut by the image border cannot be measured (nor a box's sliver labelled).
-            if frame.touches_border(blob) or (q is None and self._looks_like_robot(blob, frame)):
+            if frame.touches_border(blob.pixels) or (q is None and self._looks_like_robot(blob, frame)):
                 continue
             detections.append(self._object_detection(blob, frame))
+        lap("objects")
         return detections
 
     def _colour_classes(self, hsv: np.ndarray) -> np.ndarray:
@@ -271,7 +291,7 @@ class Perception:
         return [labels == i for i in range(1, n)]
 
     # --- basket and obstacle --------------------------------------------------------------------
-    def _known_group(self, blobs: list[np.ndarray], kind: str, frame: "_Frame"):
+    def _known_group(self, blobs: list["_Blob"], kind: str, frame: "_Frame"):
         """The largest blob of the box's colour plus the fragments (the box seen around an occluder)
         that fit in the box's footprint with it; (group or None, the blobs left over)."""
         if not blobs:
@@ -281,19 +301,18 @@ class Perception:
         long_k, short_k = max(size[:2]), min(size[:2])
         blobs = sorted(blobs, key=lambda b: -len(b))
         group, rest = blobs[0], []
-        group_xy = frame.points(group)[:, :2]
         for blob in blobs[1:]:
-            xy = np.vstack([group_xy, frame.points(blob)[:, :2]])
-            _, long_m, short_m, _ = footprint(xy)
+            merged = group.merged(blob)
+            _, long_m, short_m, _ = footprint(merged.hull)
             if long_m <= long_k + kb["size_tolerance"] and short_m <= short_k + kb["size_tolerance"]:
-                group, group_xy = np.concatenate([group, blob]), xy
+                group = merged
             else:
                 rest.append(blob)
-        _, long_m, short_m, _ = footprint(group_xy)
+        _, long_m, short_m, _ = footprint(group.hull)
         fits = (long_m >= kb["min_fraction"] * long_k and long_m <= long_k + kb["size_tolerance"]
                 and short_m <= short_k + kb["size_tolerance"])
         # The top is seen even when a side is hidden: it must be the box's (a red can is no obstacle).
-        top = float(np.percentile(frame.points(group)[:, 2], 99.5))
+        top = group.top()
         fits = fits and abs(top - size[2]) <= kb["size_tolerance"]
         if not fits:
             return None, blobs
@@ -346,12 +365,11 @@ class Perception:
         centre = (a.min() + diameter / 2) * along + (c.min() + c.max()) / 2 * across
         return centre, [diameter, diameter]
 
-    def _known_detection(self, pixels: np.ndarray, kind: str, frame: "_Frame") -> Detection | None:
-        pts = frame.points(pixels)
+    def _known_detection(self, blob: "_Blob", kind: str, frame: "_Frame") -> Detection | None:
         size = self.known[kind]
-        top = float(np.percentile(pts[:, 2], 99.5))
+        top = blob.top()
         long_k, short_k = max(size[:2]), min(size[:2])
-        centre, _, yaw, truncated, seen = self._fit_sides(pts[:, :2], (long_k, short_k), top, frame)
+        centre, _, yaw, truncated, seen = self._fit_sides(blob.hull, (long_k, short_k), top, frame)
         # A box cut by the border or an occluder is fitted from fewer edges: trust it less (std over
         # the seen share squared), and not at all when little of its footprint is left (its yaw then
         # follows the cut, not the box: 3 cm off with a third of the basket seen).
@@ -362,7 +380,7 @@ class Perception:
         if size[0] < size[1]:            # report the yaw of the box's own x side (scene.yaml order)
             yaw = wrap_half_turn(yaw + math.pi / 2)
         bottom = max(0.0, top - size[2])
-        colour = frame.median_colour(pixels)
+        colour = frame.median_colour(blob.pixels)
         chroma_d = np.linalg.norm(_chroma(colour) - _chroma(self.known_chroma[kind]))
         confidence = float(math.exp(-0.5 * (chroma_d / self.pcfg["labelling"]["chroma_sigma"]) ** 2))
         std = self.pcfg["tracking"]["measurement_std"][kind] / (visible ** 2 if truncated else 1.0)
@@ -370,31 +388,31 @@ class Perception:
                          position=np.array([centre[0], centre[1], bottom + size[2] / 2]),
                          size=size.copy(), yaw=yaw, orientation=yaw_quaternion(yaw),
                          grasp_position=None, grasp_orientation=None, grasp_width=None, graspable=False,
-                         position_std=np.full(3, std), pixels=int(len(pixels)), bbox=frame.bbox(pixels),
+                         position_std=np.full(3, std), pixels=len(blob), bbox=frame.bbox(blob.pixels),
                          colour=colour, truncated=truncated, label_scores={kind: confidence})
 
     # --- objects --------------------------------------------------------------------------------
-    def _looks_like_robot(self, pixels: np.ndarray, frame: "_Frame") -> bool:
+    def _looks_like_robot(self, blob: "_Blob", frame: "_Frame") -> bool:
         """Without joint positions: a grey blob that reaches the robot's base, or floats above
         anything it could rest on (the basket's and obstacle's tops), is the arm."""
         rc = self.pcfg["robot"]
-        colours = frame.rgb.reshape(-1, 3)[pixels]
+        colours = frame.rgb.reshape(-1, 3)[blob.pixels]
         hsv = cv2.cvtColor(colours.reshape(-1, 1, 3), cv2.COLOR_RGB2HSV).reshape(-1, 3)
         if np.median(hsv[:, 1]) > rc["fallback_max_saturation"]:
             return False
-        pts = frame.points(pixels)
+        pts = blob.pts
         floating = float(np.percentile(pts[:, 2], 0.5)) > max(self.known[BASKET][2], self.known[OBSTACLE][2]) + 0.05
         return floating or bool(np.any(np.hypot(pts[:, 0], pts[:, 1]) < rc["fallback_base_radius"]))
 
-    def _object_detection(self, pixels: np.ndarray, frame: "_Frame") -> Detection:
+    def _object_detection(self, blob: "_Blob", frame: "_Frame") -> Detection:
         lab = self.pcfg["labelling"]
-        pts = frame.points(pixels)
-        top = float(np.percentile(pts[:, 2], 99.5))
+        pts = blob.pts
+        top = blob.top()
         low_seen = float(np.percentile(pts[:, 2], 0.5))
         # Resting on the table, the lowest visible points are just above the height threshold.
         bottom = 0.0 if low_seen < 2.5 * self.pcfg["segmentation"]["min_height"] else low_seen
-        centre, long_m, short_m, yaw = footprint(pts[:, :2])
-        colour = frame.median_colour(pixels)
+        centre, long_m, short_m, yaw = footprint(blob.hull)
+        colour = frame.median_colour(blob.pixels)
         label, confidence, scores = self.labeller.classify(colour, (top - bottom, long_m, short_m))
         sides = [long_m, short_m]
         truncated = False
@@ -418,13 +436,48 @@ class Perception:
                          grasp_position=np.array([centre[0], centre[1], grasp_z]),
                          grasp_orientation=top_down_grasp_quaternion(yaw), grasp_width=float(sides[1]),
                          graspable=bool(sides[1] < stroke), position_std=np.full(3, std),
-                         pixels=int(len(pixels)), bbox=frame.bbox(pixels), colour=colour,
+                         pixels=len(blob), bbox=frame.bbox(blob.pixels), colour=colour,
                          truncated=truncated, label_scores=scores)
 
 
 def _chroma(rgb) -> np.ndarray:
     rgb = np.asarray(rgb, dtype=float)
     return rgb[:2] / max(float(rgb.sum()), 1e-9)
+
+
+class _Blob:
+    """One segment: its pixels, base-frame points and the convex hull of their footprint (what the
+    minimum-area rectangle and the extreme points depend on)."""
+
+    __slots__ = ("pixels", "pts", "_hull", "_top")
+
+    def __init__(self, pixels: np.ndarray, frame: "_Frame | None", pts: np.ndarray | None = None):
+        self.pixels = pixels
+        self.pts = frame.points(pixels) if pts is None else pts
+        self._hull = None
+        self._top = None
+
+    def __len__(self) -> int:
+        return int(len(self.pixels))
+
+    @property
+    def hull(self) -> np.ndarray:
+        if self._hull is None:
+            xy = np.ascontiguousarray(self.pts[:, :2], dtype=np.float32)
+            self._hull = cv2.convexHull(xy).reshape(-1, 2) if len(xy) >= 3 else xy
+        return self._hull
+
+    def top(self) -> float:
+        """Height of the top (a high percentile: robust to a stray pixel)."""
+        if self._top is None:
+            self._top = float(np.percentile(self.pts[:, 2], 99.5))
+        return self._top
+
+    def merged(self, other: "_Blob") -> "_Blob":
+        blob = _Blob(np.concatenate([self.pixels, other.pixels]), None, np.vstack([self.pts, other.pts]))
+        both = np.vstack([self.hull, other.hull])
+        blob._hull = cv2.convexHull(both).reshape(-1, 2) if len(both) >= 3 else both
+        return blob
 
 
 class _Frame:
@@ -438,7 +491,8 @@ class _Frame:
         return self.rays.points(pixels, self.flat_depth[pixels]).astype(np.float64)
 
     def median_colour(self, pixels: np.ndarray) -> np.ndarray:
-        return np.median(self.rgb.reshape(-1, 3)[pixels], axis=0).astype(float)
+        step = max(1, len(pixels) // 400)     # a few hundred pixels pin the median down
+        return np.median(self.rgb.reshape(-1, 3)[pixels[::step]], axis=0).astype(float)
 
     def bbox(self, pixels: np.ndarray) -> tuple[int, int, int, int]:
         rows, cols = pixels // self.k.width, pixels % self.k.width
