@@ -1,0 +1,275 @@
+"""Perception benchmark: latency per 640x480 RGB-D frame, label accuracy and tracking accuracy
+against the simulator's ground truth. Prints figures; the last line is JSON.
+
+    python -m throw_perception.bench [--frames 120] [--quick] [--depth-noise 0.002]
+
+Latency: frames are rendered first (not timed), then each is processed once more after a warm-up
+pass, on one thread (OpenCV's pool set to 1; numpy here does no multi-threaded BLAS work). Wall
+time and the thread's CPU time are both reported: on a machine shared with training jobs the wall
+time includes waiting for a core.
+Tracking: a basket at 0.1, 0.2, 0.3 m/s in four headings, a frame every 1/30 s while the world
+steps; RMS position and velocity error of the basket track from 0.5 s on.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import cv2  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .camera import scene_camera  # noqa: E402
+from .config import load_perception_config  # noqa: E402
+from .geometry import catalog_extent  # noqa: E402
+from .perception import Perception  # noqa: E402
+from .tracking import WorldModel  # noqa: E402
+
+FPS = 30.0
+READY = [0.0, -math.pi / 2, 0.0, 0.0, math.pi / 2, math.pi / 2]
+
+
+class _Sim:
+    """A ThrowWorld rendering frames; ground truth stays here, never in the perception core."""
+
+    def __init__(self, cfg: dict, depth_noise: float, seed: int):
+        from throw_sim.world import ThrowWorld
+        self.cfg = cfg
+        self.world = ThrowWorld(cfg)
+        self.rng = np.random.default_rng(seed)
+        self.depth_noise = depth_noise
+        self.bodies: list[int] = []
+        self.hold(READY)
+
+    def hold(self, q):
+        self.world._set_arm(q)
+        self.world._command_arm(q, [0.0] * 6)
+
+    def joints(self):
+        w = self.world
+        return [s[0] for s in w.pb.getJointStates(w.robot_id, w.arm_joints)]
+
+    def frame(self):
+        rgb, depth = self.world.render()
+        if self.depth_noise > 0:   # axial noise growing with z^2, like structured-light sensors
+            sigma = self.depth_noise * (depth / 2.5) ** 2
+            depth = (depth + self.rng.normal(0.0, 1.0, depth.shape) * sigma).astype(np.float32)
+        return rgb, depth, self.world.time, self.joints()
+
+    def place(self, name: str, xy, yaw: float = 0.0) -> int:
+        spec = self.cfg["objects"][name]
+        low, _ = catalog_extent(spec)
+        w = self.world
+        body = w.spawn_object(spec, [xy[0], xy[1], -low[2] + 0.001], w.pb.getQuaternionFromEuler([0, 0, yaw]))
+        self.bodies.append(body)
+        return body
+
+    def clear(self):
+        for body in self.bodies:
+            self.world.pb.removeBody(body)
+        self.bodies.clear()
+
+    def step(self, seconds: float):
+        for _ in range(int(round(seconds / self.world.dt))):
+            self.world._step()
+
+    def object_centre(self, body: int, name: str) -> np.ndarray:
+        w = self.world
+        com, orn = w.pb.getBasePositionAndOrientation(body)
+        info = w.pb.getDynamicsInfo(body, -1)
+        rot = np.array(w.pb.getMatrixFromQuaternion(orn)).reshape(3, 3) @ \
+            np.array(w.pb.getMatrixFromQuaternion(info[4])).reshape(3, 3).T
+        low, high = catalog_extent(self.cfg["objects"][name])
+        return np.asarray(com) - rot @ np.asarray(info[3]) + rot @ ((low + high) / 2)
+
+    def basket_state(self):
+        w = self.world
+        pos, _ = w.pb.getBasePositionAndOrientation(w.basket_id)
+        vel, _ = w.pb.getBaseVelocity(w.basket_id)
+        return np.asarray(pos), np.asarray(vel)
+
+
+def _latency_frames(sim: _Sim, n: int) -> list[tuple]:
+    """n frames over four kinds of scene: moving basket with two objects; obstacle scene with the
+    arm swinging; all ten objects with basket and obstacle (the busiest); basket alone."""
+    from throw_sim.world import EpisodeSpec
+    cfg, names = sim.cfg, list(sim.cfg["objects"])
+    frames = []
+    per = max(1, n // 4)
+    layouts = [
+        dict(ep=EpisodeSpec(names[0], (1.2, 0.1), basket_velocity=(0.1, -0.15)), objects=names[:2], swing=False),
+        dict(ep=EpisodeSpec(names[0], (1.25, 0.2), obstacle_xy=(0.96, 0.15), obstacle_yaw=0.16),
+             objects=names[2:5], swing=True),
+        dict(ep=EpisodeSpec(names[0], (1.3, 0.4), obstacle_xy=(1.0, 0.3), obstacle_yaw=0.3), objects=names,
+             swing=False),
+        dict(ep=EpisodeSpec(names[0], (1.0, -0.2), basket_velocity=(-0.2, 0.05)), objects=[], swing=False),
+    ]
+    spots = [(0.45 + 0.15 * (i % 5), -0.35 - 0.2 * (i // 5)) for i in range(10)]
+    for li, layout in enumerate(layouts):
+        sim.world.setup(layout["ep"], cfg["objects"])
+        for i, name in enumerate(layout["objects"]):
+            sim.place(name, spots[i], yaw=0.4 * i)
+        sim.hold(READY)
+        sim.step(0.2)
+        count = per if li < 3 else n - 3 * per
+        for f in range(count):
+            if layout["swing"]:   # the shoulder sweeps through the throw's arc
+                q = list(READY)
+                q[1] = -math.pi / 2 + 1.2 * math.sin(2 * math.pi * f / count)
+                sim.hold(q)
+            frames.append(sim.frame())
+            sim.step(1 / FPS)
+        sim.clear()
+    return frames
+
+
+def bench_latency(perception: Perception, sim: _Sim, n: int) -> dict:
+    k = scene_camera(sim.cfg["scene"])[0]
+    frames = _latency_frames(sim, n)
+    wm = WorldModel(perception.pcfg["tracking"])
+    for rgb, depth, stamp, q in frames:            # warm-up: caches, allocator
+        perception.process(rgb, depth, k, stamp, q)
+    per_frame, cpu, tracking, stages = [], [], [], {}
+    for i, (rgb, depth, stamp, q) in enumerate(frames):
+        t0, c0 = time.perf_counter(), time.thread_time()
+        detections = perception.process(rgb, depth, k, stamp, q)
+        t1 = time.perf_counter()
+        cpu.append(time.thread_time() - c0)
+        wm.update(detections, i / FPS)
+        t2 = time.perf_counter()
+        per_frame.append(t1 - t0)
+        tracking.append(t2 - t1)
+        for stage, seconds in perception.last_timings.items():
+            stages.setdefault(stage, []).append(seconds)
+    ms, cpu_ms = np.array(per_frame) * 1000, np.array(cpu) * 1000
+    return {"frames": len(frames), "median_ms": float(np.median(ms)), "p95_ms": float(np.percentile(ms, 95)),
+            "max_ms": float(ms.max()), "cpu_median_ms": float(np.median(cpu_ms)),
+            "cpu_p95_ms": float(np.percentile(cpu_ms, 95)), "tracker_median_ms": float(np.median(tracking) * 1000),
+            "load_average_1min": os.getloadavg()[0], "cpus": os.cpu_count(),
+            "stages_mean_ms": {s: float(np.mean(v) * 1000) for s, v in stages.items()}}
+
+
+def bench_labels(perception: Perception, sim: _Sim, quick: bool) -> dict:
+    from throw_sim.world import EpisodeSpec
+    k = scene_camera(sim.cfg["scene"])[0]
+    spots = [(0.45, -0.35), (0.6, -0.6), (0.3, -0.5)] if quick else \
+        [(0.45, -0.35), (0.6, -0.6), (0.3, -0.5), (0.7, -0.2), (0.9, -0.45)]
+    yaws = [0.0, 0.8]
+    sim.world.setup(EpisodeSpec(next(iter(sim.cfg["objects"])), (5.0, 5.0)), sim.cfg["objects"])
+    right, total, errors, confusions, missed = 0, 0, [], {}, 0
+    for name in sim.cfg["objects"]:
+        for xy in spots:
+            for yaw in yaws:
+                body = sim.place(name, xy, yaw)
+                sim.step(0.15)
+                truth = sim.object_centre(body, name)
+                rgb, depth, stamp, q = sim.frame()
+                detections = [d for d in perception.process(rgb, depth, k, stamp, q) if d.kind == "object"]
+                sim.clear()
+                total += 1
+                if not detections:
+                    missed += 1
+                    continue
+                det = min(detections, key=lambda d: np.linalg.norm(d.position - truth))
+                errors.append(float(np.linalg.norm(det.position - truth)))
+                if det.label == name:
+                    right += 1
+                else:
+                    confusions[f"{name}->{det.label}"] = confusions.get(f"{name}->{det.label}", 0) + 1
+    err = np.array(errors) * 1000 if errors else np.zeros(1)
+    return {"trials": total, "accuracy": right / total, "missed": missed, "confusions": confusions,
+            "position_error_median_mm": float(np.median(err)), "position_error_max_mm": float(err.max())}
+
+
+def bench_tracking(perception: Perception, sim: _Sim, quick: bool) -> dict:
+    from throw_sim.world import EpisodeSpec
+    k = scene_camera(sim.cfg["scene"])[0]
+    headings = [20.0, 200.0] if quick else [20.0, 110.0, 200.0, 290.0]
+    seconds = 1.0 if quick else 1.5
+    out = {}
+    for speed in (0.1, 0.2, 0.3):
+        pos_err, vel_err, at_half = [], [], []
+        for heading in headings:
+            h = math.radians(heading)
+            sim.world.setup(EpisodeSpec(next(iter(sim.cfg["objects"])), (1.2, 0.1),
+                                        basket_velocity=(speed * math.cos(h), speed * math.sin(h))), sim.cfg["objects"])
+            wm = WorldModel(perception.pcfg["tracking"])
+            for _ in range(int(round(seconds * FPS)) + 1):
+                rgb, depth, stamp, q = sim.frame()
+                wm.update(perception.process(rgb, depth, k, stamp, q), stamp)
+                track = wm.basket()
+                pos, vel = sim.basket_state()
+                if track is not None and stamp >= 0.5 - 1e-9:
+                    pe, ve = np.linalg.norm(track.position - pos), np.linalg.norm(track.velocity - vel)
+                    if abs(stamp - 0.5) < 0.5 / FPS:
+                        at_half.append((pe, ve))
+                    pos_err.append(pe)
+                    vel_err.append(ve)
+                elif stamp >= 0.5 - 1e-9:
+                    pos_err.append(math.inf)
+                    vel_err.append(math.inf)
+                sim.step(1 / FPS)
+        out[f"{speed:.1f}"] = {
+            "position_rms_mm": float(math.sqrt(np.mean(np.square(pos_err))) * 1000),
+            "velocity_rms_cm_s": float(math.sqrt(np.mean(np.square(vel_err))) * 100),
+            "position_at_0.5s_mm": float(np.mean([a[0] for a in at_half]) * 1000) if at_half else None,
+            "velocity_at_0.5s_cm_s": float(np.mean([a[1] for a in at_half]) * 100) if at_half else None,
+            "runs": len(headings), "seconds": seconds}
+    return out
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--frames", type=int, default=120, help="frames for the latency figure (>= 100)")
+    parser.add_argument("--quick", action="store_true", help="fewer label trials and tracking runs")
+    parser.add_argument("--depth-noise", type=float, default=0.0,
+                        help="std (m) of Gaussian depth noise at 2.5 m, growing with z^2 (0 = the renderer's exact depth)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--skip", nargs="*", default=[], choices=["latency", "labels", "tracking"])
+    args = parser.parse_args(argv)
+    if args.frames < 1:
+        parser.error("--frames must be positive")
+    cv2.setNumThreads(1)
+    from throw_sim.config import load_config
+    cfg = load_config()
+    perception = Perception(cfg, load_perception_config())
+    sim = _Sim(cfg, args.depth_noise, args.seed)
+    result = {"depth_noise_m": args.depth_noise, "threads": 1}
+    try:
+        if "latency" not in args.skip:
+            lat = bench_latency(perception, sim, args.frames)
+            result["latency"] = lat
+            stages = ", ".join(f"{s} {v:.2f}" for s, v in lat["stages_mean_ms"].items())
+            print(f"latency per 640x480 frame over {lat['frames']} frames (1 thread): wall median "
+                  f"{lat['median_ms']:.2f} ms, p95 {lat['p95_ms']:.2f} ms, max {lat['max_ms']:.2f} ms; CPU median "
+                  f"{lat['cpu_median_ms']:.2f} ms, p95 {lat['cpu_p95_ms']:.2f} ms; world-model update "
+                  f"{lat['tracker_median_ms']:.3f} ms (load average {lat['load_average_1min']:.1f} on "
+                  f"{lat['cpus']} cores)", flush=True)
+            print(f"  mean per stage (ms): {stages}", flush=True)
+        if "labels" not in args.skip:
+            lab = bench_labels(perception, sim, args.quick)
+            result["labels"] = lab
+            print(f"labels: {lab['accuracy'] * 100:.1f} % right over {lab['trials']} placements "
+                  f"(missed {lab['missed']}, confusions {lab['confusions'] or 'none'}); object centre error "
+                  f"median {lab['position_error_median_mm']:.1f} mm, max {lab['position_error_max_mm']:.1f} mm",
+                  flush=True)
+        if "tracking" not in args.skip:
+            trk = bench_tracking(perception, sim, args.quick)
+            result["tracking"] = trk
+            for speed, r in trk.items():
+                print(f"tracking {speed} m/s ({r['runs']} headings, {r['seconds']} s): after 0.5 s position RMS "
+                      f"{r['position_rms_mm']:.2f} mm, velocity RMS {r['velocity_rms_cm_s']:.2f} cm/s", flush=True)
+    finally:
+        sim.world.close()
+    print(json.dumps(result, sort_keys=True))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
