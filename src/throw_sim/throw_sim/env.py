@@ -14,7 +14,7 @@ import numpy as np
 from gymnasium import spaces
 
 from .config import load_config, load_randomization, randomized_object, select_objects
-from .state import STATE_SIZE, build_state
+from .state import STATE_SIZE, build_state, pre_throw_state
 from .world import EpisodeSpec, ThrowWorld
 
 OBS_BOUND = 20.0   # every state entry stays well inside this (metres, m/s, rad, s)
@@ -110,9 +110,8 @@ class ThrowEnv(gym.Env):
         if self.draws:
             objects = {episode.object_name: randomized_object(self.objects[episode.object_name], self.draws)}
         self.world.setup(episode, objects)
-        goal = self.world.basket_centre()
-        obs = self._observe((self.ready_shoulder, self.ready_shoulder), self.ready_object_position(goal[:2]),
-                            (0.0, 0.0))
+        obs = pre_throw_state(self.kernel, self.ready_shoulder, self.world.basket_centre(),
+                              self.world.basket_velocity(), self.world.obstacle_centre())
         self._pre_throw = obs
         return obs, {"episode": episode.__dict__.copy(), "task": self.task, "randomization": dict(self.draws)}
 

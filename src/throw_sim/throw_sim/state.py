@@ -46,3 +46,12 @@ def build_state(proprio, goal_pos, goal_vel, object_pos, obstacle_pos=None, timi
         np.asarray(goal_vel, dtype=float), _distance_features(goal_pos, object_pos), obstacle_dist,
         np.asarray(timing, dtype=float)])
     return state.astype(np.float32)
+
+
+def pre_throw_state(kernel, ready_shoulder: float, goal_pos, goal_vel, obstacle_pos=None) -> np.ndarray:
+    """The state at the decision: the arm waits in the ready pose (throwing posture, arm at
+    ``ready_shoulder``, aimed at the goal) with the object in the hand. The training env and the
+    policy node both call this, so a policy sees the same numbers in either."""
+    pan = kernel.pan_for_aim(np.asarray(goal_pos, dtype=float)[:2])
+    hand = kernel.tcp_position(kernel.joint_positions(pan, ready_shoulder))
+    return build_state((ready_shoulder, ready_shoulder), goal_pos, goal_vel, hand, obstacle_pos, (0.0, 0.0))
