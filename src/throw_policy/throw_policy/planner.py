@@ -1,0 +1,117 @@
+"""From a world model to throw parameters: the policy node's core (ROS-free).
+
+The state is built by ``throw_sim.state.pre_throw_state``, the function the training env uses.
+The basket is predicted (constant velocity, from the tracker) to the moment the kernel will
+start: the decision is taken with the arm in the ready pose, and the executor needs
+``lead_time`` seconds to wind up to j_i first. Refusals say why, and never guess.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from throw_sim.kernel import KernelParams, ThrowKernel
+from throw_sim.state import pre_throw_state
+
+from .agents import Controller
+
+
+class Refusal(ValueError):
+    """The planner will not give throw parameters; ``reason`` is one of REASONS."""
+
+    REASONS = ("model_not_loaded", "stale_world_model", "basket_not_tracked", "no_such_target",
+               "outside_envelope", "bad_input")
+
+    def __init__(self, reason: str, message: str):
+        super().__init__(message)
+        self.reason = reason
+
+
+@dataclass
+class TrackView:
+    id: int
+    label: str
+    position: np.ndarray
+    velocity: np.ndarray
+    stamp: float
+    tracked: bool = True
+
+
+@dataclass
+class WorldView:
+    stamp: float                              # when the world model was last updated (sim time)
+    tracks: list[TrackView] = field(default_factory=list)
+    basket_id: int = 0
+    basket_tracked: bool = False
+
+
+@dataclass
+class ThrowPlan:
+    params: KernelParams
+    pan: float
+    aim: np.ndarray
+    state: np.ndarray
+    goal_at_start: np.ndarray                 # predicted basket centre when the kernel starts
+    kernel_start: float                       # sim time the kernel is planned to start
+    compute_seconds: float                    # wall time of this decision
+
+
+class ThrowPlanner:
+    def __init__(self, cfg: dict, kernel: ThrowKernel, controller: Controller | None, max_age: float,
+                 lead_time: float, envelope_margin: float):
+        self.kernel = kernel
+        self.controller = controller
+        self.max_age = float(max_age)
+        self.lead_time = float(lead_time)
+        self.envelope_margin = float(envelope_margin)
+        self.ready_shoulder = math.radians(cfg["throw"]["kernel"]["ready_shoulder_deg"])
+        self.region = cfg["throw"]["goal_region"]
+        self.basket_centre_height = cfg["scene"]["basket"]["size"][2] / 2
+
+    def in_envelope(self, xy) -> bool:
+        low, high = self.region["radius"]
+        az_low, az_high = self.region["azimuth_deg"]
+        r = math.hypot(xy[0], xy[1])
+        azimuth = math.degrees(math.atan2(xy[1], xy[0]))
+        m = self.envelope_margin
+        return low - m <= r <= high + m and az_low - math.degrees(m / max(r, 1e-6)) <= azimuth \
+            <= az_high + math.degrees(m / max(r, 1e-6))
+
+    def plan(self, world: WorldView, now: float, target_id: int = 0) -> ThrowPlan:
+        started = time.perf_counter()
+        if self.controller is None:
+            raise Refusal("model_not_loaded", "no policy model is loaded")
+        if not math.isfinite(now) or not math.isfinite(world.stamp):
+            raise Refusal("bad_input", "the clock or the world model's stamp is not a finite number")
+        age = now - world.stamp
+        if age > self.max_age:
+            raise Refusal("stale_world_model", f"the world model is {age:.3f} s old (limit {self.max_age:.3f} s)")
+        wanted = target_id or world.basket_id
+        basket = next((t for t in world.tracks if t.id == wanted), None)
+        if basket is None:
+            if target_id:
+                raise Refusal("no_such_target", f"no tracked object has id {target_id}")
+            raise Refusal("basket_not_tracked", "the world model has no basket")
+        if not basket.tracked or (wanted == world.basket_id and not world.basket_tracked):
+            raise Refusal("basket_not_tracked", f"the basket (id {basket.id}) is not currently seen")
+        position, velocity = np.asarray(basket.position, float), np.asarray(basket.velocity, float)
+        if not (np.all(np.isfinite(position)) and np.all(np.isfinite(velocity))):
+            raise Refusal("bad_input", "the basket's position or velocity is not finite")
+        kernel_start = now + self.lead_time
+        goal = position + velocity * (kernel_start - basket.stamp)
+        goal[2] = self.basket_centre_height
+        velocity = np.array([velocity[0], velocity[1], 0.0])
+        if not self.in_envelope(goal[:2]):
+            raise Refusal("outside_envelope", f"the basket will be at ({goal[0]:.2f}, {goal[1]:.2f}) m, outside "
+                          f"the throwing envelope (radius {self.region['radius']} m, azimuth "
+                          f"{self.region['azimuth_deg']} deg, margin {self.envelope_margin} m)")
+        obstacle = next((t for t in world.tracks if t.label == "obstacle" and t.tracked), None)
+        state = pre_throw_state(self.kernel, self.ready_shoulder, goal, velocity,
+                                None if obstacle is None else np.asarray(obstacle.position, float))
+        params = self.kernel.params_from_action(self.controller.act(state))
+        aim = self.kernel.aim_point(goal, velocity, params.t_r)
+        pan = self.kernel.pan_for_aim(aim[:2])
+        return ThrowPlan(params, pan, aim, state, goal, kernel_start, time.perf_counter() - started)
