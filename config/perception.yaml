@@ -2,14 +2,15 @@
 # The camera pose, the table, the basket and obstacle boxes and their colours come from scene.yaml,
 # the arm from robot.yaml and the object catalog from objects.yaml (or any file of that schema).
 segmentation:
-  min_height: 0.012         # m above the table top: a point lower than this is table. Over 1 px of
-                            # depth quantisation at 3 m, under the 3 cm of the flattest object (soap).
+  min_height: 0.012         # m above the table top: a point lower than this is table. The renderer's
+                            # table pixels back-project to z = 0 +- 0.1 mm; a real sensor needs ~3
+                            # sigma of its depth noise here. Under the 3 cm of the flattest object (soap).
   max_height: 1.5           # m: nothing to pick or hit above this (the raised arm is masked anyway)
   max_range: 4.5            # m along the optical axis: the table's far corner is 4.1 m away;
                             # beyond is background (the renderer's far plane is 6 m)
   table_margin: 0.02        # m a point may lie outside the table's footprint (edge pixels)
-  min_pixels: 25            # smaller blobs are noise: the soap, the smallest object, covers ~250 px
-                            # at the far end of the table
+  min_pixels: 25            # smaller blobs are noise: the soap, the smallest object, covers ~280 px
+                            # at the pick spot (0.45, -0.35), 2.6 m from the camera
   depth_split: 0.05         # m depth jump between neighbouring pixels that splits a blob in two
                             # (an object seen in front of another); under the 6.6 cm of a can
 colour:
@@ -27,7 +28,8 @@ robot:
   # and a joint reading a frame late (180 deg/s x 1/30 s at 0.5 m is 5 cm during a swing: give the
   # arm's pose at the frame's stamp).
   margin: 0.02
-  # Without joint positions: grey blobs (saturation below this) that reach the base are dropped.
+  # Without joint positions: grey blobs (saturation below this) that reach the base, or float above
+  # the basket's and obstacle's tops, are taken for the arm and dropped.
   fallback_max_saturation: 60
   fallback_base_radius: 0.15
 known_boxes:
@@ -55,12 +57,15 @@ labelling:
   certain: 0.8              # posterior above which the label's catalog geometry corrects the pose
 tracking:
   # Constant-velocity Kalman filter per track, state (x, y, z, vx, vy, vz).
-  process_accel_std: 0.5    # m/s^2 white-noise acceleration: a basket carried by hand turns and
-                            # speeds up at this order; smaller lags a manoeuvre, larger is noisier
-  measurement_std:          # m, per axis, of one detection's centre; from the tests' errors
-    basket: 0.004           # box fit with the known size: 2-4 mm
+  process_accel_std: 0.5    # m/s^2 white-noise acceleration (assumed: a basket carried by hand turns
+                            # and speeds up at this order); smaller lags a manoeuvre, larger is noisier.
+                            # The sim's basket moves at constant velocity: any value down to 0.05 works
+  measurement_std:          # m, per axis, of one detection's centre. Conservative: on the renderer's
+                            # exact depth the errors are 0.1-1 mm (boxes) and 1.5 mm median, 7 mm worst
+                            # (objects); with 2-5 mm of depth noise the basket's are 3-4 mm
+    basket: 0.004           # box fit with the known size
     obstacle: 0.004
-    object: 0.006           # footprint and top height: up to 1 cm for spheres
+    object: 0.006           # footprint and top height
   initial_speed_std: 0.5    # m/s: prior of a new track's speed (the basket moves at <= 0.3 m/s)
   gate_chi2: 16.3           # squared Mahalanobis gate on the innovation (3 dof, 99.9 %)
   gate_distance: 0.25       # m: and never farther than this from the prediction (1/30 s at 0.3 m/s

@@ -112,6 +112,14 @@ def test_world_model_refuses_bad_updates(pcfg):
         wm.update([{"position": [0, 0, 0]}], 2.0)
 
 
+def test_camera_pose_must_be_rigid(perception):
+    original = perception.camera_to_base.copy()
+    for bad in (np.eye(3), np.diag([1.0, 1.0, 2.0, 1.0]), np.diag([1.0, 1.0, -1.0, 1.0]), np.full((4, 4), np.nan)):
+        with pytest.raises(ValueError, match="rigid transform"):
+            perception.set_camera_to_base(bad)
+    np.testing.assert_array_equal(perception.camera_to_base, original)
+
+
 def test_look_at_refuses_degenerate_poses():
     with pytest.raises(ValueError, match="coincides"):
         look_at([1, 1, 1], [1, 1, 1], [0, 0, 1])

@@ -229,7 +229,8 @@ def main(argv=None) -> int:
     parser.add_argument("--frames", type=int, default=120, help="frames for the latency figure (>= 100)")
     parser.add_argument("--quick", action="store_true", help="fewer label trials and tracking runs")
     parser.add_argument("--depth-noise", type=float, default=0.0,
-                        help="std (m) of Gaussian depth noise at 2.5 m, growing with z^2 (0 = the renderer's exact depth)")
+                        help="std (m) of Gaussian depth noise at 2.5 m, growing with z^2 "
+                             "(0 = the renderer's exact depth)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--skip", nargs="*", default=[], choices=["latency", "labels", "tracking"])
     args = parser.parse_args(argv)

@@ -3,9 +3,9 @@
 Features of a blob: the chromaticity (r, g) / (r + g + b) of its median colour -- shading by a
 white light scales r, g and b alike, so it does not change --, its brightness (the largest channel)
 relative to the catalog colour's times the scene's typical shading (loose: it tells white from grey
-and black), and its top height, footprint long side and short side. Each catalog object predicts them from its colour and upright extent; the
-likelihood is Gaussian in each feature, and an extra "unknown" hypothesis has a fixed squared
-distance. The label is the hypothesis with the highest posterior (equal priors), the confidence
+and black), and its top height, footprint long side and short side. Each catalog object predicts
+them from its colour and upright extent; the likelihood is Gaussian in each feature, and an extra
+"unknown" hypothesis has a fixed squared distance. The label is the hypothesis with the highest posterior (equal priors), the confidence
 that posterior.
 """
 from __future__ import annotations

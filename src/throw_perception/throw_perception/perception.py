@@ -60,6 +60,7 @@ class Detection:
     colour: np.ndarray                # median RGB 0..255
     truncated: bool = False           # an edge cut by the image border or an occluder
     label_scores: dict[str, float] = field(default_factory=dict)
+    stamp: float = 0.0                # of the frame it was seen in (s)
 
 
 def _config_hsv(colour) -> np.ndarray:
@@ -92,10 +93,7 @@ class Perception:
         self.cfg = cfg
         self.pcfg = perception_cfg
         scene = cfg["scene"]
-        self.camera_to_base = (scene_camera(scene)[1] if camera_to_base is None
-                               else np.asarray(camera_to_base, dtype=float))
-        if self.camera_to_base.shape != (4, 4) or not np.all(np.isfinite(self.camera_to_base)):
-            raise ValueError("camera_to_base must be a finite 4x4 transform")
+        self.set_camera_to_base(scene_camera(scene)[1] if camera_to_base is None else camera_to_base)
         self.labeller = Labeller(cfg["objects"] if catalog is None else catalog, perception_cfg["labelling"])
         self.robot = RobotModel(cfg["robot"], perception_cfg["robot"]["margin"])
         self.gripper_cfg = cfg["robot"]["gripper"]
@@ -123,6 +121,14 @@ class Perception:
 
         from .config import load_perception_config
         return cls(load_config(config_dir, objects_file), load_perception_config(perception_file))
+
+    def set_camera_to_base(self, camera_to_base) -> None:
+        """Use this camera(optical frame)-to-base 4x4 transform from now on (e.g. from tf)."""
+        t = np.asarray(camera_to_base, dtype=float)
+        if t.shape != (4, 4) or not np.all(np.isfinite(t)) or not np.allclose(t[3], [0, 0, 0, 1]) \
+                or not np.allclose(t[:3, :3] @ t[:3, :3].T, np.eye(3), atol=1e-6) or np.linalg.det(t[:3, :3]) < 0:
+            raise ValueError("camera_to_base must be a finite 4x4 rigid transform (rotation + translation)")
+        self.camera_to_base = t
 
     # --- inputs -------------------------------------------------------------------------------
     def _validate(self, rgb, depth, intrinsics, stamp, joint_positions):
@@ -228,6 +234,8 @@ class Perception:
                 continue
             detections.append(self._object_detection(blob, frame))
         lap("objects")
+        for det in detections:
+            det.stamp = float(stamp)
         return detections
 
     def _colour_classes(self, hsv: np.ndarray) -> np.ndarray:
@@ -322,7 +330,8 @@ class Perception:
         """Centre and sides of a footprint of known side lengths (long, short) from the points seen:
         a side seen whole is centred; a side seen short keeps the end that is really an edge (the
         other is cut by the image border or an occluder, or -- when neither is -- hidden behind the
-        object: the end nearer the camera is the edge). Returns centre, (long, short), yaw, truncated."""
+        object: the end nearer the camera is the edge). Returns the centre, the sides (long, short),
+        the yaw of the long side, whether an end was cut, and the extents seen (long, short)."""
         tol = self.pcfg["known_boxes"]["full_extent_tolerance"]
         centre, long_m, short_m, yaw = footprint(xy)
         ax = axes(yaw)
@@ -379,7 +388,9 @@ class Perception:
             return None
         if size[0] < size[1]:            # report the yaw of the box's own x side (scene.yaml order)
             yaw = wrap_half_turn(yaw + math.pi / 2)
-        bottom = max(0.0, top - size[2])
+        # It qualified with its top at the box's height: it stands on the table. (Taking the bottom
+        # from the top would lift it by the depth noise the top's high percentile rides on.)
+        bottom = 0.0
         colour = frame.median_colour(blob.pixels)
         chroma_d = np.linalg.norm(_chroma(colour) - _chroma(self.known_chroma[kind]))
         confidence = float(math.exp(-0.5 * (chroma_d / self.pcfg["labelling"]["chroma_sigma"]) ** 2))
@@ -415,12 +426,12 @@ class Perception:
         colour = frame.median_colour(blob.pixels)
         label, confidence, scores = self.labeller.classify(colour, (top - bottom, long_m, short_m))
         sides = [long_m, short_m]
-        truncated = False
         entry = self.labeller.entry(label) if confidence >= lab["certain"] else None
         if entry is not None:
             extent = entry.high - entry.low
             # Boxes and cylinders show their whole top: the footprint is whole. A sphere hides its
-            # far side; a capsule's (banana's) low rounded ends hide symmetrically (no shift).
+            # far side (8 mm of centre error along the view, uncorrected); the banana's low rounded
+            # ends hide about evenly (no shift: 7 mm worst along the view).
             if entry.round_footprint:
                 centre, sides = self._fit_round(pts[:, :2], float(max(extent[:2])), frame)
             com_z = bottom + (entry.com[2] - entry.low[2])
@@ -437,7 +448,7 @@ class Perception:
                          grasp_orientation=top_down_grasp_quaternion(yaw), grasp_width=float(sides[1]),
                          graspable=bool(sides[1] < stroke), position_std=np.full(3, std),
                          pixels=len(blob), bbox=frame.bbox(blob.pixels), colour=colour,
-                         truncated=truncated, label_scores=scores)
+                         truncated=False, label_scores=scores)     # border-cut objects were dropped
 
 
 def _chroma(rgb) -> np.ndarray:
