@@ -59,7 +59,7 @@ tracking:
   # Constant-velocity Kalman filter per track, state (x, y, z, vx, vy, vz).
   process_accel_std: 0.5    # m/s^2 white-noise acceleration (assumed: a basket carried by hand turns
                             # and speeds up at this order); smaller lags a manoeuvre, larger is noisier.
-                            # The sim's basket moves at constant velocity: any value down to 0.05 works
+                            # (the sim's basket moves at constant velocity: it needs none)
   measurement_std:          # m, per axis, of one detection's centre. Conservative: on the renderer's
                             # exact depth the errors are 0.1-1 mm (boxes) and 1.5 mm median, 7 mm worst
                             # (objects); with 2-5 mm of depth noise the basket's are 3-4 mm

@@ -22,6 +22,7 @@ from throw_perception.labelling import UNKNOWN
 BOX_TOL = 0.005
 OBJECT_TOL = 0.010
 PICK_XY = (0.45, -0.35)          # where the robot would pick from: in front of it, in view
+READY = [0.0, -math.pi / 2, 0.0, 0.0, math.pi / 2, math.pi / 2]   # arm up, the throwing posture
 
 
 def _quat_matrix(q) -> np.ndarray:
@@ -161,3 +162,24 @@ def test_another_catalog_and_an_unknown_object(sim, cfg, pcfg, intrinsics, tmp_p
         sim.world.pb.removeBody(body)
     assert [d.label for d in seen_default] == [UNKNOWN]
     assert [d.label for d in seen_other] == ["purple_cube"] and seen_other[0].label_confidence > 0.9
+
+
+def test_the_swinging_arm_leaves_nothing_behind_and_hides_nothing(sim, cfg, perception, intrinsics):
+    """The shoulder sweeps the throw's arc over three objects: only they (and the basket) are seen."""
+    names = ["bottle", "banana", "apple"]
+    sim.world.setup(EpisodeSpec(names[0], (1.25, 0.2)), cfg["objects"])
+    bodies = [sim.place(n, (0.45 + 0.15 * i, -0.35), yaw=0.4 * i) for i, n in enumerate(names)]
+    try:
+        for shoulder_deg in (-160.0, -125.0, -90.0, -55.0, -20.0):
+            q = list(READY)
+            q[1] = math.radians(shoulder_deg)
+            sim.hold(q)
+            sim.step(0.1)
+            rgb, depth, stamp, joints = sim.frame()
+            for given in (joints, None):       # with proprioception, and with the grey-blob fallback
+                labels = sorted(d.label for d in perception.process(rgb, depth, intrinsics, stamp, given))
+                assert labels == sorted(names + ["basket"]), (shoulder_deg, given is None, labels)
+    finally:
+        for body in bodies:
+            sim.world.pb.removeBody(body)
+        sim.hold(READY)

@@ -152,7 +152,7 @@ def bench_latency(perception: Perception, sim: _Sim, n: int) -> dict:
             "max_ms": float(ms.max()), "cpu_median_ms": float(np.median(cpu_ms)),
             "cpu_p95_ms": float(np.percentile(cpu_ms, 95)), "tracker_median_ms": float(np.median(tracking) * 1000),
             "load_average_1min": os.getloadavg()[0], "cpus": os.cpu_count(),
-            "stages_mean_ms": {s: float(np.mean(v) * 1000) for s, v in stages.items()}}
+            "stages_cpu_mean_ms": {s: float(np.mean(v) * 1000) for s, v in stages.items()}}
 
 
 def bench_labels(perception: Perception, sim: _Sim, quick: bool) -> dict:
@@ -246,13 +246,13 @@ def main(argv=None) -> int:
         if "latency" not in args.skip:
             lat = bench_latency(perception, sim, args.frames)
             result["latency"] = lat
-            stages = ", ".join(f"{s} {v:.2f}" for s, v in lat["stages_mean_ms"].items())
+            stages = ", ".join(f"{s} {v:.2f}" for s, v in lat["stages_cpu_mean_ms"].items())
             print(f"latency per 640x480 frame over {lat['frames']} frames (1 thread): wall median "
                   f"{lat['median_ms']:.2f} ms, p95 {lat['p95_ms']:.2f} ms, max {lat['max_ms']:.2f} ms; CPU median "
                   f"{lat['cpu_median_ms']:.2f} ms, p95 {lat['cpu_p95_ms']:.2f} ms; world-model update "
                   f"{lat['tracker_median_ms']:.3f} ms (load average {lat['load_average_1min']:.1f} on "
                   f"{lat['cpus']} cores)", flush=True)
-            print(f"  mean per stage (ms): {stages}", flush=True)
+            print(f"  mean CPU per stage (ms): {stages}", flush=True)
         if "labels" not in args.skip:
             lab = bench_labels(perception, sim, args.quick)
             result["labels"] = lab

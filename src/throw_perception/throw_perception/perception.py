@@ -113,7 +113,7 @@ class Perception:
                              OBSTACLE: np.asarray(scene["obstacle"]["colour"][:3])}
         self.hue_tolerance = col["hue_tolerance"]
         self._rays: RayCache | None = None
-        self.last_timings: dict[str, float] = {}   # seconds per stage of the latest process()
+        self.last_timings: dict[str, float] = {}   # CPU seconds per stage of the latest process()
 
     @classmethod
     def from_config(cls, config_dir=None, objects_file=None, perception_file=None) -> "Perception":
@@ -163,11 +163,11 @@ class Perception:
                 joint_positions=None) -> list[Detection]:
         """Detections of one registered RGB-D frame (rgb (H, W, 3) uint8, depth (H, W) float32 z-depth
         in metres, NaN or 0 where unknown). ValueError on unusable input."""
-        clock = [time.perf_counter()]
+        clock = [time.thread_time()]         # CPU time: a busy machine's waiting is not counted
         timings = self.last_timings = {}
 
         def lap(stage: str):
-            now = time.perf_counter()
+            now = time.thread_time()
             timings[stage] = now - clock[0]
             clock[0] = now
 
