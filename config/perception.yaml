@@ -40,7 +40,10 @@ known_boxes:
   # A box cut by the image border or an occluder counts with measurement std / (share of its
   # footprint seen)^2; below this share it is not reported at all: a sliver's yaw follows the cut.
   min_visible: 0.25
-  size_tolerance: 0.03      # m: a blob up to this much larger than the box still fits it
+  size_tolerance: 0.05      # m: a blob up to this much larger than the box still fits it (its top
+                            # within this of the box's height): 5 mm of depth noise stretches the
+                            # basket's footprint to 0.34 m; a coke can beside the obstacle still does
+                            # not fit (0.22 m), nor does its top (0.12 m against 0.22 m)
   full_extent_tolerance: 0.02   # m: a side seen this close to its known length is seen whole
                                 # (pixels at 3 m are 5 mm, and 8 mm foreshortened on the table)
 labelling:

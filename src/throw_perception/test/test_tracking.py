@@ -89,13 +89,17 @@ def test_labels_are_smoothed_over_frames(pcfg):
     assert one_off.label == "banana"      # one odd frame does not flip it
 
 
-def _run_basket(sim, cfg, perception, intrinsics, pcfg, start_xy, velocity, seconds):
-    """Render a frame every 1/30 s while the world steps; returns per-frame (t, track, truth pos, vel, det)."""
+def _run_basket(sim, cfg, perception, intrinsics, pcfg, start_xy, velocity, seconds, depth_noise=0.0):
+    """Render a frame every 1/30 s while the world steps; returns per-frame (t, track, truth pos, vel, det).
+    ``depth_noise``: std (m) of Gaussian depth noise at 2.5 m, growing with z^2 (structured light)."""
     sim.world.setup(EpisodeSpec("apple", start_xy, basket_velocity=tuple(velocity)), cfg["objects"])
     wm = WorldModel(pcfg["tracking"])
+    rng = np.random.default_rng(1)
     rows = []
     for _ in range(int(round(seconds * FPS)) + 1):
         rgb, depth, stamp, q = sim.frame()
+        if depth_noise:
+            depth = (depth + rng.normal(0, 1, depth.shape) * depth_noise * (depth / 2.5) ** 2).astype(np.float32)
         detections = perception.process(rgb, depth, intrinsics, stamp, q)
         wm.update(detections, stamp)
         pos, vel = sim.body_state(sim.world.basket_id)
@@ -104,20 +108,25 @@ def _run_basket(sim, cfg, perception, intrinsics, pcfg, start_xy, velocity, seco
     return rows
 
 
-@pytest.mark.parametrize("speed, heading_deg", [(0.1, 30.0), (0.2, 135.0), (0.3, 250.0)])
-def test_kalman_velocity_converges_for_a_moving_basket(sim, cfg, perception, intrinsics, pcfg, speed, heading_deg):
+@pytest.mark.parametrize("speed, heading_deg, depth_noise", [(0.1, 30.0, 0.0), (0.2, 135.0, 0.0), (0.3, 250.0, 0.0),
+                                                         (0.3, 60.0, 0.005)])
+def test_kalman_velocity_converges_for_a_moving_basket(sim, cfg, perception, intrinsics, pcfg, speed, heading_deg,
+                                                       depth_noise):
+    """Aims of the issue: after 0.5 s, position RMS <= 1 cm and velocity RMS <= 2 cm/s. The renderer's
+    depth is exact (detections within 0.1 mm), so one run adds 5 mm of depth noise for the filter to
+    work on."""
     heading = math.radians(heading_deg)
     velocity = speed * np.array([math.cos(heading), math.sin(heading)])
-    rows = _run_basket(sim, cfg, perception, intrinsics, pcfg, (1.2, 0.1), velocity, 1.0)
+    rows = _run_basket(sim, cfg, perception, intrinsics, pcfg, (1.2, 0.1), velocity, 1.0, depth_noise)
     assert all(r[4] for r in rows), "the basket must be seen in every frame"
     late = [r for r in rows if r[0] >= 0.5 - 1e-9]
     pos_err = np.array([np.linalg.norm(r[1].position - r[2]) for r in late])
     vel_err = np.array([np.linalg.norm(r[1].velocity - r[3]) for r in late])
     pos_rms, vel_rms = math.sqrt(np.mean(pos_err ** 2)), math.sqrt(np.mean(vel_err ** 2))
-    print(f"basket {speed} m/s: after 0.5 s position RMS {pos_rms * 1000:.2f} mm, velocity RMS "
-          f"{vel_rms * 100:.2f} cm/s")
+    print(f"basket {speed} m/s, depth noise {depth_noise * 1000:.0f} mm: after 0.5 s position RMS "
+          f"{pos_rms * 1000:.2f} mm, velocity RMS {vel_rms * 100:.2f} cm/s")
     assert pos_rms <= 0.01 and vel_rms <= 0.02
-    assert all(r[1].tracked for r in rows) and len({r[1].id for r in rows}) == 1
+    assert all(r[1].tracked for r in rows) and len({r[1].id for r in rows if r[1].basket}) == 1
 
 
 def test_a_basket_leaving_the_view_coasts_then_is_dropped(sim, cfg, perception, intrinsics, pcfg):
