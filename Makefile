@@ -44,7 +44,7 @@ build:
 test: bootstrap
 	$(ENV)
 	# results of earlier runs must not count
-	rm -rf build/*/pytest.xml build/*/test_results
+	rm -rf build/*/pytest.xml build/*/test_results build/*/Testing
 	rc=0
 	colcon test --return-code-on-test-failure --event-handlers console_direct+ \
 	  --pytest-args $(foreach a,$(PYTEST_ARGS),' $(a)') || rc=1
