@@ -13,7 +13,13 @@
   <license>Apache-2.0</license>
 
   <!-- The configuration loader, the object catalog schema and the UR5e kinematics -->
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>visualization_msgs</exec_depend>
+  <exec_depend>throw_interfaces</exec_depend>
   <exec_depend>throw_sim</exec_depend>
+  <exec_depend>python3-filterpy</exec_depend>
   <!-- Python libraries, by rosdep key (pip-installed here, see requirements/) -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

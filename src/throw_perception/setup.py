@@ -31,6 +31,7 @@ setup(
     entry_points={
         'console_scripts': [
             'perception_bench = throw_perception.bench:main',
+            'perception_node = throw_perception.perception_node:main',
         ],
     },
 )

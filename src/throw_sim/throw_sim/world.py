@@ -511,11 +511,14 @@ class ThrowWorld:
         return width, height, view, proj
 
     def camera_intrinsics(self, width: int | None = None, height: int | None = None) -> dict:
-        """Pinhole intrinsics of the rendered images (pixel centres at integer coordinates)."""
+        """Pinhole intrinsics of the rendered images, as CameraInfo's K holds them. TinyRenderer
+        samples each pixel at a corner of its bottom-up raster, so the principal point sits at
+        (W/2, H/2 - 1), half a pixel off the geometric centre (measured by throw_perception: with
+        it the table back-projects to z = 0 within 0.1 mm)."""
         width, height, _, _ = self.camera_matrices(width, height)
         cam = self.cfg["scene"]["camera"]
         fx = width / (2 * math.tan(math.radians(cam["horizontal_fov_deg"]) / 2))
-        return {"width": width, "height": height, "fx": fx, "fy": fx, "cx": width / 2 - 0.5, "cy": height / 2 - 0.5}
+        return {"width": width, "height": height, "fx": fx, "fy": fx, "cx": width / 2, "cy": height / 2 - 1}
 
     def camera_pose(self) -> np.ndarray:
         """4x4 pose of the camera's optical frame (z forward, x right, y down) in the base frame."""

@@ -1,0 +1,7 @@
+# Parameters of `ros2 run throw_perception perception_node --ros-args --params-file config/perception_node.yaml`.
+perception_node:
+  ros__parameters:
+    use_sim_time: true          # stamps and ages in the sim's time (/clock)
+    objects_file: ""            # object catalog to label against; "" = config/objects.yaml
+    joint_state_buffer: 2.0     # s of /joint_states kept to mask the arm at each frame's stamp
+    marker_lifetime: 0.5        # s an RViz marker stays without a refresh
