@@ -162,7 +162,9 @@ class PerceptionNode(Node):
         response.header.stamp = to_stamp(stamp)   # when the world model was last measured
         response.header.frame_id = BASE_FRAME
         response.objects = [self._tracked_object(t) for t in tracks]
-        basket = next((t for t in tracks if t.basket), None)
+        # The basket: the one seen now, else the one seen last (an old track lingers until its timeout).
+        baskets = [t for t in tracks if t.basket]
+        basket = max(baskets, key=lambda t: (t.tracked, t.last_seen, t.hits)) if baskets else None
         response.basket_tracked = bool(basket is not None and basket.tracked)
         response.basket_id = int(basket.id) if basket is not None else 0
         return response

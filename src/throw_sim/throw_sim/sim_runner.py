@@ -165,6 +165,7 @@ class SimRunner:
         self.watch: FlightWatch | None = None
         self.outcomes: deque[Outcome] = deque()
         self.episode_count = 0
+        self.clock_offset = 0.0
         self.home = self.kernel.joint_positions(self.kernel.pan_for_aim((1.0, 0.0)),
                                                 math.radians(cfg["throw"]["kernel"]["ready_shoulder_deg"]))
         self.world.episode = EpisodeSpec(object_name="", basket_xy=(1.2, 0.0))
@@ -172,7 +173,8 @@ class SimRunner:
 
     @property
     def time(self) -> float:
-        return self.world.time
+        """Sim time, monotonic across episodes (the world's own clock restarts with each scene)."""
+        return self.clock_offset + self.world.time
 
     # --- episodes -------------------------------------------------------------------------------
     def start_episode(self, task: int, object_name: str = "", object_set: str | None = None, seed: int = 0,
@@ -204,6 +206,7 @@ class SimRunner:
                 obstacle = np.asarray(spec.basket_xy) - line * self.cfg["throw"]["tasks"][3]["obstacle_before_goal"]
                 spec.obstacle_xy, spec.obstacle_yaw = (float(obstacle[0]), float(obstacle[1])), math.atan2(line[1], line[0])
         self.clear_object()
+        self.clock_offset += self.world.time
         self.world.setup(spec, objects | {spec.object_name: self.catalog[spec.object_name]})
         self._reset_arm(self.home)
         self.world.object_id = self._place_on_table(self.catalog[spec.object_name], rng)
@@ -285,7 +288,10 @@ class SimRunner:
         if self.watch is not None:
             self.watch.observe(released=True)
             if self.watch.finished:
-                self.outcomes.append(w._judge(self.watch, self.watch.settled))
+                outcome = w._judge(self.watch, self.watch.settled)
+                outcome.release_time += self.clock_offset   # report it on the monotonic sim clock
+                outcome.sim_time += self.clock_offset
+                self.outcomes.append(outcome)
                 self.watch = None
 
     def _finger_opening(self) -> float:
@@ -315,7 +321,7 @@ class SimRunner:
         w.grasp_constraint = None
         self.held = False
         self.watch = FlightWatch(w, record_every=0)
-        self.watch.release(self.time, *w.object_pose_velocity())
+        self.watch.release(w.time, *w.object_pose_velocity())   # the watch runs on the world's clock
 
     # --- state ----------------------------------------------------------------------------------
     def arm_positions(self) -> np.ndarray:
