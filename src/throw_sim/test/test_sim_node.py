@@ -1,10 +1,10 @@
 """sim_node through ROS: images, joint states, refusals and execution of trajectories, episodes,
 and the installed executable starting and publishing. Own domain id, localhost discovery."""
 import os
+import shutil
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -114,14 +114,13 @@ def test_start_episode_service_answers_and_refuses_bad_requests(ros):
     assert sim.runner.world.episode.basket_velocity != (0.0, 0.0)   # the Task 2 episode moves
 
 
-def test_the_installed_sim_node_starts_and_publishes(tmp_path):
-    workspace = Path(__file__).resolve().parents[3]
-    exe = workspace / "install" / "throw_sim" / "lib" / "throw_sim" / "sim_node"
-    if not exe.exists():
-        pytest.fail(f"{exe} missing: colcon build first")
+def test_ros2_run_throw_sim_sim_node_starts_and_publishes(tmp_path):
+    ros2 = shutil.which("ros2")
+    assert ros2, "no ros2 command on PATH: source env.sh (it provides one where ros2cli is absent)"
     env = dict(os.environ, ROS_DOMAIN_ID=str(DOMAIN_ID + 1), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    proc = subprocess.Popen([str(exe), "--ros-args", "-p", "image_width:=64", "-p", "image_height:=48",
-                             "-p", "start_task:=1"], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    proc = subprocess.Popen([ros2, "run", "throw_sim", "sim_node", "--ros-args", "-p", "image_width:=64",
+                             "-p", "image_height:=48", "-p", "start_task:=1"],
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     try:
         context = rclpy.Context()
         rclpy.init(context=context, domain_id=DOMAIN_ID + 1)
