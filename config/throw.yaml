@@ -56,3 +56,10 @@ analytic:
 # speed, this far either side of the middle of its path (shortened to stay in the goal region).
 sim:
   basket_path_half_length: 0.3
+# The node suite's timing, shared by the policy node and the executor (not part of the env).
+stack:
+  # s from the decision (arm waiting in the ready pose) to the kernel's start: the executor winds
+  # the arm up from the ready pose to (pan, j_i) in exactly this time, and the policy predicts the
+  # basket this far ahead. 1.3 s keeps the wind-up (at most 85 deg of shoulder, and the pan) well
+  # under half the joint speed limit.
+  wind_up_time: 1.3

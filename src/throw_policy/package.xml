@@ -10,6 +10,9 @@
   <maintainer email="maintainer@throw-basket.dev">throw-basket maintainers</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>throw_interfaces</exec_depend>
   <exec_depend>throw_sim</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

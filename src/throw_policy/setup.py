@@ -22,6 +22,7 @@ setup(
         'console_scripts': [
             'throw_train = throw_policy.train:main',
             'throw_evaluate = throw_policy.evaluate:main',
+            'policy_node = throw_policy.policy_node:main',
         ],
     },
 )

@@ -1,0 +1,120 @@
+"""policy_node: serves /plan_throw — world model in, the trained actor's throw parameters out.
+
+A thin adapter over ``throw_policy.planner.ThrowPlanner``: on each request it asks /world_model,
+builds the paper's 19-D state with the training env's own function (basket predicted to the
+kernel's start), runs the actor (torch, no gradient) and answers j_i, j_f, tau, t_r, pan, aim and
+the state it used — or refuses with the reason (model not loaded, stale world model, basket not
+tracked, target outside the throwing envelope).
+"""
+from __future__ import annotations
+
+import rclpy
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+
+from throw_interfaces.srv import GetWorldModel, PlanThrow
+from throw_sim.config import load_config
+from throw_sim.kernel import ThrowKernel
+
+from .agents import ALGOS, load_controller
+from .planner import Refusal, ThrowPlanner, TrackView, WorldView
+
+
+def seconds(stamp) -> float:
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+def world_view(response) -> WorldView:
+    """GetWorldModel's answer as the planner's plain view of it."""
+    import numpy as np
+    tracks = [TrackView(id=o.id, label=o.label, tracked=o.tracked, stamp=seconds(o.header.stamp),
+                        position=np.array([o.pose.position.x, o.pose.position.y, o.pose.position.z]),
+                        velocity=np.array([o.velocity.x, o.velocity.y, o.velocity.z])) for o in response.objects]
+    return WorldView(stamp=seconds(response.header.stamp), tracks=tracks, basket_id=response.basket_id,
+                     basket_tracked=response.basket_tracked)
+
+
+class PolicyNode(Node):
+    def __init__(self, **kwargs):
+        super().__init__("policy_node", **kwargs)
+        self.declare_parameter("algo", "sac", ParameterDescriptor(description=f"one of {ALGOS}", read_only=True))
+        self.declare_parameter("task", 3, ParameterDescriptor(
+            description="task of the model to load (models/<algo>_task<task>)", read_only=True,
+            integer_range=[IntegerRange(from_value=1, to_value=3)]))
+        self.declare_parameter("model_dir", "", ParameterDescriptor(description="model folder (overrides algo/task)",
+                                                                   read_only=True))
+        self.declare_parameter("max_world_model_age", 0.25, ParameterDescriptor(
+            description="s: an older world model is refused",
+            floating_point_range=[FloatingPointRange(from_value=0.01, to_value=10.0)]))
+        self.declare_parameter("envelope_margin", 0.05, ParameterDescriptor(
+            description="m beyond the training region a basket may be",
+            floating_point_range=[FloatingPointRange(from_value=0.0, to_value=1.0)]))
+        cfg = load_config()
+        kernel = ThrowKernel(cfg["robot"], cfg["throw"])
+        algo, task = self.get_parameter("algo").value, self.get_parameter("task").value
+        controller = None
+        try:
+            controller = load_controller(algo, cfg, kernel, self.get_parameter("model_dir").value or None, task)
+            self.get_logger().info(f"policy_node up: {algo} for task {task}")
+        except (FileNotFoundError, ValueError) as exc:
+            self.get_logger().error(f"no policy loaded, every request will be refused: {exc}")
+        self.planner = ThrowPlanner(cfg, kernel, controller, self.get_parameter("max_world_model_age").value,
+                                    cfg["throw"]["stack"]["wind_up_time"], self.get_parameter("envelope_margin").value)
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        group = ReentrantCallbackGroup()
+        self.world_client = self.create_client(GetWorldModel, "/world_model", callback_group=group)
+        self.create_service(PlanThrow, "plan_throw", self._on_plan, callback_group=group)   # /plan_throw at the root
+
+    def _on_set_parameters(self, params):
+        from rcl_interfaces.msg import SetParametersResult
+        for p in params:
+            if p.name == "max_world_model_age":
+                self.planner.max_age = float(p.value)
+            elif p.name == "envelope_margin":
+                self.planner.envelope_margin = float(p.value)
+        return SetParametersResult(successful=True)
+
+    async def _on_plan(self, request, response):
+        if self.planner.controller is None:
+            response.success, response.message = False, "model_not_loaded: no policy model is loaded"
+            return response
+        if not self.world_client.service_is_ready():
+            response.success, response.message = False, "stale_world_model: /world_model is not available"
+            return response
+        world = await self.world_client.call_async(GetWorldModel.Request())
+        now = self.get_clock().now().nanoseconds * 1e-9
+        try:
+            plan = self.planner.plan(world_view(world), now, int(request.target_id))
+        except Refusal as exc:
+            response.success, response.message = False, f"{exc.reason}: {exc}"
+            self.get_logger().warning(f"plan refused: {response.message}")
+            return response
+        p = plan.params
+        response.success = True
+        response.message = f"kernel start at {plan.kernel_start:.3f} s" + (" (tau lengthened)" if p.tau_lengthened else "")
+        response.j_i, response.j_f, response.tau, response.t_r, response.pan = p.j_i, p.j_f, p.tau, p.t_r, plan.pan
+        response.aim.x, response.aim.y, response.aim.z = (float(v) for v in plan.aim)
+        response.state = [float(v) for v in plan.state]
+        return response
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = PolicyNode()
+        executor = MultiThreadedExecutor(num_threads=2)
+        executor.add_node(node)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()
