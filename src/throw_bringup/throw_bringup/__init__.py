@@ -1,0 +1,1 @@
+"""throw_bringup: start the node suite and run throws through it."""

@@ -1,0 +1,120 @@
+"""Start the four nodes as processes (what `ros2 launch throw_bringup throw_stack.launch.py` does on
+a full ROS 2 install), wait until their services are up, and stop them again.
+
+    ros2 run throw_bringup bringup [--no-executor] [--sim-arg NAME:=VALUE ...]   (Ctrl-C stops them)
+
+As a library: ``with Stack(workspace) as stack: ...`` — every process it started is ended on exit,
+by its own id.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from throw_sim.config import config_dir
+
+NODES = (  # package, executable, parameters file
+    ("throw_sim", "sim_node", "sim_node.yaml"),
+    ("throw_perception", "perception_node", "perception_node.yaml"),
+    ("throw_policy", "policy_node", "policy_node.yaml"),
+    ("throw_executor", "executor_node", "executor_node.yaml"),
+)
+
+
+def _default_signals():
+    """A shell starting us in the background ignores SIGINT; the nodes must not inherit that."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
+class Stack:
+    def __init__(self, overrides: dict[str, list[str]] | None = None, with_executor: bool = True,
+                 log_dir: str | os.PathLike | None = None, domain_id: int | None = None):
+        self.overrides = overrides or {}
+        self.nodes = [n for n in NODES if with_executor or n[1] != "executor_node"]
+        self.log_dir = Path(log_dir or Path.cwd() / "log" / "stack")
+        self.env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+        if domain_id is not None:
+            self.env["ROS_DOMAIN_ID"] = str(domain_id)
+        self.processes: list[tuple[str, subprocess.Popen]] = []
+
+    def start(self):
+        ros2 = shutil.which("ros2")
+        if ros2 is None:
+            raise RuntimeError("no ros2 command on PATH: source env.sh first")
+        self.log_dir.mkdir(parents=True, exist_ok=True)
+        cfg = config_dir()
+        for package, executable, params in self.nodes:
+            cmd = [ros2, "run", package, executable, "--ros-args", "--params-file", str(cfg / params)]
+            for assignment in self.overrides.get(executable, []):
+                cmd += ["-p", assignment]
+            log = open(self.log_dir / f"{executable}.log", "w")
+            self.processes.append((executable, subprocess.Popen(
+                cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT, preexec_fn=_default_signals)))
+        return self
+
+    def check(self):
+        """Raise if a node has died (its log says why)."""
+        for name, proc in self.processes:
+            if proc.poll() is not None:
+                raise RuntimeError(f"{name} exited with code {proc.returncode}; see {self.log_dir / (name + '.log')}")
+
+    def stop(self):
+        for _, proc in self.processes:
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGINT)
+        deadline = time.monotonic() + 10
+        for _, proc in self.processes:
+            try:
+                proc.wait(timeout=max(0.1, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+        self.processes.clear()
+
+    def __enter__(self):
+        return self.start()
+
+    def __exit__(self, *exc):
+        self.stop()
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--no-executor", action="store_true", help="start sim, perception and policy only")
+    for _, executable, _ in NODES:
+        parser.add_argument(f"--{executable.replace('_node', '')}-arg", action="append", default=[],
+                            metavar="NAME:=VALUE", help=f"parameter override for {executable}")
+    args = parser.parse_args(argv)
+    overrides = {executable: getattr(args, f"{executable.replace('_node', '')}_arg") for _, executable, _ in NODES}
+    stack = Stack(overrides, with_executor=not args.no_executor)
+    signal.signal(signal.SIGINT, _interrupt)    # also when started in the background
+    signal.signal(signal.SIGTERM, _interrupt)
+    try:
+        stack.start()
+        print(f"started {', '.join(n for n, _ in stack.processes)}; logs in {stack.log_dir}; Ctrl-C stops them")
+        while True:
+            stack.check()
+            time.sleep(0.5)
+    except KeyboardInterrupt:
+        pass
+    except RuntimeError as exc:
+        print(f"bringup: {exc}", file=sys.stderr)
+        return 1
+    finally:
+        stack.stop()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
