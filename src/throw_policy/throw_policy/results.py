@@ -95,6 +95,8 @@ def _fmt(value) -> str:
 def _learning_curves() -> dict[str, list[dict]]:
     curves = {}
     for path in sorted((workspace() / "models").glob("*/progress.csv")):
+        if not (path.parent / "card.json").is_file():
+            continue   # still training
         with path.open() as handle:
             curves[path.parent.name] = list(csv.DictReader(handle))
     return curves
