@@ -23,6 +23,7 @@ setup(
     entry_points={
         'console_scripts': [
             'bringup = throw_bringup.bringup:main',
+            'demo = throw_bringup.demo:main',
         ],
     },
 )

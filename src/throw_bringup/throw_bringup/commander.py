@@ -1,0 +1,73 @@
+"""ThrowCommander: a plain class that hides the clients and futures of the node suite and gives
+its users verbs (start an episode, throw, wait for the outcome), after nav2's simple commander."""
+from __future__ import annotations
+
+import time
+
+from rclpy.action import ActionClient
+from rclpy.node import Node
+from rclpy.qos import QoSDurabilityPolicy, QoSProfile, QoSReliabilityPolicy, qos_profile_sensor_data
+from sensor_msgs.msg import Image
+
+from throw_interfaces.action import ThrowObject
+from throw_interfaces.msg import ThrowOutcome
+from throw_interfaces.srv import StartEpisode
+
+
+class ThrowCommander:
+    def __init__(self, node: Node, executor):
+        self.node = node
+        self.executor = executor
+        self.episode_client = node.create_client(StartEpisode, "/sim/start_episode")
+        self.throw_client = ActionClient(node, ThrowObject, "/throw_object")
+        latched = QoSProfile(depth=100, reliability=QoSReliabilityPolicy.RELIABLE,
+                             durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
+        self.outcomes: list[ThrowOutcome] = []
+        node.create_subscription(ThrowOutcome, "/sim/throw_outcome", self.outcomes.append, latched)
+        self.frames: list | None = None
+        node.create_subscription(Image, "/camera/color/image_raw", self._on_image, qos_profile_sensor_data)
+        self.feedback: list[str] = []
+
+    def _on_image(self, msg: Image):
+        if self.frames is not None and msg.encoding == "rgb8":
+            self.frames.append((msg.width, msg.height, bytes(msg.data)))
+
+    def spin_until(self, condition, timeout: float) -> bool:
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            self.executor.spin_once(timeout_sec=0.02)
+            if condition():
+                return True
+        return False
+
+    def wait_for_servers(self, timeout: float = 60.0) -> bool:
+        return self.spin_until(lambda: self.episode_client.service_is_ready() and self.throw_client.server_is_ready(),
+                               timeout)
+
+    def start_episode(self, task: int, object_set: str = "unseen", seed: int = 0, object_name: str = ""):
+        future = self.episode_client.call_async(StartEpisode.Request(task=task, object_set=object_set, seed=seed,
+                                                                     object_name=object_name))
+        if not self.spin_until(future.done, 30.0):
+            raise TimeoutError("/sim/start_episode did not answer")
+        return future.result()
+
+    def throw(self, object_id: int = 0, target_id: int = 0, timeout: float = 120.0):
+        """Send a ThrowObject goal and wait for its result (None if it was rejected)."""
+        self.feedback = []
+        goal_future = self.throw_client.send_goal_async(
+            ThrowObject.Goal(object_id=object_id, target_id=target_id),
+            feedback_callback=lambda fb: self.feedback.append(fb.feedback.phase))
+        if not self.spin_until(goal_future.done, 30.0):
+            raise TimeoutError("the executor did not answer the goal")
+        handle = goal_future.result()
+        if not handle.accepted:
+            return None
+        result_future = handle.get_result_async()
+        if not self.spin_until(result_future.done, timeout):
+            raise TimeoutError("the throw did not finish in time")
+        return result_future.result().result
+
+    def wait_outcome(self, episode: int, timeout: float = 60.0) -> ThrowOutcome | None:
+        found = lambda: next((o for o in self.outcomes if o.episode == episode), None)  # noqa: E731
+        self.spin_until(lambda: found() is not None, timeout)
+        return found()

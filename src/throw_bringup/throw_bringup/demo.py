@@ -1,0 +1,99 @@
+"""The main job: throws through the four nodes, each outcome from the sim's ground truth, a summary
+and a video of the first throw.
+
+    ros2 run throw_bringup demo [--throws 10] [--task 2] [--objects unseen] [--seed 0] [--video PATH]
+"""
+from __future__ import annotations
+
+import argparse
+import collections
+import os
+import sys
+from pathlib import Path
+
+import cv2
+import numpy as np
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+
+from .bringup import Stack
+from .commander import ThrowCommander
+
+
+def write_video(frames, path: Path, fps: float = 30.0) -> bool:
+    if not frames:
+        return False
+    width, height, _ = frames[0]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"), fps, (width, height))
+    for w, h, data in frames:
+        if (w, h) == (width, height):
+            writer.write(cv2.cvtColor(np.frombuffer(data, np.uint8).reshape(h, w, 3), cv2.COLOR_RGB2BGR))
+    writer.release()
+    return path.is_file() and path.stat().st_size > 0
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--throws", type=int, default=10)
+    parser.add_argument("--task", type=int, default=2, choices=(1, 2, 3))
+    parser.add_argument("--objects", default="unseen", help="seen, unseen, all or a catalog path")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--video", default="outputs/demo/throw.mp4")
+    parser.add_argument("--no-bringup", action="store_true", help="the nodes are already running")
+    args = parser.parse_args(argv)
+    stack = None if args.no_bringup else Stack(
+        {"policy_node": [f"task:={args.task}"]}, domain_id=int(os.environ.get("ROS_DOMAIN_ID", "42")))
+    rclpy.init()
+    node = rclpy.create_node("throw_demo")
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    counts = collections.Counter()
+    try:
+        if stack:
+            stack.start()
+        commander = ThrowCommander(node, executor)
+        print("waiting for the nodes ...", flush=True)
+        if not commander.wait_for_servers():
+            print("demo: the node suite did not come up; see log/stack/*.log", file=sys.stderr)
+            return 1
+        print(f"Task {args.task}, {args.throws} throws through sim, perception, policy and executor, "
+              f"objects: {args.objects}")
+        for i in range(args.throws):
+            if stack:
+                stack.check()
+            episode = commander.start_episode(args.task, args.objects, args.seed + i)
+            if not episode.success:
+                print(f"{i:>3} episode refused: {episode.message}")
+                counts["no_episode"] += 1
+                continue
+            commander.spin_until(lambda: False, 1.0)      # let perception see the new scene
+            commander.frames = [] if i == 0 else None
+            result = commander.throw()
+            if result is None or not result.success:
+                counts["not_thrown"] += 1
+                print(f"{i:>3} {episode.object_name:<15} not thrown: {result.message if result else 'goal rejected'}")
+                continue
+            outcome = commander.wait_outcome(episode.episode)
+            category = outcome.category if outcome else "no_outcome"
+            counts[category] += 1
+            print(f"{i:>3} {episode.object_name:<15} {category:<12} j_i {np.degrees(result.j_i):6.1f} "
+                  f"j_f {np.degrees(result.j_f):6.1f} tau {result.tau:4.2f} t_r {result.t_r:4.2f} "
+                  f"decision {1000 * result.decision_latency:5.1f} ms", flush=True)
+            if i == 0 and commander.frames is not None:
+                frames, commander.frames = commander.frames, None
+                if write_video(frames, Path(args.video)):
+                    print(f"    video of this throw: {args.video} ({len(frames)} frames)")
+        n = args.throws
+        print(f"\nsuccess {counts['success']}/{n} = {100 * counts['success'] / n:.0f}%   "
+              + ", ".join(f"{k} {v}" for k, v in sorted(counts.items()) if k != "success"))
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+        if stack:
+            stack.stop()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
