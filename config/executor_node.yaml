@@ -1,0 +1,35 @@
+# Parameters of `ros2 run throw_executor executor_node --ros-args --params-file config/executor_node.yaml`.
+executor_node:
+  ros__parameters:
+    use_sim_time: true            # every wait, the release and the trajectory stamps run on /clock
+    # The policy predicts the basket this long after its decision (ThrowPlanner's lead_time, the
+    # policy node's parameter of the same name: the two must agree). The executor starts the kernel
+    # exactly lead_time after it asked for the decision; the wind-up from the ready pose to (pan, j_i)
+    # fills that time. 1.5 s lets the widest wind-up (85 deg, ready -90 -> j_i -175) run as a cubic at
+    # 48% of 180 deg/s when the decision takes 20 ms.
+    lead_time: 1.5                # s
+    # The throw trajectory is stamped this far after the decision arrived, so that the controller
+    # receives it before it starts (it starts on arrival when the stamp has passed) and the kernel
+    # starts when planned.
+    start_margin: 0.03            # s
+    # The gripper open command is sent this long before kernel_start + t_r (0 = on time; the
+    # gripper's own latency, which the policy was trained with, stays).
+    release_advance: 0.0          # s
+    trajectory_rate: 100.0        # Hz, samples of every trajectory (positions + velocities)
+    speed_fraction: 0.5           # of 180 deg/s: every move but the wind-up and the kernel
+    windup_speed_fraction: 0.6    # of 180 deg/s: the wind-up, whose duration the lead time fixes
+    pregrasp_height: 0.15         # m above the grasp pose: approach from there, lift to there
+    table_clearance: 0.02         # m: wrist points, TCP and held object above the table top
+    obstacle_margin: 0.05         # m between the obstacle box and the arm (link radius added)
+    home_aim: [1.0, 0.0]          # m: the home pose is the ready pose aimed at this point (the sim's home)
+    gripper_open: 0.14            # m between the pads (2F-140 stroke)
+    gripper_effort: 100.0         # N
+    grasp_settle: 0.8             # s of sim time after the close command before the grasp is checked
+    min_grasp_opening: 0.01       # m: pads closer than this after closing = nothing was grasped
+    max_graspable_width: 0.13     # m: an object wider than this (short side) is not picked
+    reach_radius: 0.85            # m from the base axis: objects beyond it are not picked
+    world_model_max_age: 0.5      # s: an older world model is refused
+    position_tolerance: 0.03      # rad: a move is done when every joint is this close to its end
+    motion_timeout: 2.0           # s of sim time after a move's planned end before it counts as failed
+    stop_time: 0.2                # s: a cancelled goal brings the arm to rest this fast
+    service_timeout: 10.0         # s of wall time for /world_model and /plan_throw

@@ -1,0 +1,205 @@
+"""The executor's planning core (no ROS): the pick poses put the TCP at the grasp (FK), every planned
+trajectory keeps the UR5e limits (checked also by the simulator's own controller check), and
+trajectories through the table or the obstacle are refused."""
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from scipy.spatial.transform import Rotation
+
+from throw_executor.planning import (Box, MotionPlanner, ObjectView, PlanError, Settings, Trajectory, arm_points,
+                                     check_limits, profile_move)
+from throw_sim.config import load_config
+from throw_sim.kernel import SHOULDER
+from throw_sim.sim_runner import CommandError, TrajectoryFollower
+from throw_sim.world import grasp_point, object_extent
+
+CFG = load_config()
+PLANNER = MotionPlanner(CFG, Settings())
+ARM = CFG["robot"]["ur5e"]
+FOLLOWER = TrajectoryFollower(ARM["joint_names"], ARM["position_limit"], ARM["velocity_limit"])
+LIMIT = np.asarray(ARM["velocity_limit"])
+PICK = CFG["scene"]["pick_area"]
+LEAD, MARGIN = 1.5, 0.03   # config/executor_node.yaml
+
+
+def object_on_table(name: str, xy, yaw: float = 0.0) -> ObjectView:
+    """What a perfect perception reports for a catalog object standing at xy (as the sim places it)."""
+    spec = CFG["objects"][name]
+    low, high = object_extent(spec)
+    frame = np.array([xy[0], xy[1], -low[2]])
+    grasp = frame + grasp_point(spec, CFG["robot"])
+    grasp[:2] = xy   # top-down over the footprint centre (perception's rule)
+    quat = (Rotation.from_euler("z", yaw) * Rotation.from_euler("x", math.pi)).as_quat()
+    return ObjectView(frame + (low + high) / 2, high - low, grasp, quat)
+
+
+def basket_xy(radius, azimuth_deg):
+    a = math.radians(azimuth_deg)
+    return np.array([radius * math.cos(a), radius * math.sin(a)])
+
+
+def obstacle_before(basket) -> Box:
+    """Task 3's obstacle: on the robot-basket line, 0.30 m before the basket (sim_runner's rule)."""
+    line = basket / np.linalg.norm(basket)
+    centre = basket - line * CFG["throw"]["tasks"][3]["obstacle_before_goal"]
+    size = CFG["scene"]["obstacle"]["size"]
+    yaw = math.atan2(line[1], line[0])
+    return Box(np.array([centre[0], centre[1], size[2] / 2]), np.asarray(size, float),
+               Rotation.from_euler("z", yaw).as_quat())
+
+
+def sim_accepts(traj: Trajectory, q_start):
+    """The simulated controller's own check (throw_sim.sim_runner.TrajectoryFollower.validate)."""
+    FOLLOWER.validate(ARM["joint_names"], traj.points(), q_start)
+
+
+def peak_fraction(traj: Trajectory, until: float | None = None) -> float:
+    mask = np.ones(len(traj.times), bool) if until is None else traj.times <= until + 1e-9
+    return float(np.max(np.abs(traj.velocities[mask]) / LIMIT))
+
+
+@pytest.mark.parametrize("name", sorted(CFG["objects"]))
+def test_pick_poses_put_the_tcp_at_the_grasp_tool_down_elbow_up(name):
+    yaw = 0.7
+    obj = object_on_table(name, PICK["centre"], yaw)
+    pre, grasp = PLANNER.pick_poses(obj)
+    for q, height in ((grasp, 0.0), (pre, PLANNER.settings.pregrasp_height)):
+        pose = PLANNER.tcp_at(q)
+        assert np.allclose(pose[:3, 3], obj.grasp_position + [0, 0, height], atol=1e-3)
+        assert pose[2, 2] == pytest.approx(-1.0, abs=1e-3)                       # tool straight down
+        closing = pose[:3, 1]                                                     # the fingers' axis
+        wanted = Rotation.from_quat(obj.grasp_orientation).as_matrix()[:, 1]
+        assert abs(closing @ wanted) == pytest.approx(1.0, abs=1e-3)              # across the short side
+        points, _, _ = arm_points(PLANNER.dh, q, PLANNER.tcp_offset)
+        shoulder, elbow, wrist = points[0], points[3], points[6]   # origins of DH frames 1, 2, 3
+        along = (elbow - shoulder) @ (wrist - shoulder) / np.sum((wrist - shoulder) ** 2)
+        assert elbow[2] > shoulder[2] + along * (wrist[2] - shoulder[2]) + 0.1   # elbow up: over the shoulder-wrist line
+        assert points[:, 2].min() > 0.0
+    # the descent is short and straight: the pre-grasp is on the grasp's branch
+    assert np.max(np.abs(pre - grasp)) < math.radians(40)
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(name=st.sampled_from(sorted(CFG["objects"])),
+       dx=st.floats(-0.05, 0.05), dy=st.floats(-0.05, 0.05), yaw=st.floats(-math.pi / 2, math.pi / 2),
+       action=st.lists(st.floats(-1.0, 1.0), min_size=4, max_size=4),
+       radius=st.floats(*CFG["throw"]["goal_region"]["radius"]),
+       azimuth=st.floats(*CFG["throw"]["goal_region"]["azimuth_deg"]),
+       with_obstacle=st.booleans(), latency=st.floats(0.0, 0.05))
+def test_every_planned_trajectory_keeps_the_ur5e_limits(name, dx, dy, yaw, action, radius, azimuth, with_obstacle,
+                                                        latency):
+    obj = object_on_table(name, np.asarray(PICK["centre"]) + [dx, dy], yaw)
+    basket = basket_xy(radius, azimuth)
+    obstacle = obstacle_before(basket) if with_obstacle else None
+    home = PLANNER.home_pose()
+    pick = PLANNER.plan_pick(home, obj, basket, obstacle)
+    starts = [home, pick.pre_grasp, pick.grasp, pick.pre_grasp]
+    for traj, q0 in zip((pick.approach, pick.descend, pick.lift, pick.to_ready), starts):
+        sim_accepts(traj, q0)
+        assert peak_fraction(traj) <= 0.5 + 1e-9, traj.name
+        assert np.allclose(traj.positions[0], q0, atol=0.05) and np.allclose(traj.velocities[-1], 0.0)
+    kernel = PLANNER.kernel
+    params = kernel.params_from_action(action)
+    pan = kernel.pan_for_aim(kernel.aim_point(np.r_[basket, 0.075], np.zeros(3), params.t_r)[:2])
+    windup = LEAD - MARGIN - latency
+    throw = PLANNER.windup_and_kernel(pick.ready, params, pan, windup, held_radius=pick.held_radius, obstacle=obstacle)
+    sim_accepts(throw, pick.ready)
+    assert throw.kernel_start == pytest.approx(windup)
+    assert peak_fraction(throw, until=windup) <= 0.6 + 1e-9                     # the wind-up
+    assert peak_fraction(throw) <= kernel.velocity_margin + 1e-9                # the kernel itself
+    # the kernel part is the kernel: its start posture at kernel_start, on the 100 Hz grid, no gap
+    k_times, k_q, k_qd = kernel.trajectory(params, pan, PLANNER.dt)
+    in_kernel = throw.times > windup + 1e-9
+    assert np.allclose(throw.times[in_kernel] - windup, k_times[1:])
+    assert np.allclose(throw.positions[in_kernel], k_q[1:]) and np.allclose(throw.velocities[in_kernel], k_qd[1:])
+    at_start = np.argmin(np.abs(throw.times - windup))
+    assert np.allclose(throw.positions[at_start], k_q[0]) and np.allclose(throw.velocities[at_start], 0.0)
+    back = PLANNER.move("home", throw.end, home, obstacle=obstacle)
+    sim_accepts(back, throw.end)
+    assert peak_fraction(back) <= 0.5 + 1e-9
+
+
+def test_a_trajectory_through_the_table_is_refused():
+    home = PLANNER.home_pose()
+    down = home.copy()
+    down[SHOULDER] = math.radians(-200)           # the straight arm swung down through the table top
+    with pytest.raises(PlanError) as caught:
+        PLANNER.move("into the table", home, down)
+    assert caught.value.reason == "table" and "table" in str(caught.value)
+    # the grasp descent may take the TCP low, nothing else may: a grasp 1 cm above the table
+    obj = object_on_table("soap", PICK["centre"])
+    obj.grasp_position[2] = 0.01
+    pre, grasp = PLANNER.pick_poses(obj)
+    PLANNER.move("descend", pre, grasp, low_tcp=True)
+    with pytest.raises(PlanError, match="table"):
+        PLANNER.move("descend", pre, grasp)
+
+
+def test_a_trajectory_through_the_obstacle_is_refused():
+    obj = object_on_table("coke_can", PICK["centre"])
+    home = PLANNER.home_pose()
+    pre, _ = PLANNER.pick_poses(obj)
+    # a box around the approach's mid-point (wrist), then one right over the pick area
+    mid = PLANNER.tcp_at((home + pre) / 2)[:3, 3]
+    for centre in (mid, np.r_[obj.grasp_position[:2], 0.3]):
+        box = Box(centre, np.array([0.15, 0.10, 0.22]))
+        with pytest.raises(PlanError) as caught:
+            PLANNER.plan_pick(home, obj, (1.2, 0.1), obstacle=box)
+        assert caught.value.reason == "obstacle"
+    # and in the throwing plane: the kernel's swing
+    kernel = PLANNER.kernel
+    params = kernel.params_from_action([0, 0, 0, 0])
+    pan = kernel.pan_for_aim((1.2, 0.1))
+    ready = PLANNER.ready_pose((1.2, 0.1))
+    swing = kernel.tcp_position(kernel.joint_positions(pan, (params.j_i + params.j_f) / 2))
+    with pytest.raises(PlanError, match="obstacle"):
+        PLANNER.windup_and_kernel(ready, params, pan, 1.4, obstacle=Box(swing, np.array([0.1, 0.1, 0.1])))
+    # the real Task 3 obstacle is clear of everything
+    PLANNER.windup_and_kernel(ready, params, pan, 1.4, obstacle=obstacle_before(np.array([1.2, 0.1])))
+
+
+def test_limits_are_checked_as_the_controller_checks_them():
+    q0 = PLANNER.home_pose()
+    fast = profile_move("fast", q0, q0 + np.r_[0, 0, 0, 0, 0, 2.0], 0.5, 0.01)   # peak 7.5 rad/s
+    with pytest.raises(PlanError, match="limits|rad/s") as caught:
+        check_limits(fast, q0, PLANNER.position_limit, PLANNER.velocity_limit)
+    assert caught.value.reason == "limits"
+    with pytest.raises(CommandError):
+        sim_accepts(fast, q0)
+    beyond = profile_move("beyond", q0, q0 + np.r_[0, 0, 3.5, 0, 0, 0], 5.0, 0.01)   # elbow past 180 deg
+    with pytest.raises(PlanError, match="beyond"):
+        check_limits(beyond, q0, PLANNER.position_limit, PLANNER.velocity_limit)
+    slow = profile_move("slow", q0, q0 + np.r_[0.3, 0, 0, 0, 0, 0.5], 2.0, 0.01)
+    check_limits(slow, q0, PLANNER.position_limit, PLANNER.velocity_limit)
+    sim_accepts(slow, q0)
+
+
+def test_a_wind_up_too_short_for_the_lead_time_is_refused():
+    kernel = PLANNER.kernel
+    params = kernel.params_from_action([-1, 0, 0, 0])        # j_i = -175 deg: the widest wind-up
+    ready = PLANNER.ready_pose((1.2, 0.0))
+    with pytest.raises(PlanError) as caught:
+        PLANNER.windup_and_kernel(ready, params, kernel.pan_for_aim((1.2, 0.0)), 0.6)
+    assert caught.value.reason == "too_fast" and "lead time" in str(caught.value)
+
+
+def test_bad_grasps_and_parameters_are_refused():
+    obj = object_on_table("apple", PICK["centre"])
+    obj.grasp_orientation = np.array([0.0, 0.0, 0.0, 1.0])   # tool z up
+    with pytest.raises(PlanError, match="top-down"):
+        PLANNER.pick_poses(obj)
+    far = object_on_table("apple", (1.5, 0.0))
+    with pytest.raises(PlanError) as caught:
+        PLANNER.pick_poses(far)
+    assert caught.value.reason == "ik"
+    kernel = PLANNER.kernel
+    good = kernel.params_from_action([0, 0, 0, 0])
+    ready = PLANNER.ready_pose((1.2, 0.0))
+    for bad in (good.__class__(good.j_i, good.j_f, good.tau, good.tau + 0.1),       # released after the end
+                good.__class__(good.j_i, good.j_f, 0.1, 0.05),                     # faster than the shoulder goes
+                good.__class__(float("nan"), good.j_f, good.tau, good.t_r)):
+        with pytest.raises(PlanError):
+            PLANNER.windup_and_kernel(ready, bad, 0.0, 1.4)

@@ -1,0 +1,517 @@
+"""executor_node: grasps a tracked object and throws it (a thin adapter over MotionPlanner).
+
+Serves the /throw_object action (throw_interfaces/action/ThrowObject). For a goal it reads the
+world model (/world_model), plans the pick (planning.MotionPlanner), picks the object, lifts it,
+goes to the ready pose aimed at the target and asks the policy for the throw (/plan_throw). The
+kernel starts exactly ``lead_time`` after that request (the policy predicted the basket to then):
+the wind-up and the kernel go out as ONE JointTrajectory stamped to start shortly after the answer,
+and the gripper open command is sent at kernel_start + t_r from the /clock callback (each sim step).
+Then the arm goes home. Feedback names the phase: planning | grasping | lifting | aiming | throwing |
+returning. Publishes trajectory_msgs/JointTrajectory on /arm/joint_trajectory and GripperCommand on
+/gripper/command; reads /joint_states and /clock. A cancelled goal brings the arm to rest where it is
+(a trajectory holding the current position) and keeps the object in the hand. Every wait is on the
+sim clock, with a timeout; the execute callback is a coroutine on a reentrant callback group, so
+waiting never blocks the callbacks it waits for (spin it with a MultiThreadedExecutor).
+"""
+from __future__ import annotations
+
+import math
+import threading
+import time
+
+import numpy as np
+import rclpy
+from builtin_interfaces.msg import Duration, Time
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.clock import Clock as RosClock
+from rclpy.clock import ClockType
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.task import Future
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from throw_interfaces.action import ThrowObject
+from throw_interfaces.msg import GripperCommand
+from throw_interfaces.srv import GetWorldModel, PlanThrow
+from throw_sim.config import load_config
+from throw_sim.kernel import KernelParams, ThrowKernel
+
+from .planning import Box, MotionPlanner, ObjectView, PlanError, Settings, Trajectory
+
+NOT_OBJECTS = ("basket", "obstacle")
+PHASES = ("planning", "grasping", "lifting", "aiming", "throwing", "returning")
+FINGERS = ("left_finger_joint", "right_finger_joint")
+
+# name: (default, description, range or None)
+PARAMETERS = {
+    "lead_time": (1.5, "s from the decision to the kernel's start (the policy's lead_time)", (0.3, 5.0)),
+    "start_margin": (0.03, "s between the decision's arrival and the throw trajectory's stamp", (0.0, 0.5)),
+    "release_advance": (0.0, "s the open command is sent before kernel_start + t_r", (0.0, 0.2)),
+    "trajectory_rate": (100.0, "Hz, samples of every trajectory", (10.0, 500.0)),
+    "speed_fraction": (0.5, "share of the joint speed limit for every move but wind-up and kernel", (0.05, 1.0)),
+    "windup_speed_fraction": (0.6, "share of the joint speed limit for the wind-up", (0.05, 1.0)),
+    "pregrasp_height": (0.15, "m above the grasp pose for the approach and the lift", (0.03, 0.5)),
+    "table_clearance": (0.02, "m the wrist points, TCP and held object keep above the table", (0.0, 0.3)),
+    "obstacle_margin": (0.05, "m between the obstacle and the arm (link radius added)", (0.0, 0.5)),
+    "home_aim": ([1.0, 0.0], "m: the home pose is the ready pose aimed at this point", None),
+    "gripper_open": (0.14, "m between the pads when open", (0.0, 0.14)),
+    "gripper_effort": (100.0, "N, grasp force", (0.0, 500.0)),
+    "grasp_settle": (0.8, "s of sim time after closing before the grasp is checked", (0.05, 5.0)),
+    "min_grasp_opening": (0.01, "m: pads closer than this after closing = nothing grasped", (0.0, 0.14)),
+    "max_graspable_width": (0.13, "m: objects wider than this (short side) are not picked", (0.0, 0.14)),
+    "reach_radius": (0.85, "m from the base axis: objects beyond are not picked", (0.1, 2.0)),
+    "world_model_max_age": (0.5, "s: an older world model is refused", (0.01, 10.0)),
+    "position_tolerance": (0.03, "rad: a move is done when every joint is this close to its end", (0.001, 0.5)),
+    "motion_timeout": (2.0, "s of sim time after a move's planned end before it has failed", (0.1, 30.0)),
+    "stop_time": (0.2, "s in which a cancelled goal brings the arm to rest", (0.05, 2.0)),
+    "service_timeout": (10.0, "s of wall time for /world_model and /plan_throw", (0.1, 120.0)),
+}
+
+
+def to_seconds(stamp) -> float:
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+def to_time(seconds: float) -> Time:
+    sec = int(math.floor(seconds))
+    return Time(sec=sec, nanosec=min(999_999_999, int(round((seconds - sec) * 1e9))))
+
+
+def to_duration(seconds: float) -> Duration:
+    sec = int(math.floor(seconds))
+    return Duration(sec=sec, nanosec=min(999_999_999, int(round((seconds - sec) * 1e9))))
+
+
+class Stop(Exception):
+    """Ends a goal: kind 'cancel' (the client cancelled) or 'fail' (refused or failed; message says why)."""
+
+    def __init__(self, kind: str, message: str):
+        super().__init__(message)
+        self.kind = kind
+
+
+class _Wait:
+    """A condition the execute coroutine waits for; resolved from the clock, joint state or watchdog
+    callbacks with 'done', 'cancel' or 'timeout'."""
+
+    def __init__(self, done, sim_deadline: float, wall_deadline: float, goal_handle):
+        self.done, self.sim_deadline, self.wall_deadline, self.goal_handle = done, sim_deadline, wall_deadline, goal_handle
+        self.future = Future()
+
+
+class ExecutorNode(Node):
+    def __init__(self, **kwargs):
+        super().__init__("executor_node", **kwargs)
+        for name, (default, description, bounds) in PARAMETERS.items():
+            descriptor = ParameterDescriptor(description=description)
+            if bounds is not None:
+                descriptor.floating_point_range = [FloatingPointRange(from_value=bounds[0], to_value=bounds[1])]
+            self.declare_parameter(name, default, descriptor)
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        self.cfg = load_config()
+        self.kernel = ThrowKernel(self.cfg["robot"], self.cfg["throw"])
+        self.joint_names = list(self.cfg["robot"]["ur5e"]["joint_names"])
+        self.group = ReentrantCallbackGroup()
+        self.lock = threading.Lock()
+        self.waits: list[_Wait] = []
+        self.joint_state: JointState | None = None
+        self.joint_state_time = -math.inf
+        self.sim_now: float | None = None
+        self.release_at: float | None = None     # sim time to send the open command
+        self.release_sent: float | None = None   # sim time it was sent
+        self.busy = False
+        self.holding = False                     # the gripper closed on the object and has not opened
+        self.last_throw: dict = {}               # timings of the last goal (sim seconds), for tests and logs
+
+        self.trajectory_pub = self.create_publisher(JointTrajectory, "/arm/joint_trajectory", 10)
+        self.gripper_pub = self.create_publisher(GripperCommand, "/gripper/command", 10)
+        self.create_subscription(JointState, "/joint_states", self._on_joint_state, 10, callback_group=self.group)
+        self.create_subscription(Clock, "/clock", self._on_clock, 10, callback_group=self.group)
+        self.world_client = self.create_client(GetWorldModel, "/world_model", callback_group=self.group)
+        self.plan_client = self.create_client(PlanThrow, "/plan_throw", callback_group=self.group)
+        self.action_server = ActionServer(self, ThrowObject, "/throw_object", execute_callback=self._execute,
+                                          goal_callback=self._on_goal, cancel_callback=self._on_cancel,
+                                          callback_group=self.group)
+        # Wall-clock watchdog: timeouts when the sim clock stops, and the release off sim time.
+        self.watchdog = self.create_timer(0.01, self._on_watchdog, callback_group=self.group,
+                                          clock=RosClock(clock_type=ClockType.STEADY_TIME))
+        self.get_logger().info(f"executor_node up: serving /throw_object (lead time {self._p('lead_time')} s)")
+
+    # --- parameters -----------------------------------------------------------------------------
+    def _p(self, name):
+        return self.get_parameter(name).value
+
+    def _on_set_parameters(self, params) -> SetParametersResult:
+        for p in params:
+            if p.name == "home_aim" and (len(p.value) != 2 or math.hypot(*p.value) < 0.3):
+                return SetParametersResult(successful=False, reason="home_aim must be 2 numbers, at least 0.3 m out")
+            if p.name == "use_sim_time" and self.busy:
+                return SetParametersResult(successful=False, reason="not while a goal runs")
+        return SetParametersResult(successful=True)
+
+    def _planner(self) -> MotionPlanner:
+        settings = Settings(rate=self._p("trajectory_rate"), speed_fraction=self._p("speed_fraction"),
+                            windup_speed_fraction=self._p("windup_speed_fraction"),
+                            pregrasp_height=self._p("pregrasp_height"), table_clearance=self._p("table_clearance"),
+                            obstacle_margin=self._p("obstacle_margin"), home_aim=tuple(self._p("home_aim")))
+        return MotionPlanner(self.cfg, settings, self.kernel)
+
+    # --- inputs ---------------------------------------------------------------------------------
+    def _sim_time(self) -> bool:
+        return bool(self._p("use_sim_time"))
+
+    def _now(self) -> float:
+        if self._sim_time():
+            return self.sim_now if self.sim_now is not None else -math.inf
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    def _on_clock(self, msg: Clock):
+        t = to_seconds(msg.clock)
+        self.sim_now = t if self.sim_now is None else max(self.sim_now, t)
+        self._check_release(t)
+        self._check_waits()
+
+    def _on_joint_state(self, msg: JointState):
+        self.joint_state, self.joint_state_time = msg, to_seconds(msg.header.stamp)
+        self._check_waits()
+
+    def _on_watchdog(self):
+        if not self._sim_time():
+            self._check_release(self._now())
+        self._check_waits()
+
+    def _check_release(self, t: float):
+        """Send the open command at the first clock tick at or after the release time."""
+        with self.lock:
+            if self.release_at is None or t < self.release_at:
+                return
+            self.gripper_pub.publish(GripperCommand(position=float(self._p("gripper_open")),
+                                                    max_effort=float(self._p("gripper_effort"))))
+            self.release_sent, self.release_at, self.holding = t, None, False
+
+    def _check_waits(self):
+        now, wall = self._now(), time.monotonic()
+        finished = []
+        with self.lock:
+            for w in list(self.waits):
+                if w.done():
+                    outcome = "done"
+                elif w.goal_handle is not None and w.goal_handle.is_cancel_requested:
+                    outcome = "cancel"
+                elif now > w.sim_deadline or wall > w.wall_deadline:
+                    outcome = "timeout"
+                else:
+                    continue
+                self.waits.remove(w)
+                finished.append((w, outcome))
+        for w, outcome in finished:
+            w.future.set_result(outcome)
+
+    def _arm(self):
+        """Arm positions and velocities (6,) in the arm's joint order, from the last /joint_states."""
+        msg = self.joint_state
+        if msg is None:
+            raise Stop("fail", "no /joint_states received: is the robot (sim_node) running?")
+        try:
+            index = [msg.name.index(n) for n in self.joint_names]
+        except ValueError:
+            raise Stop("fail", f"/joint_states lacks the arm joints {self.joint_names}") from None
+        q = np.array([msg.position[i] for i in index], dtype=float)
+        qd = np.array([msg.velocity[i] for i in index], dtype=float) if len(msg.velocity) == len(msg.name) \
+            else np.zeros(6)
+        return q, qd
+
+    def _finger_opening(self) -> float | None:
+        msg = self.joint_state
+        if msg is None or not all(n in msg.name for n in FINGERS):
+            return None
+        return float(sum(msg.position[msg.name.index(n)] for n in FINGERS))
+
+    # --- action ---------------------------------------------------------------------------------
+    def _on_goal(self, goal_request) -> GoalResponse:
+        with self.lock:
+            if self.busy:
+                self.get_logger().warning("goal rejected: a throw is already running")
+                return GoalResponse.REJECT
+            self.busy = True
+        return GoalResponse.ACCEPT
+
+    def _on_cancel(self, goal_handle) -> CancelResponse:
+        self.get_logger().info("cancel requested: the arm will stop and keep the object")
+        return CancelResponse.ACCEPT
+
+    async def _execute(self, goal_handle):
+        result = ThrowObject.Result()
+        timing = self.last_throw = {"accepted": self._now()}
+        phase = ["planning"]
+        try:
+            await self._throw(goal_handle, result, timing, phase)
+            goal_handle.succeed()
+            result.success = True
+        except Stop as stop:
+            with self.lock:
+                self.release_at = None   # a pending release is called off: the object stays in the hand
+                holding = self.holding
+            if phase[0] != "planning":
+                self._hold()
+            result.success = False
+            result.message = (f"{'cancelled' if stop.kind == 'cancel' else 'failed'} while {phase[0]}: {stop}; arm "
+                              f"{'stopped' if phase[0] != 'planning' else 'not moved'}, "
+                              f"{'object kept in the hand' if holding else 'no object in the hand'}")
+            self.get_logger().warning(result.message)
+            if stop.kind == "cancel" and goal_handle.is_cancel_requested:
+                goal_handle.canceled()
+            else:
+                goal_handle.abort()
+        finally:
+            timing["finished"] = self._now()
+            with self.lock:
+                self.busy = False
+        return result
+
+    def _feedback(self, goal_handle, phase: list, name: str, progress: float):
+        phase[0] = name
+        goal_handle.publish_feedback(ThrowObject.Feedback(phase=name, progress=float(progress)))
+
+    async def _throw(self, goal_handle, result, timing, phase):
+        request = goal_handle.request
+        planner = self._planner()
+        # planning: the world model, the object, the target, the obstacle, the whole pick
+        self._feedback(goal_handle, phase, "planning", 0.0)
+        world = await self._call(goal_handle, self.world_client, GetWorldModel.Request(), "/world_model")
+        obj, held_label, target, obstacle = self._select(world, request)
+        q_now, _ = self._arm()
+        try:
+            pick = planner.plan_pick(q_now, obj, target[0][:2], obstacle)
+            # Aim the ready pose where the target will be when the arm gets there.
+            eta = sum(t.duration for t in (pick.approach, pick.descend, pick.lift, pick.to_ready)) \
+                + self._p("grasp_settle")
+            aim = target[0][:2] + target[1][:2] * eta
+            pick = planner.plan_pick(q_now, obj, aim, obstacle)
+        except PlanError as exc:
+            raise Stop("fail", f"pick of the {held_label} refused ({exc.reason}): {exc}") from None
+        timing["planned"] = self._now()
+
+        # grasping
+        self._feedback(goal_handle, phase, "grasping", 0.05)
+        self._gripper(self._p("gripper_open"))
+        await self._move(goal_handle, planner, "approach", pick.pre_grasp, obstacle=obstacle)
+        await self._move(goal_handle, planner, "descend", pick.grasp, obstacle=obstacle, low_tcp=True)
+        self._gripper(0.0)
+        await self._sleep(goal_handle, self._p("grasp_settle"))
+        opening = self._finger_opening()
+        if opening is None or opening < self._p("min_grasp_opening"):
+            self._gripper(self._p("gripper_open"))
+            raise Stop("fail", f"the fingers closed on nothing (pads {opening if opening is not None else float('nan'):.3f}"
+                               f" m apart): the {held_label} was not grasped")
+        self.holding = True
+        timing["grasped"] = self._now()
+
+        # lifting
+        self._feedback(goal_handle, phase, "lifting", 0.35)
+        await self._move(goal_handle, planner, "lift", pick.pre_grasp, obstacle=obstacle, low_tcp=True)
+
+        # aiming: the ready pose, then the decision
+        self._feedback(goal_handle, phase, "aiming", 0.5)
+        await self._move(goal_handle, planner, "to_ready", pick.ready, held_radius=pick.held_radius, obstacle=obstacle)
+        t_request = self._now()
+        plan_request = PlanThrow.Request(object_id=int(request.object_id), target_id=int(request.target_id))
+        plan = await self._call(goal_handle, self.plan_client, plan_request, "/plan_throw")
+        t_answer = self._now()
+        timing.update(decision=t_request, answer=t_answer)
+        result.decision_latency = float(t_answer - t_request)
+        if not plan.success:
+            raise Stop("fail", f"the policy refused: {plan.message}")
+        params = KernelParams(float(plan.j_i), float(plan.j_f), float(plan.tau), float(plan.t_r))
+        result.j_i, result.j_f, result.tau, result.t_r, result.pan = params.j_i, params.j_f, params.tau, params.t_r, \
+            float(plan.pan)
+        kernel_start = t_request + self._p("lead_time")
+        start = t_answer + self._p("start_margin")
+        q_now, _ = self._arm()
+        try:
+            throw = planner.windup_and_kernel(q_now, params, float(plan.pan), kernel_start - start,
+                                              held_radius=pick.held_radius, obstacle=obstacle)
+        except PlanError as exc:
+            raise Stop("fail", f"throw refused ({exc.reason}): {exc}") from None
+
+        # throwing: ONE trajectory, wind-up then kernel; the release from the clock callback
+        self._feedback(goal_handle, phase, "throwing", 0.65)
+        timing.update(trajectory_start=start, kernel_start=kernel_start, release_planned=kernel_start + params.t_r)
+        with self.lock:
+            self.release_sent = None
+            self.release_at = kernel_start + params.t_r - self._p("release_advance")
+        await self._run(goal_handle, throw, stamp=start)
+        with self.lock:
+            sent, self.release_at = self.release_sent, None
+        if sent is None:
+            raise Stop("fail", "the kernel ended before the release was commanded")
+        timing["release_sent"] = sent
+        result.release_commanded = to_time(sent)
+
+        # returning
+        self._feedback(goal_handle, phase, "returning", 0.9)
+        await self._move(goal_handle, planner, "home", planner.home_pose(), obstacle=obstacle)
+        timing["home"] = self._now()
+        self._feedback(goal_handle, phase, "returning", 1.0)
+        result.message = (f"thrown: kernel started at {kernel_start:.3f} s (sim), open commanded "
+                          f"{sent - kernel_start:.3f} s into it (t_r {params.t_r:.3f} s), cycle "
+                          f"{timing['home'] - timing['accepted']:.2f} s")
+        self.get_logger().info(result.message)
+
+    def _select(self, world, request):
+        """(object view, its label, (target position, velocity), obstacle box or None)."""
+        age = self._now() - to_seconds(world.header.stamp)
+        if age > self._p("world_model_max_age"):
+            raise Stop("fail", f"the world model is {age:.3f} s old (limit {self._p('world_model_max_age')} s)")
+        objects = [o for o in world.objects if o.label not in NOT_OBJECTS]
+        if request.object_id:
+            chosen = next((o for o in objects if o.id == request.object_id), None)
+            if chosen is None:
+                raise Stop("fail", f"no graspable track has id {request.object_id}")
+        else:
+            candidates = sorted((o for o in objects if o.tracked and self._graspable(o) is None), key=lambda o: o.id)
+            if not candidates:
+                reasons = "; ".join(f"{o.label} {o.id}: {self._graspable(o) or 'not seen now'}" for o in objects)
+                raise Stop("fail", f"no graspable object in the world model ({reasons or 'no objects'})")
+            chosen = candidates[0]
+        why = self._graspable(chosen)
+        if why is not None:
+            raise Stop("fail", f"{chosen.label} {chosen.id} cannot be picked: {why}")
+        target_id = request.target_id or world.basket_id
+        target = next((o for o in world.objects if o.id == target_id), None) if target_id else None
+        if target is None:
+            raise Stop("fail", "the world model has no basket" if not request.target_id
+                       else f"no track has id {request.target_id}")
+        if not target.tracked or (target_id == world.basket_id and not world.basket_tracked):
+            raise Stop("fail", f"the target (id {target.id}) is not seen now")
+        obstacle = next((o for o in world.objects if o.label == "obstacle" and o.tracked), None)
+        box = None if obstacle is None else Box(
+            np.array([obstacle.pose.position.x, obstacle.pose.position.y, obstacle.pose.position.z]),
+            np.array([obstacle.size.x, obstacle.size.y, obstacle.size.z]),
+            np.array([obstacle.pose.orientation.x, obstacle.pose.orientation.y, obstacle.pose.orientation.z,
+                      obstacle.pose.orientation.w]))
+        g = chosen.grasp_pose
+        view = ObjectView(np.array([chosen.pose.position.x, chosen.pose.position.y, chosen.pose.position.z]),
+                          np.array([chosen.size.x, chosen.size.y, chosen.size.z]),
+                          np.array([g.position.x, g.position.y, g.position.z]),
+                          np.array([g.orientation.x, g.orientation.y, g.orientation.z, g.orientation.w]))
+        goal = (np.array([target.pose.position.x, target.pose.position.y, target.pose.position.z]),
+                np.array([target.velocity.x, target.velocity.y, 0.0]))
+        return view, f"{chosen.label} (id {chosen.id})", goal, box
+
+    def _graspable(self, track) -> str | None:
+        """None when the track can be picked, else why not."""
+        o = track.grasp_pose.orientation
+        if math.sqrt(o.x ** 2 + o.y ** 2 + o.z ** 2 + o.w ** 2) < 0.5:
+            return "no grasp pose"
+        if min(track.size.x, track.size.y) > self._p("max_graspable_width"):
+            return f"{min(track.size.x, track.size.y):.3f} m wide, over {self._p('max_graspable_width')} m"
+        if math.hypot(track.grasp_pose.position.x, track.grasp_pose.position.y) > self._p("reach_radius"):
+            return "out of reach"
+        return None
+
+    # --- motions --------------------------------------------------------------------------------
+    def _gripper(self, opening: float):
+        self.gripper_pub.publish(GripperCommand(position=float(opening), max_effort=float(self._p("gripper_effort"))))
+
+    def _publish(self, traj: Trajectory, stamp: float | None = None):
+        msg = JointTrajectory(joint_names=self.joint_names)
+        if stamp is not None:
+            msg.header.stamp = to_time(stamp)
+        msg.points = [JointTrajectoryPoint(positions=[float(v) for v in q], velocities=[float(v) for v in qd],
+                                           time_from_start=to_duration(t)) for t, q, qd in traj.points()]
+        self.trajectory_pub.publish(msg)
+
+    async def _move(self, goal_handle, planner, name, target, **checks):
+        """A checked move from where the arm is now to ``target``, executed and waited for."""
+        q_now, _ = self._arm()
+        try:
+            traj = planner.move(name, q_now, target, **checks)
+        except PlanError as exc:
+            raise Stop("fail", f"{name} refused ({exc.reason}): {exc}") from None
+        await self._run(goal_handle, traj)
+
+    async def _run(self, goal_handle, traj: Trajectory, stamp: float | None = None):
+        start = self._now() if stamp is None else stamp
+        end = start + traj.duration
+        target, tolerance = traj.end, self._p("position_tolerance")
+        self._publish(traj, stamp)
+
+        def arrived():
+            if self._now() < end or self.joint_state_time < end:
+                return False
+            try:
+                q, _ = self._arm()
+            except Stop:
+                return False
+            return bool(np.max(np.abs(q - target)) < tolerance)
+
+        outcome = await self._wait(goal_handle, arrived, end + self._p("motion_timeout"),
+                                   30.0 + 10.0 * traj.duration)
+        if outcome == "timeout":
+            q, _ = self._arm()
+            raise Stop("fail", f"{traj.name} did not arrive: {np.degrees(np.max(np.abs(q - target))):.1f} deg off "
+                               f"{self._p('motion_timeout')} s after its planned end")
+
+    async def _sleep(self, goal_handle, seconds: float):
+        end = self._now() + seconds
+        await self._wait(goal_handle, lambda: self._now() >= end, math.inf, 30.0 + 10.0 * seconds)
+
+    async def _call(self, goal_handle, client, request, name: str):
+        timeout = self._p("service_timeout")
+        if not client.service_is_ready():
+            if await self._wait(goal_handle, client.service_is_ready, math.inf, timeout) == "timeout":
+                raise Stop("fail", f"the {name} service is not available")
+        future = client.call_async(request)
+        if await self._wait(goal_handle, future.done, math.inf, timeout) == "timeout":
+            client.remove_pending_request(future)
+            raise Stop("fail", f"no answer from {name} within {timeout} s")
+        return future.result()
+
+    async def _wait(self, goal_handle, done, sim_deadline: float, wall_timeout: float) -> str:
+        """Wait until done() (checked on every clock tick and joint state), the goal is cancelled
+        (raises Stop('cancel')) or a deadline passes ('timeout')."""
+        w = _Wait(done, sim_deadline, time.monotonic() + wall_timeout, goal_handle)
+        with self.lock:
+            self.waits.append(w)
+        self._check_waits()
+        outcome = await w.future
+        if outcome == "cancel":
+            raise Stop("cancel", "the goal was cancelled")
+        return outcome
+
+    def _hold(self):
+        """Bring the arm to rest near where it is: one point ``stop_time`` ahead, halfway along the
+        current velocity (a linear slow-down), at rest."""
+        try:
+            q, qd = self._arm()
+        except Stop:
+            return
+        stop = self._p("stop_time")
+        limit = np.asarray(self.cfg["robot"]["ur5e"]["position_limit"], dtype=float)
+        q_stop = np.clip(q + qd * stop / 2, -limit, limit)
+        self._publish(Trajectory("hold", np.array([stop]), q_stop[None, :], np.zeros((1, 6))))
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = ExecutorNode()
+        executor = MultiThreadedExecutor(num_threads=3)
+        executor.add_node(node)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

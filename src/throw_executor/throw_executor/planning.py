@@ -1,0 +1,395 @@
+"""Pick-and-throw motion planning in joint space for the UR5e (ROS-free, no simulator).
+
+From a tracked object (position, size, top-down grasp pose) and a target, the planner builds the
+joint trajectories the executor sends, each sampled at ``rate`` Hz with velocities:
+
+    home/ready -> pre-grasp (``pregrasp_height`` above the grasp) -> grasp -> [close] -> lift
+    -> ready pose (the kernel's throwing posture, shoulder at ``ready_shoulder_deg``, aimed at the
+    target) -> wind-up to the kernel's start (pan, j_i) -> the kernel -> home.
+
+The pick poses come from the DH inverse kinematics (``throw_sim.kinematics``) seeded on the
+elbow-up, tool-down branch. Every move but the kernel is a minimum-jerk (quintic) profile whose
+duration keeps every joint under ``speed_fraction`` of its limit; the wind-up's duration is fixed by
+the policy's lead time (it must end when the kernel starts), so it is a cubic (peak 1.5 x the mean
+speed instead of the quintic's 1.875) and is refused above ``windup_speed_fraction``. The wind-up and
+the kernel form ONE trajectory, so there is no gap between them.
+
+Every trajectory is checked before it is sent: the UR5e position and speed limits (the points, the
+speeds implied between them, and the cubic Hermite curve a joint trajectory controller draws through
+points with velocities), the table (every sampled wrist point and the TCP at least
+``table_clearance`` above it, the held object included; only the descent to and the lift from the
+grasp may take the TCP lower) and the obstacle box (every link, the hand and the held object at
+least ``obstacle_margin`` away). A refused plan raises PlanError with the reason.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from throw_sim.kernel import KernelParams, ThrowKernel
+from throw_sim.kinematics import IKError, forward_kinematics, inverse_kinematics, tool_pose
+
+QUINTIC_PEAK = 1.875   # peak speed of a rest-to-rest quintic / mean speed
+CUBIC_PEAK = 1.5       # the same for a rest-to-rest cubic
+HERMITE_SAMPLES = 8    # where the Hermite curve between two points is checked (as the sim does)
+
+# The elbow-up, tool-down branch over the pick area (angles in degrees; pan is added per object):
+# upper arm leaning forward, elbow bent up, wrist turning the tool straight down.
+PICK_SEED_DEG = (180.0, -80.0, 100.0, -110.0, -90.0, 0.0)
+
+
+class PlanError(ValueError):
+    """A motion the executor will not send; ``reason`` is one short word, the message says why."""
+
+    REASONS = ("ik", "limits", "table", "obstacle", "too_fast", "bad_input")
+
+    def __init__(self, reason: str, message: str):
+        super().__init__(message)
+        self.reason = reason
+
+
+@dataclass
+class Settings:
+    """What the executor's planning depends on (config/executor_node.yaml holds the node's values)."""
+
+    rate: float = 100.0                  # Hz: trajectory samples
+    speed_fraction: float = 0.5          # of each joint's limit, for every move but wind-up and kernel
+    windup_speed_fraction: float = 0.6   # of the limit, for the wind-up (its duration is fixed)
+    min_move_duration: float = 0.6       # s, the shortest move
+    pregrasp_height: float = 0.15        # m above the grasp pose: approach and lift
+    table_clearance: float = 0.02        # m: TCP, wrist points and held object above the table top
+    obstacle_margin: float = 0.05        # m between the obstacle box and the arm, hand or held object
+    home_aim: tuple[float, float] = (1.0, 0.0)   # the home pose is the ready pose aimed here
+
+
+@dataclass
+class ObjectView:
+    """What the executor needs of a tracked object (base_link, metres)."""
+
+    position: np.ndarray                 # box centre
+    size: np.ndarray                     # full extents along the box's axes
+    grasp_position: np.ndarray           # TCP position of the top-down grasp
+    grasp_orientation: np.ndarray        # xyzw, tool z down
+
+    def held_radius(self) -> float:
+        """Radius around the TCP that contains the object once it is held (its box's far corner
+        from the grasp point): the clearance the held object needs."""
+        half = np.asarray(self.size, dtype=float) / 2
+        below = float(self.grasp_position[2] - (self.position[2] - half[2]))
+        above = float((self.position[2] + half[2]) - self.grasp_position[2])
+        offset = np.asarray(self.grasp_position[:2], dtype=float) - np.asarray(self.position[:2], dtype=float)
+        horizontal = float(np.linalg.norm(offset)) + float(np.linalg.norm(half[:2]))
+        return math.hypot(horizontal, max(below, above, 0.0))
+
+
+@dataclass
+class Box:
+    """An oriented box (the obstacle), base_link."""
+
+    centre: np.ndarray
+    size: np.ndarray
+    orientation: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 0.0, 1.0]))   # xyzw
+
+    def distance(self, points: np.ndarray) -> np.ndarray:
+        """Distance of each point (N, 3) from the box (0 inside)."""
+        rot = Rotation.from_quat(np.asarray(self.orientation, dtype=float)).as_matrix()
+        local = (np.atleast_2d(points) - np.asarray(self.centre, dtype=float)) @ rot
+        outside = np.maximum(np.abs(local) - np.asarray(self.size, dtype=float) / 2, 0.0)
+        return np.linalg.norm(outside, axis=1)
+
+
+@dataclass
+class Trajectory:
+    """Joint samples from the trajectory's start (the first at ``times[0] > 0``; the controller
+    starts from where the arm is)."""
+
+    name: str
+    times: np.ndarray                    # (N,) s
+    positions: np.ndarray                # (N, 6) rad
+    velocities: np.ndarray               # (N, 6) rad/s
+    kernel_start: float | None = None    # s from the start: where the kernel begins (the throw only)
+
+    @property
+    def duration(self) -> float:
+        return float(self.times[-1])
+
+    @property
+    def end(self) -> np.ndarray:
+        return self.positions[-1]
+
+    def points(self):
+        """[(time_from_start, positions, velocities), ...]"""
+        return [(float(t), q, qd) for t, q, qd in zip(self.times, self.positions, self.velocities)]
+
+
+@dataclass
+class PickPlan:
+    pre_grasp: np.ndarray                # joint positions 15 cm above the grasp, tool down
+    grasp: np.ndarray                    # at the grasp pose
+    ready: np.ndarray                    # the ready pose aimed at the target
+    approach: Trajectory                 # from where the arm is to the pre-grasp
+    descend: Trajectory
+    lift: Trajectory
+    to_ready: Trajectory
+    held_radius: float
+
+
+# --- profiles ------------------------------------------------------------------------------------
+def _sample_times(duration: float, dt: float) -> np.ndarray:
+    """dt, 2 dt, ..., duration (the end exactly; no sample at 0)."""
+    n = max(1, int(math.ceil(duration / dt - 1e-9)))
+    times = np.arange(1, n + 1) * dt
+    times[-1] = duration
+    return times
+
+
+def profile_move(name: str, q0, q1, duration: float, dt: float, kind: str = "quintic") -> Trajectory:
+    """Rest-to-rest move from q0 to q1 in ``duration`` seconds: minimum-jerk quintic or cubic."""
+    q0, q1 = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
+    times = _sample_times(duration, dt)
+    s = times / duration
+    if kind == "quintic":
+        shape, rate = 10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5, (30 * s ** 2 - 60 * s ** 3 + 30 * s ** 4) / duration
+    elif kind == "cubic":
+        shape, rate = 3 * s ** 2 - 2 * s ** 3, (6 * s - 6 * s ** 2) / duration
+    else:
+        raise ValueError(f"unknown profile {kind!r}")
+    positions = q0 + np.outer(shape, q1 - q0)
+    velocities = np.outer(rate, q1 - q0)
+    return Trajectory(name, times, positions, velocities)
+
+
+def move_duration(q0, q1, velocity_limit, fraction: float, minimum: float, dt: float,
+                  peak: float = QUINTIC_PEAK) -> float:
+    """Shortest duration (a whole number of samples, at least ``minimum``) keeping the profile's
+    peak speed under ``fraction`` of every joint's limit."""
+    delta = np.abs(np.asarray(q1, dtype=float) - np.asarray(q0, dtype=float))
+    need = float(np.max(peak * delta / (fraction * np.asarray(velocity_limit, dtype=float))))
+    return math.ceil(max(need, minimum) / dt - 1e-9) * dt
+
+
+# --- checks --------------------------------------------------------------------------------------
+def _hermite_velocity(s, h, q0, q1, v0, v1):
+    d00, d10, d01, d11 = 6 * s ** 2 - 6 * s, 3 * s ** 2 - 4 * s + 1, -6 * s ** 2 + 6 * s, 3 * s ** 2 - 2 * s
+    return (d00 * q0 + d01 * q1) / h + d10 * v0 + d11 * v1
+
+
+def check_limits(trajectory: Trajectory, q_start, position_limit, velocity_limit, tolerance: float = 1e-6):
+    """The checks a joint trajectory controller makes (those of throw_sim's TrajectoryFollower):
+    finite samples, increasing times, positions within the limits, commanded speeds and the speeds
+    implied between samples (from ``q_start``, where the arm is) under the limits, and the cubic
+    Hermite curve through the samples under them too. Raises PlanError("limits", ...)."""
+    pos_lim, vel_lim = np.asarray(position_limit, dtype=float), np.asarray(velocity_limit, dtype=float)
+    t, q, qd = trajectory.times, trajectory.positions, trajectory.velocities
+    name = trajectory.name
+    if len(t) == 0:
+        raise PlanError("limits", f"{name}: no points")
+    if q.shape != (len(t), 6) or qd.shape != (len(t), 6):
+        raise PlanError("bad_input", f"{name}: needs 6 positions and 6 velocities per point")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
+        raise PlanError("bad_input", f"{name}: a time, position or velocity is not finite")
+    if t[0] <= 0 or np.any(np.diff(t) <= 0):
+        raise PlanError("limits", f"{name}: times must start after 0 and increase")
+    over = np.abs(q) > pos_lim
+    if np.any(over):
+        i, j = np.argwhere(over)[0]
+        raise PlanError("limits", f"{name}: point {i} joint {j} at {math.degrees(q[i, j]):.1f} deg is beyond "
+                                  f"+-{math.degrees(pos_lim[j]):.0f} deg")
+    ratio = np.abs(qd) / vel_lim
+    if np.any(ratio > 1 + tolerance):
+        i, j = np.unravel_index(np.argmax(ratio), ratio.shape)
+        raise PlanError("limits", f"{name}: point {i} joint {j} commanded at {qd[i, j]:.3f} rad/s, over the "
+                                  f"limit {vel_lim[j]:.3f}")
+    prev_q = np.vstack([np.asarray(q_start, dtype=float), q[:-1]])
+    prev_v = np.vstack([np.zeros(6), qd[:-1]])
+    h = np.diff(np.concatenate([[0.0], t]))
+    implied = np.abs(q - prev_q) / h[:, None] / vel_lim
+    if np.any(implied > 1 + tolerance):
+        i, j = np.unravel_index(np.argmax(implied), implied.shape)
+        raise PlanError("limits", f"{name}: joint {j} would move at {implied[i, j] * vel_lim[j]:.3f} rad/s "
+                                  f"before point {i}, over the limit {vel_lim[j]:.3f}")
+    for s in np.linspace(0.0, 1.0, HERMITE_SAMPLES):
+        curve = np.abs(_hermite_velocity(s, h[:, None], prev_q, q, prev_v, qd)) / vel_lim
+        if np.any(curve > 1.0 + 1e-3):
+            i, j = np.unravel_index(np.argmax(curve), curve.shape)
+            raise PlanError("limits", f"{name}: the curve before point {i} takes joint {j} to "
+                                      f"{curve[i, j] * vel_lim[j]:.3f} rad/s, over the limit")
+
+
+def arm_points(dh, q, tcp_offset: float, per_link: int = 3) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Points that stand for the arm at joint positions q: the frame origins from the shoulder on,
+    ``per_link`` points along each link between them, and the TCP. Returns (points (M, 3),
+    wrist+TCP mask (M,), tcp index)."""
+    frames = forward_kinematics(dh, q)
+    origins = [f[:3, 3] for f in frames[1:]]
+    flange = frames[-1]
+    tcp = flange[:3, 3] + tcp_offset * flange[:3, 2]
+    chain = origins + [tcp]
+    points, wrist = [], []
+    for i in range(len(chain) - 1):
+        for s in np.linspace(0.0, 1.0, per_link, endpoint=False):
+            points.append(chain[i] + s * (chain[i + 1] - chain[i]))
+            wrist.append(i >= 3)   # frames 4, 5, 6 (wrist 1, 2, 3) and what lies between them
+    points.append(tcp)
+    wrist.append(True)
+    return np.asarray(points), np.asarray(wrist), len(points) - 1
+
+
+class MotionPlanner:
+    """Plans and checks the executor's trajectories for one robot configuration."""
+
+    def __init__(self, cfg: dict, settings: Settings | None = None, kernel: ThrowKernel | None = None):
+        self.cfg = cfg
+        self.settings = settings or Settings()
+        self.kernel = kernel or ThrowKernel(cfg["robot"], cfg["throw"])
+        arm = cfg["robot"]["ur5e"]
+        self.joint_names = list(arm["joint_names"])
+        self.position_limit = np.asarray(arm["position_limit"], dtype=float)
+        self.velocity_limit = np.asarray(arm["velocity_limit"], dtype=float)
+        self.link_radius = float(max(arm["link_radius"]))
+        self.dh = self.kernel.dh
+        self.tcp_offset = self.kernel.tcp_offset
+        self.ready_shoulder = math.radians(cfg["throw"]["kernel"]["ready_shoulder_deg"])
+        self.dt = 1.0 / float(self.settings.rate)
+
+    # --- poses ------------------------------------------------------------------------------
+    def ready_pose(self, target_xy) -> np.ndarray:
+        """The kernel's throwing posture, the arm straight up, its plane turned onto the target."""
+        return self.kernel.joint_positions(self.kernel.pan_for_aim(target_xy), self.ready_shoulder)
+
+    def home_pose(self) -> np.ndarray:
+        return self.ready_pose(self.settings.home_aim)
+
+    def grasp_solution(self, position, orientation, seed=None) -> np.ndarray:
+        """Joint positions putting the TCP at a top-down pose (xyzw). A parallel gripper grasps the
+        same with the tool turned half a turn about its axis: the turn nearer the seed's wrist wins."""
+        position = np.asarray(position, dtype=float)
+        if not np.all(np.isfinite(position)) or not np.all(np.isfinite(orientation)):
+            raise PlanError("bad_input", "the grasp pose is not finite")
+        rot = Rotation.from_quat(np.asarray(orientation, dtype=float)).as_matrix()
+        if rot[2, 2] > -0.9:
+            raise PlanError("bad_input", f"the grasp is not top-down (tool z has {rot[2, 2]:+.2f} along base z)")
+        if seed is None:
+            seed = np.radians(PICK_SEED_DEG)
+            seed[0] += math.atan2(position[1], position[0])
+        best, errors = None, []
+        for turn in (0.0, math.pi):
+            target = np.eye(4)
+            target[:3, :3] = rot @ Rotation.from_euler("z", turn).as_matrix()
+            target[:3, 3] = position
+            try:
+                q = inverse_kinematics(self.dh, target, seed, self.tcp_offset, limits=self.position_limit)
+            except IKError as exc:
+                errors.append(str(exc))
+                continue
+            if best is None or np.abs(q - seed).sum() < np.abs(best - seed).sum():
+                best = q
+        if best is None:
+            raise PlanError("ik", f"no joint solution reaches the grasp at {np.round(position, 3).tolist()}: "
+                                  f"{'; '.join(errors)}")
+        return best
+
+    def pick_poses(self, obj: ObjectView) -> tuple[np.ndarray, np.ndarray]:
+        """(pre-grasp, grasp) joint positions; the pre-grasp is seeded by the grasp, so both lie on
+        the same branch and the descent is a short straight-down move."""
+        grasp = self.grasp_solution(obj.grasp_position, obj.grasp_orientation)
+        above = np.asarray(obj.grasp_position, dtype=float) + [0.0, 0.0, self.settings.pregrasp_height]
+        pre = self.grasp_solution(above, obj.grasp_orientation, seed=grasp)
+        return pre, grasp
+
+    # --- moves ------------------------------------------------------------------------------
+    def move(self, name: str, q0, q1, held_radius: float = 0.0, obstacle: Box | None = None,
+             low_tcp: bool = False, fraction: float | None = None) -> Trajectory:
+        """A checked quintic move from q0 (where the arm is) to q1."""
+        fraction = self.settings.speed_fraction if fraction is None else fraction
+        duration = move_duration(q0, q1, self.velocity_limit, fraction, self.settings.min_move_duration, self.dt)
+        traj = profile_move(name, q0, q1, duration, self.dt)
+        self.check(traj, q0, held_radius=held_radius, obstacle=obstacle, low_tcp=low_tcp)
+        return traj
+
+    def plan_pick(self, q_now, obj: ObjectView, target_xy, obstacle: Box | None = None) -> PickPlan:
+        """Every move of the pick, from where the arm is to the ready pose aimed at the target."""
+        pre, grasp = self.pick_poses(obj)
+        ready = self.ready_pose(target_xy)
+        held = obj.held_radius()
+        approach = self.move("approach", q_now, pre, obstacle=obstacle)
+        descend = self.move("descend", pre, grasp, obstacle=obstacle, low_tcp=True)
+        lift = self.move("lift", grasp, pre, obstacle=obstacle, low_tcp=True)
+        to_ready = self.move("to_ready", pre, ready, held_radius=held, obstacle=obstacle)
+        return PickPlan(pre, grasp, ready, approach, descend, lift, to_ready, held)
+
+    def windup_and_kernel(self, q_now, params: KernelParams, pan: float, windup: float,
+                          held_radius: float = 0.0, obstacle: Box | None = None) -> Trajectory:
+        """ONE trajectory: from where the arm is (the ready pose) to the kernel's start posture
+        (pan, j_i) in exactly ``windup`` seconds, then the kernel sampled at the planner's rate (with
+        velocities), its hold at j_f included. ``kernel_start`` is ``windup``."""
+        self.check_params(params, pan)
+        k_start, _ = self.kernel.sample(params, pan, 0.0)
+        if not math.isfinite(windup) or windup <= self.dt:
+            raise PlanError("too_fast", f"{windup:.3f} s left for the wind-up: the decision came too late")
+        # Whole samples in the wind-up, so the kernel's samples fall on the same 100 Hz grid.
+        wind = profile_move("wind-up", q_now, k_start, windup, self.dt, kind="cubic")
+        peak = np.max(np.abs(wind.velocities) / self.velocity_limit)
+        if peak > self.settings.windup_speed_fraction + 1e-9:
+            raise PlanError("too_fast", f"the wind-up to j_i = {math.degrees(params.j_i):.1f} deg in {windup:.3f} s "
+                                        f"needs {peak:.0%} of the joint speed limit (allowed "
+                                        f"{self.settings.windup_speed_fraction:.0%}): lead time too short")
+        times, q, qd = self.kernel.trajectory(params, pan, self.dt)
+        traj = Trajectory("wind-up+kernel", np.concatenate([wind.times, windup + times[1:]]),
+                          np.vstack([wind.positions, q[1:]]), np.vstack([wind.velocities, qd[1:]]),
+                          kernel_start=float(windup))
+        self.check(traj, q_now, held_radius=held_radius, obstacle=obstacle)
+        return traj
+
+    def check_params(self, params: KernelParams, pan: float):
+        k = self.kernel
+        values = (params.j_i, params.j_f, params.tau, params.t_r, pan)
+        if not all(math.isfinite(v) for v in values):
+            raise PlanError("bad_input", "a throw parameter is not finite")
+        if not (k.j_i_range[0] - 1e-6 <= params.j_i <= k.j_i_range[1] + 1e-6
+                and k.j_f_range[0] - 1e-6 <= params.j_f <= k.j_f_range[1] + 1e-6):
+            raise PlanError("bad_input", f"j_i {math.degrees(params.j_i):.1f} / j_f {math.degrees(params.j_f):.1f} deg "
+                                         "outside the kernel's ranges")
+        if not 0.0 < params.t_r < params.tau:
+            raise PlanError("bad_input", f"t_r {params.t_r:.3f} s must lie inside the kernel (tau {params.tau:.3f} s)")
+        if params.tau < k.min_tau(params.j_i, params.j_f) * (1 - 1e-6):
+            raise PlanError("limits", f"tau {params.tau:.3f} s is shorter than the {k.min_tau(params.j_i, params.j_f):.3f} s "
+                                      "the shoulder's speed limit allows")
+
+    # --- checks -----------------------------------------------------------------------------
+    def check(self, traj: Trajectory, q_start, held_radius: float = 0.0, obstacle: Box | None = None,
+              low_tcp: bool = False):
+        """Limits, table and obstacle; raises PlanError with the reason."""
+        check_limits(traj, q_start, self.position_limit, self.velocity_limit)
+        self.check_clearance(traj, held_radius, obstacle, low_tcp)
+
+    def check_clearance(self, traj: Trajectory, held_radius: float = 0.0, obstacle: Box | None = None,
+                        low_tcp: bool = False):
+        clearance = self.settings.table_clearance
+        margin = self.settings.obstacle_margin
+        for i, q in enumerate(traj.positions):
+            points, wrist, tcp = arm_points(self.dh, q, self.tcp_offset)
+            z = points[:, 2]
+            low = wrist & (z < clearance)
+            if low_tcp:
+                low[tcp] = False   # the descent to and the lift from the grasp itself
+            elif held_radius > 0 and z[tcp] - held_radius < clearance:
+                raise PlanError("table", f"{traj.name}: the held object would come within {clearance} m of the "
+                                         f"table at {traj.times[i]:.2f} s (TCP {z[tcp]:.3f} m up)")
+            if np.any(low):
+                raise PlanError("table", f"{traj.name}: a wrist point would be {z[low].min():.3f} m above the "
+                                         f"table at {traj.times[i]:.2f} s (minimum {clearance} m)")
+            if obstacle is not None:
+                distance = obstacle.distance(points)
+                near = distance < self.link_radius + margin
+                if held_radius > 0:
+                    near[tcp] |= distance[tcp] < held_radius + margin
+                if np.any(near):
+                    raise PlanError("obstacle", f"{traj.name}: the arm would come within "
+                                                f"{distance[near].min():.3f} m of the obstacle at {traj.times[i]:.2f} s")
+
+    def tcp_at(self, q) -> np.ndarray:
+        return tool_pose(self.dh, q, self.tcp_offset)
