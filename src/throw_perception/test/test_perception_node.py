@@ -86,7 +86,14 @@ def test_moving_basket_velocity_converges(stack):
     sim, perception, _, client, executor = stack
     sim.runner.start_episode(task=2, object_name="apple", seed=1, basket_position=(1.2, 0.0),
                              basket_velocity=(0.0, 0.2))
-    spin_sim(executor, sim, 1.0)     # 0.3 m from the middle of its path: no turn yet
+    # At real time, not flat out: a busy machine must not make the sim outrun perception's frames.
+    sim.set_parameters([Parameter("real_time_factor", value=1.0)])
+    frames_before = perception.frames
+    try:
+        spin_sim(executor, sim, 1.0)     # 0.2 m from the middle of its path: no turn yet
+    finally:
+        sim.set_parameters([Parameter("real_time_factor", value=0.0)])
+    assert perception.frames - frames_before >= 20     # of the 30 frames of that second
     response = world_model(executor, client)
     basket = [o for o in response.objects if o.id == response.basket_id]   # not the last scene's basket
     assert basket and response.basket_tracked, [o.label for o in response.objects]

@@ -37,8 +37,8 @@ def to_seconds(stamp) -> float:
 
 
 def to_stamp(seconds: float) -> Time:
-    sec = int(np.floor(seconds))
-    return Time(sec=sec, nanosec=min(999_999_999, int(round((seconds - sec) * 1e9))))
+    sec, nanosec = divmod(int(round(seconds * 1e9)), 1_000_000_000)
+    return Time(sec=sec, nanosec=nanosec)
 
 
 def image_array(msg: Image, expected: tuple[str, ...]) -> np.ndarray:

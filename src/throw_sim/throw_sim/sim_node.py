@@ -35,8 +35,9 @@ MAX_WALL_PER_TICK = 0.02                        # s of stepping per timer callba
 
 
 def stamp(seconds: float) -> Time:
-    sec = int(math.floor(seconds))
-    return Time(sec=sec, nanosec=int(round((seconds - sec) * 1e9)) % 1_000_000_000)
+    # Whole nanoseconds first: rounding the fraction alone turns 0.9999999999 s into (0 s, 1e9 ns).
+    sec, nanosec = divmod(int(round(seconds * 1e9)), 1_000_000_000)
+    return Time(sec=sec, nanosec=nanosec)
 
 
 class SimNode(Node):
