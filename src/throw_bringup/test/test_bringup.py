@@ -1,0 +1,59 @@
+"""Bringup: the nodes come up as processes, answer, and are all ended again."""
+import os
+import time
+from pathlib import Path
+
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+
+from throw_bringup.bringup import Stack
+from throw_interfaces.srv import GetWorldModel, PlanThrow
+
+DOMAIN_ID = 181
+os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+
+
+def call(node, executor, srv_type, name, timeout=60.0):
+    client = node.create_client(srv_type, name)
+    end = time.monotonic() + timeout
+    while not client.service_is_ready() and time.monotonic() < end:
+        executor.spin_once(timeout_sec=0.1)
+    assert client.service_is_ready(), f"{name} did not come up"
+    future = client.call_async(srv_type.Request())
+    while not future.done() and time.monotonic() < end:
+        executor.spin_once(timeout_sec=0.05)
+    return future.result()
+
+
+def test_stack_starts_answers_and_stops(tmp_path):
+    stack = Stack({"sim_node": ["start_task:=1", "image_width:=320", "image_height:=240"]}, with_executor=False,
+                  log_dir=tmp_path, domain_id=DOMAIN_ID)
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=DOMAIN_ID)
+    node = rclpy.create_node("bringup_probe", context=context)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    try:
+        stack.start()
+        processes = [p for _, p in stack.processes]
+        assert len(processes) == 3
+        world = call(node, executor, GetWorldModel, "/world_model")
+        assert world is not None
+        end = time.monotonic() + 30
+        plan = call(node, executor, PlanThrow, "/plan_throw")
+        while not plan.success and time.monotonic() < end:   # until perception has seen the basket
+            time.sleep(0.5)
+            plan = call(node, executor, PlanThrow, "/plan_throw")
+        assert plan.success, plan.message
+        stack.check()
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown(context=context)
+        stack.stop()
+    assert all(p.poll() is not None for p in processes)
+    assert (tmp_path / "sim_node.log").is_file()
+
+
+def test_launch_file_is_valid_python():
+    source = Path(__file__).resolve().parents[1] / "launch" / "throw_stack.launch.py"
+    compile(source.read_text(), str(source), "exec")
