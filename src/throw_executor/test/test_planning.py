@@ -22,7 +22,7 @@ ARM = CFG["robot"]["ur5e"]
 FOLLOWER = TrajectoryFollower(ARM["joint_names"], ARM["position_limit"], ARM["velocity_limit"])
 LIMIT = np.asarray(ARM["velocity_limit"])
 PICK = CFG["scene"]["pick_area"]
-LEAD, MARGIN = 1.5, 0.03   # config/executor_node.yaml
+LEAD, MARGIN = CFG["throw"]["stack"]["wind_up_time"], 0.03   # config/throw.yaml, config/executor_node.yaml
 
 
 def object_on_table(name: str, xy, yaw: float = 0.0) -> ObjectView:
@@ -88,7 +88,7 @@ def test_pick_poses_put_the_tcp_at_the_grasp_tool_down_elbow_up(name):
        action=st.lists(st.floats(-1.0, 1.0), min_size=4, max_size=4),
        radius=st.floats(*CFG["throw"]["goal_region"]["radius"]),
        azimuth=st.floats(*CFG["throw"]["goal_region"]["azimuth_deg"]),
-       with_obstacle=st.booleans(), latency=st.floats(0.0, 0.05))
+       with_obstacle=st.booleans(), latency=st.floats(0.0, 0.1))
 def test_every_planned_trajectory_keeps_the_ur5e_limits(name, dx, dy, yaw, action, radius, azimuth, with_obstacle,
                                                         latency):
     obj = object_on_table(name, np.asarray(PICK["centre"]) + [dx, dy], yaw)
@@ -108,7 +108,7 @@ def test_every_planned_trajectory_keeps_the_ur5e_limits(name, dx, dy, yaw, actio
     throw = PLANNER.windup_and_kernel(pick.ready, params, pan, windup, held_radius=pick.held_radius, obstacle=obstacle)
     sim_accepts(throw, pick.ready)
     assert throw.kernel_start == pytest.approx(windup)
-    assert peak_fraction(throw, until=windup) <= 0.6 + 1e-9                     # the wind-up
+    assert peak_fraction(throw, until=windup) <= 0.5 + 1e-9                     # the wind-up
     assert peak_fraction(throw) <= kernel.velocity_margin + 1e-9                # the kernel itself
     # the kernel part is the kernel: its start posture at kernel_start, on the 100 Hz grid, no gap
     k_times, k_q, k_qd = kernel.trajectory(params, pan, PLANNER.dt)

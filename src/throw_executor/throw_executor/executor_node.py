@@ -29,6 +29,7 @@ from rclpy.clock import Clock as RosClock
 from rclpy.clock import ClockType
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
+from rclpy.qos import QoSProfile, QoSReliabilityPolicy
 from rclpy.task import Future
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
@@ -48,12 +49,11 @@ FINGERS = ("left_finger_joint", "right_finger_joint")
 
 # name: (default, description, range or None)
 PARAMETERS = {
-    "lead_time": (1.5, "s from the decision to the kernel's start (the policy's lead_time)", (0.3, 5.0)),
     "start_margin": (0.03, "s between the decision's arrival and the throw trajectory's stamp", (0.0, 0.5)),
     "release_advance": (0.0, "s the open command is sent before kernel_start + t_r", (0.0, 0.2)),
     "trajectory_rate": (100.0, "Hz, samples of every trajectory", (10.0, 500.0)),
     "speed_fraction": (0.5, "share of the joint speed limit for every move but wind-up and kernel", (0.05, 1.0)),
-    "windup_speed_fraction": (0.6, "share of the joint speed limit for the wind-up", (0.05, 1.0)),
+    "windup_speed_fraction": (0.5, "share of the joint speed limit for the wind-up", (0.05, 1.0)),
     "pregrasp_height": (0.15, "m above the grasp pose for the approach and the lift", (0.03, 0.5)),
     "table_clearance": (0.02, "m the wrist points, TCP and held object keep above the table", (0.0, 0.3)),
     "obstacle_margin": (0.05, "m between the obstacle and the arm (link radius added)", (0.0, 0.5)),
@@ -69,7 +69,11 @@ PARAMETERS = {
     "motion_timeout": (2.0, "s of sim time after a move's planned end before it has failed", (0.1, 30.0)),
     "stop_time": (0.2, "s in which a cancelled goal brings the arm to rest", (0.05, 2.0)),
     "service_timeout": (10.0, "s of wall time for /world_model and /plan_throw", (0.1, 120.0)),
+    "decision_retries": (2, "times a transient refusal of the policy is asked again", None),
+    "decision_retry_wait": (0.1, "s of sim time before asking again", (0.0, 2.0)),
 }
+# Refusals of the policy node that the next camera frame may lift (throw_policy.planner.Refusal reasons).
+TRANSIENT_REFUSALS = ("basket_not_tracked", "stale_world_model")
 
 
 def to_seconds(stamp) -> float:
@@ -115,6 +119,8 @@ class ExecutorNode(Node):
         self.cfg = load_config()
         self.kernel = ThrowKernel(self.cfg["robot"], self.cfg["throw"])
         self.joint_names = list(self.cfg["robot"]["ur5e"]["joint_names"])
+        # From the decision to the kernel's start: shared with the policy node (config/throw.yaml).
+        self.lead_time = float(self.cfg["throw"]["stack"]["wind_up_time"])
         self.group = ReentrantCallbackGroup()
         self.lock = threading.Lock()
         self.waits: list[_Wait] = []
@@ -129,8 +135,11 @@ class ExecutorNode(Node):
 
         self.trajectory_pub = self.create_publisher(JointTrajectory, "/arm/joint_trajectory", 10)
         self.gripper_pub = self.create_publisher(GripperCommand, "/gripper/command", 10)
-        self.create_subscription(JointState, "/joint_states", self._on_joint_state, 10, callback_group=self.group)
-        self.create_subscription(Clock, "/clock", self._on_clock, 10, callback_group=self.group)
+        # Only the newest clock tick and joint state matter: a queue of old ones would make the
+        # executor act on a lagging clock (a late release) when its callbacks fall behind.
+        latest = QoSProfile(depth=1, reliability=QoSReliabilityPolicy.BEST_EFFORT)
+        self.create_subscription(JointState, "/joint_states", self._on_joint_state, latest, callback_group=self.group)
+        self.create_subscription(Clock, "/clock", self._on_clock, latest, callback_group=self.group)
         self.world_client = self.create_client(GetWorldModel, "/world_model", callback_group=self.group)
         self.plan_client = self.create_client(PlanThrow, "/plan_throw", callback_group=self.group)
         self.action_server = ActionServer(self, ThrowObject, "/throw_object", execute_callback=self._execute,
@@ -139,7 +148,7 @@ class ExecutorNode(Node):
         # Wall-clock watchdog: timeouts when the sim clock stops, and the release off sim time.
         self.watchdog = self.create_timer(0.01, self._on_watchdog, callback_group=self.group,
                                           clock=RosClock(clock_type=ClockType.STEADY_TIME))
-        self.get_logger().info(f"executor_node up: serving /throw_object (lead time {self._p('lead_time')} s)")
+        self.get_logger().info(f"executor_node up: serving /throw_object (lead time {self.lead_time} s)")
 
     # --- parameters -----------------------------------------------------------------------------
     def _p(self, name):
@@ -318,25 +327,27 @@ class ExecutorNode(Node):
         # aiming: the ready pose, then the decision
         self._feedback(goal_handle, phase, "aiming", 0.5)
         await self._move(goal_handle, planner, "to_ready", pick.ready, held_radius=pick.held_radius, obstacle=obstacle)
-        t_request = self._now()
-        plan_request = PlanThrow.Request(object_id=int(request.object_id), target_id=int(request.target_id))
-        plan = await self._call(goal_handle, self.plan_client, plan_request, "/plan_throw")
-        t_answer = self._now()
+        plan, t_request, t_answer = await self._decide(goal_handle, request)
         timing.update(decision=t_request, answer=t_answer)
         result.decision_latency = float(t_answer - t_request)
-        if not plan.success:
-            raise Stop("fail", f"the policy refused: {plan.message}")
         params = KernelParams(float(plan.j_i), float(plan.j_f), float(plan.tau), float(plan.t_r))
         result.j_i, result.j_f, result.tau, result.t_r, result.pan = params.j_i, params.j_f, params.tau, params.t_r, \
             float(plan.pan)
-        kernel_start = t_request + self._p("lead_time")
-        start = t_answer + self._p("start_margin")
-        q_now, _ = self._arm()
-        try:
-            throw = planner.windup_and_kernel(q_now, params, float(plan.pan), kernel_start - start,
-                                              held_radius=pick.held_radius, obstacle=obstacle)
-        except PlanError as exc:
-            raise Stop("fail", f"throw refused ({exc.reason}): {exc}") from None
+        kernel_start = t_request + self.lead_time
+        for _ in range(3):
+            # Stamped start_margin from now: the controller gets it before it starts (on time).
+            start = self._now() + self._p("start_margin")
+            q_now, _ = self._arm()
+            try:
+                throw = planner.windup_and_kernel(q_now, params, float(plan.pan), kernel_start - start,
+                                                  held_radius=pick.held_radius, obstacle=obstacle)
+            except PlanError as exc:
+                raise Stop("fail", f"throw refused ({exc.reason}): {exc}") from None
+            message = self._message(throw, start)
+            if self._now() < start - 0.25 * self._p("start_margin"):
+                break   # else planning took the margin: plan again from a later start
+        else:
+            raise Stop("fail", "could not get the throw out within its start margin")
 
         # throwing: ONE trajectory, wind-up then kernel; the release from the clock callback
         self._feedback(goal_handle, phase, "throwing", 0.65)
@@ -344,7 +355,7 @@ class ExecutorNode(Node):
         with self.lock:
             self.release_sent = None
             self.release_at = kernel_start + params.t_r - self._p("release_advance")
-        await self._run(goal_handle, throw, stamp=start)
+        await self._run(goal_handle, throw, stamp=start, message=message)
         with self.lock:
             sent, self.release_at = self.release_sent, None
         if sent is None:
@@ -418,13 +429,30 @@ class ExecutorNode(Node):
     def _gripper(self, opening: float):
         self.gripper_pub.publish(GripperCommand(position=float(opening), max_effort=float(self._p("gripper_effort"))))
 
-    def _publish(self, traj: Trajectory, stamp: float | None = None):
+    def _message(self, traj: Trajectory, stamp: float | None = None) -> JointTrajectory:
+        """The trajectory as a message; a zero stamp starts it on arrival, else at ``stamp``."""
         msg = JointTrajectory(joint_names=self.joint_names)
         if stamp is not None:
             msg.header.stamp = to_time(stamp)
         msg.points = [JointTrajectoryPoint(positions=[float(v) for v in q], velocities=[float(v) for v in qd],
                                            time_from_start=to_duration(t)) for t, q, qd in traj.points()]
-        self.trajectory_pub.publish(msg)
+        return msg
+
+    async def _decide(self, goal_handle, request):
+        """Ask the policy; a transient refusal (basket missed in a frame, world model late) is asked
+        again, up to ``decision_retries`` times. Returns (plan, request time, answer time)."""
+        plan_request = PlanThrow.Request(object_id=int(request.object_id), target_id=int(request.target_id))
+        for attempt in range(1 + self._p("decision_retries")):
+            t_request = self._now()
+            plan = await self._call(goal_handle, self.plan_client, plan_request, "/plan_throw")
+            t_answer = self._now()
+            if plan.success:
+                return plan, t_request, t_answer
+            if not plan.message.startswith(TRANSIENT_REFUSALS) or attempt == self._p("decision_retries"):
+                break
+            self.get_logger().info(f"policy refused ({plan.message}): asking again")
+            await self._sleep(goal_handle, self._p("decision_retry_wait"))
+        raise Stop("fail", f"the policy refused: {plan.message}")
 
     async def _move(self, goal_handle, planner, name, target, **checks):
         """A checked move from where the arm is now to ``target``, executed and waited for."""
@@ -435,11 +463,12 @@ class ExecutorNode(Node):
             raise Stop("fail", f"{name} refused ({exc.reason}): {exc}") from None
         await self._run(goal_handle, traj)
 
-    async def _run(self, goal_handle, traj: Trajectory, stamp: float | None = None):
+    async def _run(self, goal_handle, traj: Trajectory, stamp: float | None = None, message=None):
+        message = message or self._message(traj, stamp)
         start = self._now() if stamp is None else stamp
         end = start + traj.duration
         target, tolerance = traj.end, self._p("position_tolerance")
-        self._publish(traj, stamp)
+        self.trajectory_pub.publish(message)
 
         def arrived():
             if self._now() < end or self.joint_state_time < end:
@@ -494,7 +523,7 @@ class ExecutorNode(Node):
         stop = self._p("stop_time")
         limit = np.asarray(self.cfg["robot"]["ur5e"]["position_limit"], dtype=float)
         q_stop = np.clip(q + qd * stop / 2, -limit, limit)
-        self._publish(Trajectory("hold", np.array([stop]), q_stop[None, :], np.zeros((1, 6))))
+        self.trajectory_pub.publish(self._message(Trajectory("hold", np.array([stop]), q_stop[None, :], np.zeros((1, 6)))))
 
 
 def main(args=None):

@@ -9,9 +9,10 @@ joint trajectories the executor sends, each sampled at ``rate`` Hz with velociti
 
 The pick poses come from the DH inverse kinematics (``throw_sim.kinematics``) seeded on the
 elbow-up, tool-down branch. Every move but the kernel is a minimum-jerk (quintic) profile whose
-duration keeps every joint under ``speed_fraction`` of its limit; the wind-up's duration is fixed by
-the policy's lead time (it must end when the kernel starts), so it is a cubic (peak 1.5 x the mean
-speed instead of the quintic's 1.875) and is refused above ``windup_speed_fraction``. The wind-up and
+duration keeps every joint under ``speed_fraction`` of its limit. The wind-up's duration is fixed by
+the policy's lead time (it must end when the kernel starts), so its shape adapts instead: a cubic
+(peak 1.5 x the mean speed) when that stays under ``windup_speed_fraction`` of the limit, else a
+trapezoid of speed with the longest ramps that do (peak down to about 1.1 x the mean). The wind-up and
 the kernel form ONE trajectory, so there is no gap between them.
 
 Every trajectory is checked before it is sent: the UR5e position and speed limits (the points, the
@@ -57,7 +58,8 @@ class Settings:
 
     rate: float = 100.0                  # Hz: trajectory samples
     speed_fraction: float = 0.5          # of each joint's limit, for every move but wind-up and kernel
-    windup_speed_fraction: float = 0.6   # of the limit, for the wind-up (its duration is fixed)
+    windup_speed_fraction: float = 0.5   # of the limit, for the wind-up (its duration is fixed)
+    min_windup_ramp: float = 0.1         # shortest acceleration ramp of the wind-up, share of its duration
     min_move_duration: float = 0.6       # s, the shortest move
     pregrasp_height: float = 0.15        # m above the grasp pose: approach and lift
     table_clearance: float = 0.02        # m: TCP, wrist points and held object above the table top
@@ -146,8 +148,11 @@ def _sample_times(duration: float, dt: float) -> np.ndarray:
     return times
 
 
-def profile_move(name: str, q0, q1, duration: float, dt: float, kind: str = "quintic") -> Trajectory:
-    """Rest-to-rest move from q0 to q1 in ``duration`` seconds: minimum-jerk quintic or cubic."""
+def profile_move(name: str, q0, q1, duration: float, dt: float, kind: str = "quintic",
+                 ramp: float = 0.25) -> Trajectory:
+    """Rest-to-rest move from q0 to q1 in ``duration`` seconds: a minimum-jerk quintic, a cubic, or
+    a trapezoid of speed (constant acceleration for ``ramp`` x duration at each end, constant speed
+    between: peak 1 / (1 - ramp) x the mean speed)."""
     q0, q1 = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
     times = _sample_times(duration, dt)
     s = times / duration
@@ -155,6 +160,15 @@ def profile_move(name: str, q0, q1, duration: float, dt: float, kind: str = "qui
         shape, rate = 10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5, (30 * s ** 2 - 60 * s ** 3 + 30 * s ** 4) / duration
     elif kind == "cubic":
         shape, rate = 3 * s ** 2 - 2 * s ** 3, (6 * s - 6 * s ** 2) / duration
+    elif kind == "trapezoid":
+        if not 0.0 < ramp <= 0.5:
+            raise ValueError(f"ramp must lie in (0, 0.5], got {ramp}")
+        peak = 1.0 / (1.0 - ramp)
+        acc = peak / ramp
+        up, down = s < ramp, s > 1.0 - ramp
+        shape = np.where(up, 0.5 * acc * s ** 2,
+                         np.where(down, 1.0 - 0.5 * acc * (1.0 - s) ** 2, 0.5 * peak * ramp + peak * (s - ramp)))
+        rate = np.where(up, acc * s, np.where(down, acc * (1.0 - s), peak)) / duration
     else:
         raise ValueError(f"unknown profile {kind!r}")
     positions = q0 + np.outer(shape, q1 - q0)
@@ -219,23 +233,36 @@ def check_limits(trajectory: Trajectory, q_start, position_limit, velocity_limit
                                       f"{curve[i, j] * vel_lim[j]:.3f} rad/s, over the limit")
 
 
+def batch_frames(dh, positions) -> np.ndarray:
+    """DH frames 0..6 for many joint vectors at once: (N, 7, 4, 4) (``forward_kinematics`` per row)."""
+    q = np.atleast_2d(np.asarray(positions, dtype=float))
+    n = len(q)
+    frames = np.empty((n, 7, 4, 4))
+    frames[:, 0] = np.eye(4)
+    for i in range(6):
+        c, s = np.cos(q[:, i]), np.sin(q[:, i])
+        rz = np.zeros((n, 4, 4))
+        rz[:, 0, 0], rz[:, 0, 1], rz[:, 1, 0], rz[:, 1, 1] = c, -s, s, c
+        rz[:, 2, 2] = rz[:, 3, 3] = 1.0
+        frames[:, i + 1] = frames[:, i] @ rz @ dh.fixed_part(i)
+    return frames
+
+
 def arm_points(dh, q, tcp_offset: float, per_link: int = 3) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Points that stand for the arm at joint positions q: the frame origins from the shoulder on,
-    ``per_link`` points along each link between them, and the TCP. Returns (points (M, 3),
-    wrist+TCP mask (M,), tcp index)."""
-    frames = forward_kinematics(dh, q)
-    origins = [f[:3, 3] for f in frames[1:]]
-    flange = frames[-1]
-    tcp = flange[:3, 3] + tcp_offset * flange[:3, 2]
-    chain = origins + [tcp]
-    points, wrist = [], []
-    for i in range(len(chain) - 1):
-        for s in np.linspace(0.0, 1.0, per_link, endpoint=False):
-            points.append(chain[i] + s * (chain[i + 1] - chain[i]))
-            wrist.append(i >= 3)   # frames 4, 5, 6 (wrist 1, 2, 3) and what lies between them
-    points.append(tcp)
-    wrist.append(True)
-    return np.asarray(points), np.asarray(wrist), len(points) - 1
+    """Points that stand for the arm at joint positions q (6,) or (N, 6): the frame origins from the
+    shoulder on, ``per_link`` points along each link between them, and the TCP (last). Returns
+    (points (M, 3) or (N, M, 3), wrist+TCP mask (M,), tcp index)."""
+    single = np.ndim(q) == 1
+    frames = batch_frames(dh, q)
+    origins = frames[:, 1:, :3, 3]                                   # (N, 6, 3)
+    tcp = frames[:, -1, :3, 3] + tcp_offset * frames[:, -1, :3, 2]   # (N, 3)
+    chain = np.concatenate([origins, tcp[:, None]], axis=1)          # (N, 7, 3)
+    s = np.linspace(0.0, 1.0, per_link, endpoint=False)
+    between = chain[:, :-1, None] + s[None, None, :, None] * (chain[:, 1:, None] - chain[:, :-1, None])
+    points = np.concatenate([between.reshape(len(chain), -1, 3), tcp[:, None]], axis=1)
+    # links from frame 4 on (wrist 1, 2, 3 and the hand) and the TCP
+    wrist = np.concatenate([np.repeat(np.arange(6) >= 3, per_link), [True]])
+    return (points[0] if single else points), wrist, points.shape[1] - 1
 
 
 class MotionPlanner:
@@ -330,19 +357,31 @@ class MotionPlanner:
         k_start, _ = self.kernel.sample(params, pan, 0.0)
         if not math.isfinite(windup) or windup <= self.dt:
             raise PlanError("too_fast", f"{windup:.3f} s left for the wind-up: the decision came too late")
-        # Whole samples in the wind-up, so the kernel's samples fall on the same 100 Hz grid.
-        wind = profile_move("wind-up", q_now, k_start, windup, self.dt, kind="cubic")
-        peak = np.max(np.abs(wind.velocities) / self.velocity_limit)
-        if peak > self.settings.windup_speed_fraction + 1e-9:
-            raise PlanError("too_fast", f"the wind-up to j_i = {math.degrees(params.j_i):.1f} deg in {windup:.3f} s "
-                                        f"needs {peak:.0%} of the joint speed limit (allowed "
-                                        f"{self.settings.windup_speed_fraction:.0%}): lead time too short")
+        wind = self.windup(q_now, k_start, windup)
         times, q, qd = self.kernel.trajectory(params, pan, self.dt)
         traj = Trajectory("wind-up+kernel", np.concatenate([wind.times, windup + times[1:]]),
                           np.vstack([wind.positions, q[1:]]), np.vstack([wind.velocities, qd[1:]]),
                           kernel_start=float(windup))
         self.check(traj, q_now, held_radius=held_radius, obstacle=obstacle)
         return traj
+
+    def windup(self, q_from, q_to, duration: float) -> Trajectory:
+        """The wind-up in exactly ``duration`` seconds: a trapezoid of speed whose ramps are as long
+        as ``windup_speed_fraction`` of the speed limit allows (the gentlest acceleration that fits;
+        a cubic when even that fits). Refused when the ramps would be shorter than ``min_windup_ramp``
+        of the duration: the lead time is too short for this wind-up."""
+        delta = np.abs(np.asarray(q_to, dtype=float) - np.asarray(q_from, dtype=float))
+        allowed = self.settings.windup_speed_fraction * self.velocity_limit
+        mean = float(np.max(delta / allowed)) / duration   # the widest joint's mean speed / its allowed peak
+        if mean * CUBIC_PEAK <= 1.0:
+            return profile_move("wind-up", q_from, q_to, duration, self.dt, kind="cubic")
+        ramp = 1.0 - mean   # peak = mean / (1 - ramp) = allowed
+        if ramp < self.settings.min_windup_ramp:
+            j = int(np.argmax(delta / allowed))
+            raise PlanError("too_fast", f"the wind-up ({math.degrees(delta[j]):.0f} deg of joint {j}) in {duration:.3f} s "
+                                        f"needs more than {self.settings.windup_speed_fraction:.0%} of the speed limit: "
+                                        "lead time too short (or the decision came too late)")
+        return profile_move("wind-up", q_from, q_to, duration, self.dt, kind="trapezoid", ramp=min(ramp, 0.5))
 
     def check_params(self, params: KernelParams, pan: float):
         k = self.kernel
@@ -370,26 +409,28 @@ class MotionPlanner:
                         low_tcp: bool = False):
         clearance = self.settings.table_clearance
         margin = self.settings.obstacle_margin
-        for i, q in enumerate(traj.positions):
-            points, wrist, tcp = arm_points(self.dh, q, self.tcp_offset)
-            z = points[:, 2]
-            low = wrist & (z < clearance)
-            if low_tcp:
-                low[tcp] = False   # the descent to and the lift from the grasp itself
-            elif held_radius > 0 and z[tcp] - held_radius < clearance:
-                raise PlanError("table", f"{traj.name}: the held object would come within {clearance} m of the "
-                                         f"table at {traj.times[i]:.2f} s (TCP {z[tcp]:.3f} m up)")
-            if np.any(low):
-                raise PlanError("table", f"{traj.name}: a wrist point would be {z[low].min():.3f} m above the "
-                                         f"table at {traj.times[i]:.2f} s (minimum {clearance} m)")
-            if obstacle is not None:
-                distance = obstacle.distance(points)
-                near = distance < self.link_radius + margin
-                if held_radius > 0:
-                    near[tcp] |= distance[tcp] < held_radius + margin
-                if np.any(near):
-                    raise PlanError("obstacle", f"{traj.name}: the arm would come within "
-                                                f"{distance[near].min():.3f} m of the obstacle at {traj.times[i]:.2f} s")
+        points, wrist, tcp = arm_points(self.dh, traj.positions, self.tcp_offset)   # (N, M, 3)
+        z = points[:, :, 2]
+        low = wrist[None, :] & (z < clearance)
+        if low_tcp:
+            low[:, tcp] = False   # the descent to and the lift from the grasp itself
+        if np.any(low):
+            i = int(np.argmax(low.any(axis=1)))
+            raise PlanError("table", f"{traj.name}: a wrist point would be {z[i][low[i]].min():.3f} m above the "
+                                     f"table at {traj.times[i]:.2f} s (minimum {clearance} m)")
+        if held_radius > 0 and not low_tcp and np.any(z[:, tcp] - held_radius < clearance):
+            i = int(np.argmax(z[:, tcp] - held_radius < clearance))
+            raise PlanError("table", f"{traj.name}: the held object would come within {clearance} m of the "
+                                     f"table at {traj.times[i]:.2f} s (TCP {z[i, tcp]:.3f} m up)")
+        if obstacle is not None:
+            distance = obstacle.distance(points.reshape(-1, 3)).reshape(z.shape)
+            near = distance < self.link_radius + margin
+            if held_radius > 0:
+                near[:, tcp] |= distance[:, tcp] < held_radius + margin
+            if np.any(near):
+                i = int(np.argmax(near.any(axis=1)))
+                raise PlanError("obstacle", f"{traj.name}: the arm would come within {distance[i][near[i]].min():.3f} m "
+                                            f"of the obstacle at {traj.times[i]:.2f} s")
 
     def tcp_at(self, q) -> np.ndarray:
         return tool_pose(self.dh, q, self.tcp_offset)

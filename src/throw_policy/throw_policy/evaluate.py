@@ -23,7 +23,7 @@ from throw_sim.env import ThrowEnv
 
 from .agents import ALGOS, default_model_dir, load_controller
 
-FAILURES = ("obstacle", "short", "long", "lateral", "bounced_out")
+FAILURES = ("obstacle", "in_corner", "short", "long", "lateral", "bounced_out")
 OBJECT_SEED_STRIDE = 100_000
 
 

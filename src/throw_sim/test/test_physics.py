@@ -106,3 +106,14 @@ def test_thrown_object_leaves_with_the_hand_velocity(world, cfg):
     q = k.joint_positions(pan, (params.j_i + params.j_f) / 2)
     expected = joint_axis_jacobian_column(k.dh, q, 1, np.array(outcome.release_position)) * rate
     assert np.linalg.norm(np.array(outcome.release_velocity) - expected) < 0.1 * np.linalg.norm(expected)
+
+
+def test_an_object_at_rest_in_a_corner_is_outside_the_inscribed_cylinder(world, cfg):
+    """The paper's rule: success is inside the cylinder fitted in the basket, so a corner is a miss —
+    reported as in_corner, not as a bounce-out."""
+    world.setup(EpisodeSpec("apple", basket_xy=(1.2, 0.0)), cfg["objects"])
+    corner = (1.2 + 0.09, 0.0 + 0.09, 0.12)        # the apple (r 4 cm) against both walls of a corner
+    outcome = world.launch("apple", cfg["objects"], corner, (0.0, 0.0, 0.0))
+    assert world.inside_walls(outcome.final_position)
+    assert not outcome.success and outcome.category == "in_corner"
+    assert np.hypot(*outcome.miss_vector) > world.success_radius

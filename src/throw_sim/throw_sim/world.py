@@ -70,7 +70,7 @@ class EpisodeSpec:
 class Outcome:
     success: bool
     obstacle_contact: bool
-    category: str                     # success | obstacle | short | long | lateral | bounced_out
+    category: str                     # success | obstacle | in_corner | short | long | lateral | bounced_out
     final_position: list[float]
     goal_position: list[float]        # basket centre when the outcome was judged
     miss_vector: list[float]          # final - goal, horizontal
@@ -460,6 +460,13 @@ class ThrowWorld:
         lin, _ = self.pb.getBaseVelocity(self.object_id)
         return list(pos), list(lin)
 
+    def inside_walls(self, position) -> bool:
+        """Within the basket's inner walls and below its rim (the corners included)."""
+        goal = self.basket_centre()
+        inner = self.success_radius   # the inner half-width: the cylinder touches the walls
+        return abs(position[0] - goal[0]) < inner and abs(position[1] - goal[1]) < inner \
+            and -0.02 < position[2] < self.basket_height
+
     def inside_basket(self, position) -> bool:
         goal = self.basket_centre()
         horizontal = math.hypot(position[0] - goal[0], position[1] - goal[1])
@@ -474,6 +481,8 @@ class ThrowWorld:
             category = "obstacle"
         elif success:
             category = "success"
+        elif self.inside_walls(final):
+            category = "in_corner"   # at rest inside the basket, but outside its inscribed cylinder
         else:
             landed = watch.landing is not None
             category = self._miss_category(watch.landing if landed else final.tolist(),

@@ -1,0 +1,193 @@
+"""executor_node end to end, all in one process on its own domain: sim_node (real time, 320 x 240
+camera), perception_node, the real policy_node with the analytic controller, and the executor. One
+/throw_object goal picks the coke can and throws it into a static basket at (1.2, 0.1); the sim's
+ground truth (/sim/throw_outcome) must say it landed. Also: a goal with nothing to pick is refused
+with the reason, and a cancelled goal stops the arm with the object still in the hand."""
+import os
+import threading
+import time
+
+import pytest
+import rclpy
+from rclpy.action import ActionClient
+from rclpy.executors import MultiThreadedExecutor
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSDurabilityPolicy, QoSProfile, QoSReliabilityPolicy
+
+from throw_executor.executor_node import ExecutorNode, to_seconds
+from throw_interfaces.action import ThrowObject
+from throw_interfaces.msg import ThrowOutcome
+from throw_interfaces.srv import GetWorldModel
+
+DOMAIN_ID = 141
+os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+WALL_TIMEOUT = 120.0   # s for one whole throw (about 17 s of sim time) on a loaded machine
+
+
+@pytest.fixture(scope="module")
+def stack():
+    from throw_perception.perception_node import PerceptionNode
+    from throw_policy.policy_node import PolicyNode
+    from throw_sim.sim_node import SimNode
+
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=DOMAIN_ID)
+    sim_time = [Parameter("use_sim_time", value=True)]
+    sim = SimNode(context=context, parameter_overrides=[
+        Parameter("image_width", value=320), Parameter("image_height", value=240),
+        Parameter("camera_rate", value=15.0), Parameter("real_time_factor", value=1.0)])
+    perception = PerceptionNode(context=context, parameter_overrides=sim_time)
+    policy = PolicyNode(context=context, parameter_overrides=sim_time + [Parameter("algo", value="analytic")])
+    executor_node = ExecutorNode(context=context, parameter_overrides=sim_time)
+    probe = rclpy.create_node("probe", context=context)
+    outcomes = []
+    latched = QoSProfile(depth=100, reliability=QoSReliabilityPolicy.RELIABLE,
+                         durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
+    probe.create_subscription(ThrowOutcome, "/sim/throw_outcome", outcomes.append, latched)
+    world_client = probe.create_client(GetWorldModel, "/world_model")
+    action_client = ActionClient(probe, ThrowObject, "/throw_object")
+    # When the simulated controller received each trajectory, and the start it was stamped with.
+    received = []
+    command = sim.runner.command_trajectory
+
+    def recording(joint_names, points, start_time=None):
+        received.append((sim.runner.time, start_time, len(points), executor_node.sim_now))
+        return command(joint_names, points, start_time=start_time)
+
+    sim.runner.command_trajectory = recording
+    spinner = MultiThreadedExecutor(num_threads=4, context=context)
+    nodes = (sim, perception, policy, executor_node, probe)
+    for node in nodes:
+        spinner.add_node(node)
+    thread = threading.Thread(target=spinner.spin, daemon=True)
+    thread.start()
+    yield dict(sim=sim, executor=executor_node, probe=probe, outcomes=outcomes, world_client=world_client,
+               action_client=action_client, received=received, spinner=spinner)
+    spinner.shutdown()
+    thread.join(timeout=5.0)
+    for node in reversed(nodes):
+        node.destroy_node()
+    rclpy.try_shutdown(context=context)
+
+
+def wait_for(condition, timeout):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if condition():
+            return True
+        time.sleep(0.01)
+    return False
+
+
+def in_sim(stack, function):
+    """Run function() in the sim node's callback group (never during a physics tick), wait for it."""
+    sim, done = stack["sim"], threading.Event()
+
+    def once():
+        timer.cancel()
+        try:
+            function()
+        finally:
+            done.set()
+
+    timer = sim.create_timer(0.001, once)
+    assert done.wait(10.0)
+    sim.destroy_timer(timer)
+
+
+def start_episode(stack, **kwargs):
+    in_sim(stack, lambda: stack["sim"].runner.start_episode(**kwargs))
+
+
+def world_model(stack):
+    client = stack["world_client"]
+    assert client.wait_for_service(timeout_sec=10.0)
+    future = client.call_async(GetWorldModel.Request())
+    assert wait_for(future.done, 10.0)
+    return future.result()
+
+
+def scene_seen(stack):
+    response = world_model(stack)
+    return response.basket_tracked and any(o.label not in ("basket", "obstacle") and o.tracked
+                                           for o in response.objects)
+
+
+def send_goal(stack, feedback, **fields):
+    client = stack["action_client"]
+    assert client.wait_for_server(timeout_sec=10.0)
+    future = client.send_goal_async(ThrowObject.Goal(**fields), feedback_callback=lambda m: feedback.append(
+        m.feedback.phase))
+    assert wait_for(future.done, 10.0)
+    handle = future.result()
+    assert handle.accepted
+    return handle
+
+
+def test_one_throw_lands_in_a_static_basket(stack):
+    sim, node = stack["sim"], stack["executor"]
+    start_episode(stack, task=1, object_name="coke_can", seed=2, basket_position=(1.2, 0.1))
+    assert wait_for(lambda: scene_seen(stack), 30.0), "perception never saw the basket and the can"
+    stack["outcomes"].clear()
+    stack["received"].clear()
+    phases = []
+    wall = time.monotonic()
+    handle = send_goal(stack, phases, object_id=0, target_id=0)
+    result_future = handle.get_result_async()
+    assert wait_for(result_future.done, WALL_TIMEOUT), f"no result; phases so far {phases}"
+    result = result_future.result().result
+    wall = time.monotonic() - wall
+    t = node.last_throw
+    assert result.success, (result.message, t, stack["received"])
+    assert wait_for(lambda: stack["outcomes"], 30.0), "no throw outcome from the sim"
+    outcome = stack["outcomes"][0]
+    # the phases in order
+    seen = [p for i, p in enumerate(phases) if i == 0 or p != phases[i - 1]]
+    assert seen == ["planning", "grasping", "lifting", "aiming", "throwing", "returning"]
+    # the wind-up and the kernel as one trajectory, started when stamped: the kernel at decision + lead time
+    throw = [r for r in stack["received"] if r[1] is not None]
+    assert len(throw) == 1 and throw[0][0] <= throw[0][1] + 1e-9, (t, stack["received"])
+    assert t["kernel_start"] == pytest.approx(t["decision"] + node.lead_time)
+    assert to_seconds(result.release_commanded) == pytest.approx(t["release_sent"])
+    release_error = outcome.release_time - t["kernel_start"] - result.t_r
+    latency = sim.runner.gripper_latency
+    print(f"\nthrow: {outcome.category}, release at kernel + {outcome.release_time - t['kernel_start']:.4f} s for "
+          f"t_r {result.t_r:.4f} s: {release_error * 1000:.1f} ms late ({(release_error - latency) * 1000:+.1f} ms "
+          f"beyond the {latency * 1000:.0f} ms gripper latency); open command {1000 * (t['release_sent'] - t['release_planned']):.1f}"
+          f" ms after kernel_start + t_r; trajectory received {1000 * (throw[0][1] - throw[0][0]):.1f} ms before its "
+          f"start; decision latency {1000 * result.decision_latency:.1f} ms (sim); cycle {t['home'] - t['accepted']:.2f} s "
+          f"sim, {wall:.1f} s wall")
+    assert abs(release_error - latency) < 0.015      # within 1-3 sim steps of what the policy was trained with
+    assert outcome.success, f"{outcome.category}: landed {outcome.landing_point}, rest {outcome.final_position}"
+
+
+def test_a_goal_without_anything_to_pick_is_refused_with_the_reason(stack):
+    start_episode(stack, task=1, object_name="apple", seed=3, basket_position=(1.2, 0.0))
+    in_sim(stack, stack["sim"].runner.clear_object)   # nothing left on the table (the track goes after 1 s)
+    assert wait_for(lambda: not any(o.label not in ("basket", "obstacle") for o in world_model(stack).objects), 30.0)
+    phases = []
+    handle = send_goal(stack, phases, object_id=0, target_id=0)
+    result_future = handle.get_result_async()
+    assert wait_for(result_future.done, 20.0)
+    result = result_future.result().result
+    assert not result.success and "no graspable object" in result.message and "not moved" in result.message
+
+
+def test_a_cancelled_goal_stops_the_arm_and_keeps_the_object(stack):
+    sim, node = stack["sim"], stack["executor"]
+    start_episode(stack, task=1, object_name="coke_can", seed=4, basket_position=(1.2, 0.0))
+    assert wait_for(lambda: scene_seen(stack), 30.0)
+    phases = []
+    handle = send_goal(stack, phases, object_id=0, target_id=0)
+    assert wait_for(lambda: "aiming" in phases, WALL_TIMEOUT), phases
+    cancel = handle.cancel_goal_async()
+    assert wait_for(cancel.done, 10.0)
+    result_future = handle.get_result_async()
+    assert wait_for(result_future.done, 20.0)
+    result = result_future.result().result
+    assert not result.success and "cancelled" in result.message and "kept in the hand" in result.message
+    assert sim.runner.held
+    at_stop = sim.runner.arm_positions()
+    t0 = sim.runner.time
+    assert wait_for(lambda: sim.runner.time > t0 + 0.5, 20.0)
+    assert abs(sim.runner.arm_positions() - at_stop).max() < 0.05 and sim.runner.held
