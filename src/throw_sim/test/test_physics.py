@@ -111,9 +111,11 @@ def test_thrown_object_leaves_with_the_hand_velocity(world, cfg):
 def test_an_object_at_rest_in_a_corner_is_outside_the_inscribed_cylinder(world, cfg):
     """The paper's rule: success is inside the cylinder fitted in the basket, so a corner is a miss —
     reported as in_corner, not as a bounce-out."""
-    world.setup(EpisodeSpec("apple", basket_xy=(1.2, 0.0)), cfg["objects"])
-    corner = (1.2 + 0.09, 0.0 + 0.09, 0.12)        # the apple (r 4 cm) against both walls of a corner
-    outcome = world.launch("apple", cfg["objects"], corner, (0.0, 0.0, 0.0))
+    world.setup(EpisodeSpec("peach", basket_xy=(1.2, 0.0)), cfg["objects"])
+    # The peach (r 3.5 cm) against both walls of a corner: its centre is sqrt(2) (0.125 - 0.035)
+    # = 0.127 m from the basket's axis, just outside the 0.125 m cylinder.
+    corner = (1.2 + 0.089, 0.0 + 0.089, 0.06)
+    outcome = world.launch("peach", cfg["objects"], corner, (0.0, 0.0, 0.0))
     assert world.inside_walls(outcome.final_position)
     assert not outcome.success and outcome.category == "in_corner"
     assert np.hypot(*outcome.miss_vector) > world.success_radius
