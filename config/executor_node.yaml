@@ -2,12 +2,10 @@
 executor_node:
   ros__parameters:
     use_sim_time: true            # every wait, the release and the trajectory stamps run on /clock
-    # The policy predicts the basket this long after its decision (ThrowPlanner's lead_time, the
-    # policy node's parameter of the same name: the two must agree). The executor starts the kernel
-    # exactly lead_time after it asked for the decision; the wind-up from the ready pose to (pan, j_i)
-    # fills that time. 1.5 s lets the widest wind-up (85 deg, ready -90 -> j_i -175) run as a cubic at
-    # 48% of 180 deg/s when the decision takes 20 ms.
-    lead_time: 1.5                # s
+    # The lead time -- from the decision (the /plan_throw request, the arm waiting in the ready pose)
+    # to the kernel's start -- is config/throw.yaml's stack.wind_up_time, shared with the policy node,
+    # which predicts the basket that far ahead. The executor starts the kernel exactly then; the
+    # wind-up from the ready pose to (pan, j_i) fills the time left after the answer arrived.
     # The throw trajectory is stamped this far after the decision arrived, so that the controller
     # receives it before it starts (it starts on arrival when the stamp has passed) and the kernel
     # starts when planned.
@@ -17,7 +15,10 @@ executor_node:
     release_advance: 0.0          # s
     trajectory_rate: 100.0        # Hz, samples of every trajectory (positions + velocities)
     speed_fraction: 0.5           # of 180 deg/s: every move but the wind-up and the kernel
-    windup_speed_fraction: 0.6    # of 180 deg/s: the wind-up, whose duration the lead time fixes
+    # of 180 deg/s: the wind-up, whose duration the lead time fixes. Its shape adapts (a cubic, else
+    # a trapezoid of speed with the longest ramps that fit): at 1.3 s lead time the widest wind-up
+    # (85 deg, ready -90 -> j_i -175) fits with 0.1 s of decision latency (ramps 0.23 s each end; 0.33 s at 0 latency).
+    windup_speed_fraction: 0.5
     pregrasp_height: 0.15         # m above the grasp pose: approach from there, lift to there
     table_clearance: 0.02         # m: wrist points, TCP and held object above the table top
     obstacle_margin: 0.05         # m between the obstacle box and the arm (link radius added)
@@ -30,6 +31,12 @@ executor_node:
     reach_radius: 0.85            # m from the base axis: objects beyond it are not picked
     world_model_max_age: 0.5      # s: an older world model is refused
     position_tolerance: 0.03      # rad: a move is done when every joint is this close to its end
+    settled_speed: 0.05           # rad/s ... and slower than this (the sim's position control
+                                  # leaves up to 0.012 rad of steady-state error: measured)
     motion_timeout: 2.0           # s of sim time after a move's planned end before it counts as failed
     stop_time: 0.2                # s: a cancelled goal brings the arm to rest this fast
     service_timeout: 10.0         # s of wall time for /world_model and /plan_throw
+    # A refusal the next camera frame may lift (basket_not_tracked: the basket missed in one frame;
+    # stale_world_model) is asked again; each retry is a new decision, with its own lead time.
+    decision_retries: 2
+    decision_retry_wait: 0.1      # s of sim time between the tries

@@ -10,9 +10,8 @@ run() {  # algo task steps seed
   python -m throw_policy.train --algo "$1" --task "$2" --steps "$3" --seed "$4" --out "models/$name" \
     --n-envs 1 --no-progress
 }
-(run sac 1 20000 1; run sac 2 20000 2; run sac_dr 1 15000 11; run sac_dr 2 15000 12; run residual 3 10000 3) &
-(run sac 3 20000 3; run ddpg 1 20000 1; run sac_dr 3 15000 13; run ddpg 2 15000 2; run ddpg 3 15000 3;
- run multitask all 20000 4) &
+(run sac 1 20000 1; run sac 2 20000 2; run residual 3 10000 3; run multitask all 20000 4) &
+(run sac 3 20000 3; run ddpg 1 20000 1; run sac_dr 3 15000 13; run ddpg 2 15000 2; run ddpg 3 15000 3) &
 wait
 for task in 1 2 3; do
   python -m throw_policy.bc --task "$task" --sources "models/sac_task$task" --out "models/bc_task$task"

@@ -66,6 +66,7 @@ PARAMETERS = {
     "reach_radius": (0.85, "m from the base axis: objects beyond are not picked", (0.1, 2.0)),
     "world_model_max_age": (0.5, "s: an older world model is refused", (0.01, 10.0)),
     "position_tolerance": (0.03, "rad: a move is done when every joint is this close to its end", (0.001, 0.5)),
+    "settled_speed": (0.05, "rad/s: and every joint slower than this", (0.001, 1.0)),
     "motion_timeout": (2.0, "s of sim time after a move's planned end before it has failed", (0.1, 30.0)),
     "stop_time": (0.2, "s in which a cancelled goal brings the arm to rest", (0.05, 2.0)),
     "service_timeout": (10.0, "s of wall time for /world_model and /plan_throw", (0.1, 120.0)),
@@ -467,17 +468,17 @@ class ExecutorNode(Node):
         message = message or self._message(traj, stamp)
         start = self._now() if stamp is None else stamp
         end = start + traj.duration
-        target, tolerance = traj.end, self._p("position_tolerance")
+        target, tolerance, settled = traj.end, self._p("position_tolerance"), self._p("settled_speed")
         self.trajectory_pub.publish(message)
 
         def arrived():
             if self._now() < end or self.joint_state_time < end:
                 return False
             try:
-                q, _ = self._arm()
+                q, qd = self._arm()
             except Stop:
                 return False
-            return bool(np.max(np.abs(q - target)) < tolerance)
+            return bool(np.max(np.abs(q - target)) < tolerance and np.max(np.abs(qd)) < settled)
 
         outcome = await self._wait(goal_handle, arrived, end + self._p("motion_timeout"),
                                    30.0 + 10.0 * traj.duration)

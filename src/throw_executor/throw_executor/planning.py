@@ -61,6 +61,7 @@ class Settings:
     windup_speed_fraction: float = 0.5   # of the limit, for the wind-up (its duration is fixed)
     min_windup_ramp: float = 0.1         # shortest acceleration ramp of the wind-up, share of its duration
     min_move_duration: float = 0.6       # s, the shortest move
+    first_point: float = 0.1             # s: the first sample of a move (the controller starts from the arm)
     pregrasp_height: float = 0.15        # m above the grasp pose: approach and lift
     table_clearance: float = 0.02        # m: TCP, wrist points and held object above the table top
     obstacle_margin: float = 0.05        # m between the obstacle box and the arm, hand or held object
@@ -140,21 +141,24 @@ class PickPlan:
 
 
 # --- profiles ------------------------------------------------------------------------------------
-def _sample_times(duration: float, dt: float) -> np.ndarray:
-    """dt, 2 dt, ..., duration (the end exactly; no sample at 0)."""
+def _sample_times(duration: float, dt: float, first: float = 0.0) -> np.ndarray:
+    """dt, 2 dt, ..., duration (the end exactly; no sample at 0), from ``first`` on."""
     n = max(1, int(math.ceil(duration / dt - 1e-9)))
     times = np.arange(1, n + 1) * dt
     times[-1] = duration
-    return times
+    return times[(times >= first - 1e-9) | (times == duration)]
 
 
 def profile_move(name: str, q0, q1, duration: float, dt: float, kind: str = "quintic",
-                 ramp: float = 0.25) -> Trajectory:
+                 ramp: float = 0.25, first: float = 0.0) -> Trajectory:
     """Rest-to-rest move from q0 to q1 in ``duration`` seconds: a minimum-jerk quintic, a cubic, or
     a trapezoid of speed (constant acceleration for ``ramp`` x duration at each end, constant speed
-    between: peak 1 / (1 - ramp) x the mean speed)."""
+    between: peak 1 / (1 - ramp) x the mean speed). Samples every dt from ``first`` on: the
+    controller starts from where the arm really is, and a first point further out keeps a small
+    difference between that and q0 (the arm settling, a joint state a few ms old) from turning into
+    a speed spike."""
     q0, q1 = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
-    times = _sample_times(duration, dt)
+    times = _sample_times(duration, dt, first)
     s = times / duration
     if kind == "quintic":
         shape, rate = 10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5, (30 * s ** 2 - 60 * s ** 3 + 30 * s ** 4) / duration
@@ -333,7 +337,7 @@ class MotionPlanner:
         """A checked quintic move from q0 (where the arm is) to q1."""
         fraction = self.settings.speed_fraction if fraction is None else fraction
         duration = move_duration(q0, q1, self.velocity_limit, fraction, self.settings.min_move_duration, self.dt)
-        traj = profile_move(name, q0, q1, duration, self.dt)
+        traj = profile_move(name, q0, q1, duration, self.dt, first=self.settings.first_point)
         self.check(traj, q0, held_radius=held_radius, obstacle=obstacle, low_tcp=low_tcp)
         return traj
 
@@ -374,14 +378,16 @@ class MotionPlanner:
         allowed = self.settings.windup_speed_fraction * self.velocity_limit
         mean = float(np.max(delta / allowed)) / duration   # the widest joint's mean speed / its allowed peak
         if mean * CUBIC_PEAK <= 1.0:
-            return profile_move("wind-up", q_from, q_to, duration, self.dt, kind="cubic")
+            return profile_move("wind-up", q_from, q_to, duration, self.dt, kind="cubic",
+                                first=self.settings.first_point)
         ramp = 1.0 - mean   # peak = mean / (1 - ramp) = allowed
         if ramp < self.settings.min_windup_ramp:
             j = int(np.argmax(delta / allowed))
             raise PlanError("too_fast", f"the wind-up ({math.degrees(delta[j]):.0f} deg of joint {j}) in {duration:.3f} s "
                                         f"needs more than {self.settings.windup_speed_fraction:.0%} of the speed limit: "
                                         "lead time too short (or the decision came too late)")
-        return profile_move("wind-up", q_from, q_to, duration, self.dt, kind="trapezoid", ramp=min(ramp, 0.5))
+        return profile_move("wind-up", q_from, q_to, duration, self.dt, kind="trapezoid", ramp=min(ramp, 0.5),
+                            first=self.settings.first_point)
 
     def check_params(self, params: KernelParams, pan: float):
         k = self.kernel
