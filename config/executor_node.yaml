@@ -20,6 +20,10 @@ executor_node:
     # (85 deg, ready -90 -> j_i -175) fits with 0.1 s of decision latency (ramps 0.23 s each end; 0.33 s at 0 latency).
     windup_speed_fraction: 0.5
     pregrasp_height: 0.15         # m above the grasp pose: approach from there, lift to there
+    # When the obstacle blocks the joint-space move to the pre-grasp or from it to the ready pose
+    # (Task 3 with the basket near and on the pick side: 5% of layouts), the move goes through a
+    # pose this high over the object instead (the obstacle is 0.22 m tall).
+    transit_height: 0.5           # m, TCP
     table_clearance: 0.02         # m: wrist points, TCP and held object above the table top
     obstacle_margin: 0.05         # m between the obstacle box and the arm (link radius added)
     home_aim: [1.0, 0.0]          # m: the home pose is the ready pose aimed at this point (the sim's home)

@@ -55,6 +55,7 @@ PARAMETERS = {
     "speed_fraction": (0.5, "share of the joint speed limit for every move but wind-up and kernel", (0.05, 1.0)),
     "windup_speed_fraction": (0.5, "share of the joint speed limit for the wind-up", (0.05, 1.0)),
     "pregrasp_height": (0.15, "m above the grasp pose for the approach and the lift", (0.03, 0.5)),
+    "transit_height": (0.5, "m, TCP height over the object on the way around the obstacle", (0.1, 1.2)),
     "table_clearance": (0.02, "m the wrist points, TCP and held object keep above the table", (0.0, 0.3)),
     "obstacle_margin": (0.05, "m between the obstacle and the arm (link radius added)", (0.0, 0.5)),
     "home_aim": ([1.0, 0.0], "m: the home pose is the ready pose aimed at this point", None),
@@ -166,7 +167,8 @@ class ExecutorNode(Node):
     def _planner(self) -> MotionPlanner:
         settings = Settings(rate=self._p("trajectory_rate"), speed_fraction=self._p("speed_fraction"),
                             windup_speed_fraction=self._p("windup_speed_fraction"),
-                            pregrasp_height=self._p("pregrasp_height"), table_clearance=self._p("table_clearance"),
+                            pregrasp_height=self._p("pregrasp_height"), transit_height=self._p("transit_height"),
+                            table_clearance=self._p("table_clearance"),
                             obstacle_margin=self._p("obstacle_margin"), home_aim=tuple(self._p("home_aim")))
         return MotionPlanner(self.cfg, settings, self.kernel)
 
@@ -298,8 +300,7 @@ class ExecutorNode(Node):
         try:
             pick = planner.plan_pick(q_now, obj, target[0][:2], obstacle)
             # Aim the ready pose where the target will be when the arm gets there.
-            eta = sum(t.duration for t in (pick.approach, pick.descend, pick.lift, pick.to_ready)) \
-                + self._p("grasp_settle")
+            eta = sum(t.duration for t in pick.moves()) + self._p("grasp_settle")
             aim = target[0][:2] + target[1][:2] * eta
             pick = planner.plan_pick(q_now, obj, aim, obstacle)
         except PlanError as exc:
@@ -309,7 +310,8 @@ class ExecutorNode(Node):
         # grasping
         self._feedback(goal_handle, phase, "grasping", 0.05)
         self._gripper(self._p("gripper_open"))
-        await self._move(goal_handle, planner, "approach", pick.pre_grasp, obstacle=obstacle)
+        for leg in pick.approach:
+            await self._move(goal_handle, planner, leg.name, leg.end, obstacle=obstacle)
         await self._move(goal_handle, planner, "descend", pick.grasp, obstacle=obstacle, low_tcp=True)
         self._gripper(0.0)
         await self._sleep(goal_handle, self._p("grasp_settle"))
@@ -327,7 +329,8 @@ class ExecutorNode(Node):
 
         # aiming: the ready pose, then the decision
         self._feedback(goal_handle, phase, "aiming", 0.5)
-        await self._move(goal_handle, planner, "to_ready", pick.ready, held_radius=pick.held_radius, obstacle=obstacle)
+        for leg in pick.to_ready:
+            await self._move(goal_handle, planner, leg.name, leg.end, held=pick.held, obstacle=obstacle)
         plan, t_request, t_answer = await self._decide(goal_handle, request)
         timing.update(decision=t_request, answer=t_answer)
         result.decision_latency = float(t_answer - t_request)
@@ -341,7 +344,7 @@ class ExecutorNode(Node):
             q_now, _ = self._arm()
             try:
                 throw = planner.windup_and_kernel(q_now, params, float(plan.pan), kernel_start - start,
-                                                  held_radius=pick.held_radius, obstacle=obstacle)
+                                                  held=pick.held, obstacle=obstacle)
             except PlanError as exc:
                 raise Stop("fail", f"throw refused ({exc.reason}): {exc}") from None
             message = self._message(throw, start)

@@ -4,7 +4,7 @@ From a tracked object (position, size, top-down grasp pose) and a target, the pl
 joint trajectories the executor sends, each sampled at ``rate`` Hz with velocities:
 
     home/ready -> pre-grasp (``pregrasp_height`` above the grasp) -> grasp -> [close] -> lift
-    -> ready pose (the kernel's throwing posture, shoulder at ``ready_shoulder_deg``, aimed at the
+    (both via a transit pose high over the object when the obstacle is in the way) -> ready pose (the kernel's throwing posture, shoulder at ``ready_shoulder_deg``, aimed at the
     target) -> wind-up to the kernel's start (pan, j_i) -> the kernel -> home.
 
 The pick poses come from the DH inverse kinematics (``throw_sim.kinematics``) seeded on the
@@ -19,8 +19,8 @@ Every trajectory is checked before it is sent: the UR5e position and speed limit
 speeds implied between them, and the cubic Hermite curve a joint trajectory controller draws through
 points with velocities), the table (every sampled wrist point and the TCP at least
 ``table_clearance`` above it, the held object included; only the descent to and the lift from the
-grasp may take the TCP lower) and the obstacle box (every link, the hand and the held object at
-least ``obstacle_margin`` away). A refused plan raises PlanError with the reason.
+grasp may take the TCP lower) and the obstacle box (every link's cylinder, the hand and the held
+object at least ``obstacle_margin`` away). A refused plan raises PlanError with the reason.
 """
 from __future__ import annotations
 
@@ -63,6 +63,7 @@ class Settings:
     min_move_duration: float = 0.6       # s, the shortest move
     first_point: float = 0.1             # s: the first sample of a move (the controller starts from the arm)
     pregrasp_height: float = 0.15        # m above the grasp pose: approach and lift
+    transit_height: float = 0.5          # m, TCP over the object: the way around the obstacle
     table_clearance: float = 0.02        # m: TCP, wrist points and held object above the table top
     obstacle_margin: float = 0.05        # m between the obstacle box and the arm, hand or held object
     home_aim: tuple[float, float] = (1.0, 0.0)   # the home pose is the ready pose aimed here
@@ -77,15 +78,30 @@ class ObjectView:
     grasp_position: np.ndarray           # TCP position of the top-down grasp
     grasp_orientation: np.ndarray        # xyzw, tool z down
 
-    def held_radius(self) -> float:
-        """Radius around the TCP that contains the object once it is held (its box's far corner
-        from the grasp point): the clearance the held object needs."""
+    def held(self) -> "Held":
+        """The object once held, in the tool frame: how far it reaches along the tool axis beyond the
+        TCP (down at the grasp) and behind it, and its radius across (its box's half diagonal, plus
+        the grasp's offset from the box centre)."""
         half = np.asarray(self.size, dtype=float) / 2
         below = float(self.grasp_position[2] - (self.position[2] - half[2]))
         above = float((self.position[2] + half[2]) - self.grasp_position[2])
         offset = np.asarray(self.grasp_position[:2], dtype=float) - np.asarray(self.position[:2], dtype=float)
-        horizontal = float(np.linalg.norm(offset)) + float(np.linalg.norm(half[:2]))
-        return math.hypot(horizontal, max(below, above, 0.0))
+        return Held(max(below, 0.0), max(above, 0.0), float(np.linalg.norm(offset) + np.linalg.norm(half[:2])))
+
+
+@dataclass
+class Held:
+    """A held object as a capsule on the tool axis: from ``above`` behind the TCP to ``below`` ahead
+    of it (the tool z axis points down at a top-down grasp), ``radius`` thick."""
+
+    below: float
+    above: float
+    radius: float
+
+    def points(self, tcp: np.ndarray, tool_z: np.ndarray, n: int = 5) -> np.ndarray:
+        """(N, n, 3) points along the capsule's axis for N tool poses."""
+        s = np.linspace(-self.above, self.below, n)
+        return tcp[:, None, :] + s[None, :, None] * tool_z[:, None, :]
 
 
 @dataclass
@@ -133,11 +149,14 @@ class PickPlan:
     pre_grasp: np.ndarray                # joint positions 15 cm above the grasp, tool down
     grasp: np.ndarray                    # at the grasp pose
     ready: np.ndarray                    # the ready pose aimed at the target
-    approach: Trajectory                 # from where the arm is to the pre-grasp
-    descend: Trajectory
+    approach: list[Trajectory]           # from where the arm is to the pre-grasp (via the transit pose
+    descend: Trajectory                  # over the object when the direct way passes the obstacle)
     lift: Trajectory
-    to_ready: Trajectory
-    held_radius: float
+    to_ready: list[Trajectory]           # from the pre-grasp to the ready pose (idem)
+    held: Held
+
+    def moves(self) -> list[Trajectory]:
+        return [*self.approach, self.descend, self.lift, *self.to_ready]
 
 
 # --- profiles ------------------------------------------------------------------------------------
@@ -280,7 +299,12 @@ class MotionPlanner:
         self.joint_names = list(arm["joint_names"])
         self.position_limit = np.asarray(arm["position_limit"], dtype=float)
         self.velocity_limit = np.asarray(arm["velocity_limit"], dtype=float)
-        self.link_radius = float(max(arm["link_radius"]))
+        # Radius of each arm point: the DH segment's cylinder (the sim's collision model), and for
+        # the hand (flange to TCP, and the TCP) the half diagonal of the gripper's palm.
+        grip = cfg["robot"]["gripper"]
+        hand = math.hypot(grip["palm_size"][0] / 2, grip["palm_size"][1] / 2)
+        per_link = 3
+        self.point_radius = np.concatenate([np.repeat(np.r_[arm["link_radius"][1:6], hand], per_link), [hand]])
         self.dh = self.kernel.dh
         self.tcp_offset = self.kernel.tcp_offset
         self.ready_shoulder = math.radians(cfg["throw"]["kernel"]["ready_shoulder_deg"])
@@ -332,28 +356,53 @@ class MotionPlanner:
         return pre, grasp
 
     # --- moves ------------------------------------------------------------------------------
-    def move(self, name: str, q0, q1, held_radius: float = 0.0, obstacle: Box | None = None,
+    def move(self, name: str, q0, q1, held: Held | None = None, obstacle: Box | None = None,
              low_tcp: bool = False, fraction: float | None = None) -> Trajectory:
         """A checked quintic move from q0 (where the arm is) to q1."""
         fraction = self.settings.speed_fraction if fraction is None else fraction
         duration = move_duration(q0, q1, self.velocity_limit, fraction, self.settings.min_move_duration, self.dt)
         traj = profile_move(name, q0, q1, duration, self.dt, first=self.settings.first_point)
-        self.check(traj, q0, held_radius=held_radius, obstacle=obstacle, low_tcp=low_tcp)
+        self.check(traj, q0, held=held, obstacle=obstacle, low_tcp=low_tcp)
         return traj
 
     def plan_pick(self, q_now, obj: ObjectView, target_xy, obstacle: Box | None = None) -> PickPlan:
-        """Every move of the pick, from where the arm is to the ready pose aimed at the target."""
+        """Every move of the pick, from where the arm is to the ready pose aimed at the target. A move
+        that the obstacle blocks goes through the transit pose instead: straight up over the object to
+        ``transit_height``, where the joint-space move to or from it passes above the obstacle."""
         pre, grasp = self.pick_poses(obj)
         ready = self.ready_pose(target_xy)
-        held = obj.held_radius()
-        approach = self.move("approach", q_now, pre, obstacle=obstacle)
+        held = obj.held()
+        via = None
+
+        def transit():
+            nonlocal via
+            if via is None:
+                high = np.asarray(obj.grasp_position, dtype=float).copy()
+                high[2] = max(self.settings.transit_height, high[2] + self.settings.pregrasp_height)
+                via = self.grasp_solution(high, obj.grasp_orientation, seed=pre)
+            return via
+
+        def leg(name, q0, q1, held, to_transit: bool):
+            try:
+                return [self.move(name, q0, q1, held=held, obstacle=obstacle)]
+            except PlanError as exc:
+                if exc.reason != "obstacle":
+                    raise
+            mid = transit()
+            if to_transit:   # approach: over the object first, then straight down to the pre-grasp
+                return [self.move(f"{name} (to transit)", q0, mid, held=held, obstacle=obstacle),
+                        self.move(f"{name} (down)", mid, q1, held=held, obstacle=obstacle)]
+            return [self.move(f"{name} (up)", q0, mid, held=held, obstacle=obstacle),
+                    self.move(f"{name} (from transit)", mid, q1, held=held, obstacle=obstacle)]
+
+        approach = leg("approach", q_now, pre, None, True)
         descend = self.move("descend", pre, grasp, obstacle=obstacle, low_tcp=True)
-        lift = self.move("lift", grasp, pre, obstacle=obstacle, low_tcp=True)
-        to_ready = self.move("to_ready", pre, ready, held_radius=held, obstacle=obstacle)
+        lift = self.move("lift", grasp, pre, held=held, obstacle=obstacle, low_tcp=True)
+        to_ready = leg("to_ready", pre, ready, held, False)
         return PickPlan(pre, grasp, ready, approach, descend, lift, to_ready, held)
 
     def windup_and_kernel(self, q_now, params: KernelParams, pan: float, windup: float,
-                          held_radius: float = 0.0, obstacle: Box | None = None) -> Trajectory:
+                          held: Held | None = None, obstacle: Box | None = None) -> Trajectory:
         """ONE trajectory: from where the arm is (the ready pose) to the kernel's start posture
         (pan, j_i) in exactly ``windup`` seconds, then the kernel sampled at the planner's rate (with
         velocities), its hold at j_f included. ``kernel_start`` is ``windup``."""
@@ -366,7 +415,7 @@ class MotionPlanner:
         traj = Trajectory("wind-up+kernel", np.concatenate([wind.times, windup + times[1:]]),
                           np.vstack([wind.positions, q[1:]]), np.vstack([wind.velocities, qd[1:]]),
                           kernel_start=float(windup))
-        self.check(traj, q_now, held_radius=held_radius, obstacle=obstacle)
+        self.check(traj, q_now, held=held, obstacle=obstacle)
         return traj
 
     def windup(self, q_from, q_to, duration: float) -> Trajectory:
@@ -405,16 +454,17 @@ class MotionPlanner:
                                       "the shoulder's speed limit allows")
 
     # --- checks -----------------------------------------------------------------------------
-    def check(self, traj: Trajectory, q_start, held_radius: float = 0.0, obstacle: Box | None = None,
+    def check(self, traj: Trajectory, q_start, held: Held | None = None, obstacle: Box | None = None,
               low_tcp: bool = False):
         """Limits, table and obstacle; raises PlanError with the reason."""
         check_limits(traj, q_start, self.position_limit, self.velocity_limit)
-        self.check_clearance(traj, held_radius, obstacle, low_tcp)
+        self.check_clearance(traj, held, obstacle, low_tcp)
 
-    def check_clearance(self, traj: Trajectory, held_radius: float = 0.0, obstacle: Box | None = None,
+    def check_clearance(self, traj: Trajectory, held: Held | None = None, obstacle: Box | None = None,
                         low_tcp: bool = False):
         clearance = self.settings.table_clearance
         margin = self.settings.obstacle_margin
+        frames = batch_frames(self.dh, traj.positions)
         points, wrist, tcp = arm_points(self.dh, traj.positions, self.tcp_offset)   # (N, M, 3)
         z = points[:, :, 2]
         low = wrist[None, :] & (z < clearance)
@@ -424,19 +474,26 @@ class MotionPlanner:
             i = int(np.argmax(low.any(axis=1)))
             raise PlanError("table", f"{traj.name}: a wrist point would be {z[i][low[i]].min():.3f} m above the "
                                      f"table at {traj.times[i]:.2f} s (minimum {clearance} m)")
-        if held_radius > 0 and not low_tcp and np.any(z[:, tcp] - held_radius < clearance):
-            i = int(np.argmax(z[:, tcp] - held_radius < clearance))
-            raise PlanError("table", f"{traj.name}: the held object would come within {clearance} m of the "
-                                     f"table at {traj.times[i]:.2f} s (TCP {z[i, tcp]:.3f} m up)")
+        held_points = None
+        if held is not None:
+            held_points = held.points(points[:, tcp], frames[:, -1, :3, 2])           # (N, K, 3)
+            bottom = held_points[:, :, 2].min(axis=1) - held.radius
+            if not low_tcp and np.any(bottom < clearance):
+                i = int(np.argmax(bottom < clearance))
+                raise PlanError("table", f"{traj.name}: the held object would come {bottom[i]:.3f} m above the "
+                                         f"table at {traj.times[i]:.2f} s (minimum {clearance} m)")
         if obstacle is not None:
             distance = obstacle.distance(points.reshape(-1, 3)).reshape(z.shape)
-            near = distance < self.link_radius + margin
-            if held_radius > 0:
-                near[:, tcp] |= distance[:, tcp] < held_radius + margin
+            near = (distance < self.point_radius[None, :] + margin).any(axis=1)
+            closest = distance.min(axis=1)
+            if held_points is not None:
+                held_distance = obstacle.distance(held_points.reshape(-1, 3)).reshape(held_points.shape[:2]).min(axis=1)
+                near |= held_distance < held.radius + margin
+                closest = np.minimum(closest, held_distance)
             if np.any(near):
-                i = int(np.argmax(near.any(axis=1)))
-                raise PlanError("obstacle", f"{traj.name}: the arm would come within {distance[i][near[i]].min():.3f} m "
-                                            f"of the obstacle at {traj.times[i]:.2f} s")
+                i = int(np.argmax(near))
+                raise PlanError("obstacle", f"{traj.name}: the arm or the object in the hand would come within "
+                                            f"{closest[i]:.3f} m of the obstacle at {traj.times[i]:.2f} s")
 
     def tcp_at(self, q) -> np.ndarray:
         return tool_pose(self.dh, q, self.tcp_offset)
