@@ -8,16 +8,18 @@ executor_node:
     # wind-up from the ready pose to (pan, j_i) fills the time left after the answer arrived.
     # The throw trajectory is stamped this far after the decision arrived, so that the controller
     # receives it before it starts (it starts on arrival when the stamp has passed) and the kernel
-    # starts when planned.
-    start_margin: 0.03            # s
+    # starts when planned. It covers this node's clock lagging the sim's (in the one-process test
+    # on a loaded machine: median 4 ms, p95 25-35 ms, max 67-133 ms) and the transit.
+    start_margin: 0.1             # s
     # The gripper open command is sent this long before kernel_start + t_r (0 = on time; the
     # gripper's own latency, which the policy was trained with, stays).
     release_advance: 0.0          # s
     trajectory_rate: 100.0        # Hz, samples of every trajectory (positions + velocities)
     speed_fraction: 0.5           # of 180 deg/s: every move but the wind-up and the kernel
     # of 180 deg/s: the wind-up, whose duration the lead time fixes. Its shape adapts (a cubic, else
-    # a trapezoid of speed with the longest ramps that fit): at 1.3 s lead time the widest wind-up
-    # (85 deg, ready -90 -> j_i -175) fits with 0.1 s of decision latency (ramps 0.23 s each end; 0.33 s at 0 latency).
+    # a trapezoid of speed with the longest ramps that fit): at 1.3 s lead time and 0.1 s start margin
+    # the widest wind-up (85 deg, ready -90 -> j_i -175) fits up to 0.15 s of decision latency
+    # (ramps 0.26 s at each end with no latency, 0.15 s at 0.1 s, 0.1 s at 0.15 s).
     windup_speed_fraction: 0.5
     pregrasp_height: 0.15         # m above the grasp pose: approach from there, lift to there
     # When the obstacle blocks the joint-space move to the pre-grasp or from it to the ready pose
@@ -42,5 +44,5 @@ executor_node:
     service_timeout: 10.0         # s of wall time for /world_model and /plan_throw
     # A refusal the next camera frame may lift (basket_not_tracked: the basket missed in one frame;
     # stale_world_model) is asked again; each retry is a new decision, with its own lead time.
-    decision_retries: 2
+    decision_retries: 5           # (also when a slow answer left too little of the lead time for the wind-up)
     decision_retry_wait: 0.1      # s of sim time between the tries

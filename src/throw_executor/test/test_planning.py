@@ -22,7 +22,7 @@ ARM = CFG["robot"]["ur5e"]
 FOLLOWER = TrajectoryFollower(ARM["joint_names"], ARM["position_limit"], ARM["velocity_limit"])
 LIMIT = np.asarray(ARM["velocity_limit"])
 PICK = CFG["scene"]["pick_area"]
-LEAD, MARGIN = CFG["throw"]["stack"]["wind_up_time"], 0.03   # config/throw.yaml, config/executor_node.yaml
+LEAD, MARGIN = CFG["throw"]["stack"]["wind_up_time"], 0.1   # config/throw.yaml, config/executor_node.yaml
 
 
 def object_on_table(name: str, xy, yaw: float = 0.0) -> ObjectView:

@@ -49,7 +49,7 @@ FINGERS = ("left_finger_joint", "right_finger_joint")
 
 # name: (default, description, range or None)
 PARAMETERS = {
-    "start_margin": (0.03, "s between the decision's arrival and the throw trajectory's stamp", (0.0, 0.5)),
+    "start_margin": (0.1, "s between the decision's arrival and the throw trajectory's stamp", (0.0, 0.5)),
     "release_advance": (0.0, "s the open command is sent before kernel_start + t_r", (0.0, 0.2)),
     "trajectory_rate": (100.0, "Hz, samples of every trajectory", (10.0, 500.0)),
     "speed_fraction": (0.5, "share of the joint speed limit for every move but wind-up and kernel", (0.05, 1.0)),
@@ -71,7 +71,7 @@ PARAMETERS = {
     "motion_timeout": (2.0, "s of sim time after a move's planned end before it has failed", (0.1, 30.0)),
     "stop_time": (0.2, "s in which a cancelled goal brings the arm to rest", (0.05, 2.0)),
     "service_timeout": (10.0, "s of wall time for /world_model and /plan_throw", (0.1, 120.0)),
-    "decision_retries": (2, "times a transient refusal of the policy is asked again", None),
+    "decision_retries": (5, "times a transient refusal of the policy is asked again", None),
     "decision_retry_wait": (0.1, "s of sim time before asking again", (0.0, 2.0)),
 }
 # Refusals of the policy node that the next camera frame may lift (throw_policy.planner.Refusal reasons).
@@ -129,6 +129,7 @@ class ExecutorNode(Node):
         self.joint_state: JointState | None = None
         self.joint_state_time = -math.inf
         self.sim_now: float | None = None
+        self.clock_gap = 1.0 / 240.0             # s between the clock ticks this node sees (running mean)
         self.release_at: float | None = None     # sim time to send the open command
         self.release_sent: float | None = None   # sim time it was sent
         self.busy = False
@@ -183,6 +184,8 @@ class ExecutorNode(Node):
 
     def _on_clock(self, msg: Clock):
         t = to_seconds(msg.clock)
+        if self.sim_now is not None and 0.0 < t - self.sim_now < 0.1:
+            self.clock_gap += 0.05 * ((t - self.sim_now) - self.clock_gap)
         self.sim_now = t if self.sim_now is None else max(self.sim_now, t)
         self._check_release(t)
         self._check_waits()
@@ -197,9 +200,10 @@ class ExecutorNode(Node):
         self._check_waits()
 
     def _check_release(self, t: float):
-        """Send the open command at the first clock tick at or after the release time."""
+        """Send the open command at the clock tick nearest the release time: at the first tick from
+        half the usual gap between ticks (as they reach this node) before it."""
         with self.lock:
-            if self.release_at is None or t < self.release_at:
+            if self.release_at is None or t < self.release_at - 0.5 * self.clock_gap:
                 return
             self.gripper_pub.publish(GripperCommand(position=float(self._p("gripper_open")),
                                                     max_effort=float(self._p("gripper_effort"))))
@@ -331,27 +335,23 @@ class ExecutorNode(Node):
         self._feedback(goal_handle, phase, "aiming", 0.5)
         for leg in pick.to_ready:
             await self._move(goal_handle, planner, leg.name, leg.end, held=pick.held, obstacle=obstacle)
-        plan, t_request, t_answer = await self._decide(goal_handle, request)
+        for attempt in range(1 + self._p("decision_retries")):
+            plan, t_request, t_answer = await self._decide(goal_handle, request)
+            params = KernelParams(float(plan.j_i), float(plan.j_f), float(plan.tau), float(plan.t_r))
+            kernel_start = t_request + self.lead_time
+            try:
+                throw, start, message = self._throw_trajectory(planner, params, float(plan.pan), kernel_start,
+                                                               pick.held, obstacle)
+                break
+            except PlanError as exc:
+                # A slow answer leaves too little of the lead time for the wind-up: decide again.
+                if exc.reason != "too_fast" or attempt == self._p("decision_retries"):
+                    raise Stop("fail", f"throw refused ({exc.reason}): {exc}") from None
+                self.get_logger().warning(f"decision took {t_answer - t_request:.3f} s: {exc}; deciding again")
         timing.update(decision=t_request, answer=t_answer)
         result.decision_latency = float(t_answer - t_request)
-        params = KernelParams(float(plan.j_i), float(plan.j_f), float(plan.tau), float(plan.t_r))
         result.j_i, result.j_f, result.tau, result.t_r, result.pan = params.j_i, params.j_f, params.tau, params.t_r, \
             float(plan.pan)
-        kernel_start = t_request + self.lead_time
-        for _ in range(3):
-            # Stamped start_margin from now: the controller gets it before it starts (on time).
-            start = self._now() + self._p("start_margin")
-            q_now, _ = self._arm()
-            try:
-                throw = planner.windup_and_kernel(q_now, params, float(plan.pan), kernel_start - start,
-                                                  held=pick.held, obstacle=obstacle)
-            except PlanError as exc:
-                raise Stop("fail", f"throw refused ({exc.reason}): {exc}") from None
-            message = self._message(throw, start)
-            if self._now() < start - 0.25 * self._p("start_margin"):
-                break   # else planning took the margin: plan again from a later start
-        else:
-            raise Stop("fail", "could not get the throw out within its start margin")
 
         # throwing: ONE trajectory, wind-up then kernel; the release from the clock callback
         self._feedback(goal_handle, phase, "throwing", 0.65)
@@ -432,6 +432,18 @@ class ExecutorNode(Node):
     # --- motions --------------------------------------------------------------------------------
     def _gripper(self, opening: float):
         self.gripper_pub.publish(GripperCommand(position=float(opening), max_effort=float(self._p("gripper_effort"))))
+
+    def _throw_trajectory(self, planner, params, pan, kernel_start, held, obstacle):
+        """The wind-up and the kernel, stamped ``start_margin`` from now, as (trajectory, start,
+        message); planned again from a later start when building it took the margin."""
+        for _ in range(3):
+            start = self._now() + self._p("start_margin")
+            q_now, _ = self._arm()
+            throw = planner.windup_and_kernel(q_now, params, pan, kernel_start - start, held=held, obstacle=obstacle)
+            message = self._message(throw, start)
+            if self._now() < start - 0.25 * self._p("start_margin"):
+                return throw, start, message
+        raise PlanError("too_fast", "could not get the throw out within its start margin")
 
     def _message(self, traj: Trajectory, stamp: float | None = None) -> JointTrajectory:
         """The trajectory as a message; a zero stamp starts it on arrival, else at ``stamp``."""
