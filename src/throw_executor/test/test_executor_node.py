@@ -2,8 +2,10 @@
 camera), perception_node, the real policy_node with the analytic controller, and the executor. One
 /throw_object goal picks the coke can and throws it into a static basket at (1.2, 0.1); the sim's
 ground truth (/sim/throw_outcome) must say it landed. Also: a goal with nothing to pick is refused
-with the reason, and a cancelled goal stops the arm with the object still in the hand."""
+with the reason, and a cancelled goal stops the arm with the object still in the hand (the next goal
+throws it without a pick)."""
 import os
+import sys
 import threading
 import time
 
@@ -30,6 +32,10 @@ REAL_TIME_FACTOR = float(os.environ.get("EXECUTOR_TEST_RTF", "0.5"))
 
 @pytest.fixture(scope="module")
 def stack():
+    # Hand the GIL over every 1 ms instead of 5: the executor's clock callback waits less behind the
+    # sim's stepping and perception's image processing (the release timing depends on it).
+    switch = sys.getswitchinterval()
+    sys.setswitchinterval(0.001)
     from throw_perception.perception_node import PerceptionNode
     from throw_policy.policy_node import PolicyNode
     from throw_sim.sim_node import SimNode
@@ -78,6 +84,7 @@ def stack():
     for node in reversed(nodes):
         node.destroy_node()
     rclpy.try_shutdown(context=context)
+    sys.setswitchinterval(switch)
 
 
 def wait_for(condition, timeout):
@@ -195,7 +202,7 @@ def test_a_goal_without_anything_to_pick_is_refused_with_the_reason(stack):
     assert not result.success and "no graspable object" in result.message and "not moved" in result.message
 
 
-def test_a_cancelled_goal_stops_the_arm_and_keeps_the_object(stack):
+def test_a_cancelled_goal_stops_the_arm_and_keeps_the_object_for_the_next_goal(stack):
     sim, node = stack["sim"], stack["executor"]
     start_episode(stack, task=1, object_name="coke_can", seed=4, basket_position=(1.2, 0.0))
     assert wait_for(lambda: scene_seen(stack), 30.0)
@@ -213,3 +220,14 @@ def test_a_cancelled_goal_stops_the_arm_and_keeps_the_object(stack):
     t0 = sim.runner.time
     assert wait_for(lambda: sim.runner.time > t0 + 0.5, 20.0)
     assert abs(sim.runner.arm_positions() - at_stop).max() < 0.05 and sim.runner.held
+    # the next goal throws the object in the hand: no pick
+    stack["outcomes"].clear()
+    phases = []
+    handle = send_goal(stack, phases, object_id=0, target_id=0)
+    result_future = handle.get_result_async()
+    assert wait_for(result_future.done, WALL_TIMEOUT), phases
+    result = result_future.result().result
+    assert result.success, result.message
+    assert [p for i, p in enumerate(phases) if i == 0 or p != phases[i - 1]] == ["planning", "aiming", "throwing",
+                                                                                 "returning"]
+    assert wait_for(lambda: stack["outcomes"], 30.0) and stack["outcomes"][0].success, stack["outcomes"]

@@ -41,7 +41,7 @@ from throw_interfaces.srv import GetWorldModel, PlanThrow
 from throw_sim.config import load_config
 from throw_sim.kernel import KernelParams, ThrowKernel
 
-from .planning import Box, MotionPlanner, ObjectView, PlanError, Settings, Trajectory
+from .planning import Box, Held, MotionPlanner, ObjectView, PlanError, Settings, Trajectory
 
 NOT_OBJECTS = ("basket", "obstacle")
 PHASES = ("planning", "grasping", "lifting", "aiming", "throwing", "returning")
@@ -134,6 +134,7 @@ class ExecutorNode(Node):
         self.release_sent: float | None = None   # sim time it was sent
         self.busy = False
         self.holding = False                     # the gripper closed on the object and has not opened
+        self.held: Held | None = None            # the object in the hand, for the clearance checks
         self.last_throw: dict = {}               # timings of the last goal (sim seconds), for tests and logs
 
         self.trajectory_pub = self.create_publisher(JointTrajectory, "/arm/joint_trajectory", 10)
@@ -148,9 +149,9 @@ class ExecutorNode(Node):
         self.action_server = ActionServer(self, ThrowObject, "/throw_object", execute_callback=self._execute,
                                           goal_callback=self._on_goal, cancel_callback=self._on_cancel,
                                           callback_group=self.group)
-        # Wall-clock watchdog: timeouts when the sim clock stops, and the release off sim time.
-        self.watchdog = self.create_timer(0.01, self._on_watchdog, callback_group=self.group,
-                                          clock=RosClock(clock_type=ClockType.STEADY_TIME))
+        # Wall-clock watchdog: timeouts when the sim clock stops; off sim time, also the release.
+        self.watchdog = self.create_timer(0.05 if self._sim_time() else 0.005, self._on_watchdog,
+                                          callback_group=self.group, clock=RosClock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(f"executor_node up: serving /throw_object (lead time {self.lead_time} s)")
 
     # --- parameters -----------------------------------------------------------------------------
@@ -283,6 +284,12 @@ class ExecutorNode(Node):
                 goal_handle.canceled()
             else:
                 goal_handle.abort()
+        except Exception as exc:   # a bug must not leave the arm moving: stop it, then report
+            self._hold()
+            result.success = False
+            result.message = f"failed while {phase[0]}: internal error {type(exc).__name__}: {exc}; arm stopped"
+            self.get_logger().error(result.message)
+            goal_handle.abort()
         finally:
             timing["finished"] = self._now()
             with self.lock:
@@ -296,52 +303,43 @@ class ExecutorNode(Node):
     async def _throw(self, goal_handle, result, timing, phase):
         request = goal_handle.request
         planner = self._planner()
-        # planning: the world model, the object, the target, the obstacle, the whole pick
+        # planning: the world model, the target, the obstacle, the object and the whole pick
         self._feedback(goal_handle, phase, "planning", 0.0)
         world = await self._call(goal_handle, self.world_client, GetWorldModel.Request(), "/world_model")
-        obj, held_label, target, obstacle = self._select(world, request)
+        target, obstacle = self._target(world, request), self._obstacle(world)
         q_now, _ = self._arm()
-        try:
-            pick = planner.plan_pick(q_now, obj, target[0][:2], obstacle)
+        if self.holding and self.held is not None:
+            # A cancelled goal left the object in the hand: no pick, straight to the ready pose.
+            to_ready = [self._checked(planner.move, "the move to the ready pose", "to_ready", q_now,
+                                      planner.ready_pose(target[0][:2]), held=self.held, obstacle=obstacle)]
+            timing["planned"] = timing["grasped"] = self._now()
+        else:
+            obj, label = self._object(world, request)
+
+            def plan(aim):
+                return self._checked(planner.plan_pick, f"pick of the {label}", q_now, obj, aim, obstacle)
+
+            pick = plan(target[0][:2])
             # Aim the ready pose where the target will be when the arm gets there.
-            eta = sum(t.duration for t in pick.moves()) + self._p("grasp_settle")
-            aim = target[0][:2] + target[1][:2] * eta
-            pick = planner.plan_pick(q_now, obj, aim, obstacle)
-        except PlanError as exc:
-            raise Stop("fail", f"pick of the {held_label} refused ({exc.reason}): {exc}") from None
-        timing["planned"] = self._now()
-
-        # grasping
-        self._feedback(goal_handle, phase, "grasping", 0.05)
-        self._gripper(self._p("gripper_open"))
-        for leg in pick.approach:
-            await self._move(goal_handle, planner, leg.name, leg.end, obstacle=obstacle)
-        await self._move(goal_handle, planner, "descend", pick.grasp, obstacle=obstacle, low_tcp=True)
-        self._gripper(0.0)
-        await self._sleep(goal_handle, self._p("grasp_settle"))
-        opening = self._finger_opening()
-        if opening is None or opening < self._p("min_grasp_opening"):
-            self._gripper(self._p("gripper_open"))
-            raise Stop("fail", f"the fingers closed on nothing (pads {opening if opening is not None else float('nan'):.3f}"
-                               f" m apart): the {held_label} was not grasped")
-        self.holding = True
-        timing["grasped"] = self._now()
-
-        # lifting
-        self._feedback(goal_handle, phase, "lifting", 0.35)
-        await self._move(goal_handle, planner, "lift", pick.pre_grasp, obstacle=obstacle, low_tcp=True)
+            pick = plan(target[0][:2] + target[1][:2] * (sum(t.duration for t in pick.moves())
+                                                         + self._p("grasp_settle")))
+            timing["planned"] = self._now()
+            await self._pick(goal_handle, planner, pick, label, obstacle, phase)
+            self.held = pick.held
+            to_ready = pick.to_ready
+            timing["grasped"] = self._now()
 
         # aiming: the ready pose, then the decision
         self._feedback(goal_handle, phase, "aiming", 0.5)
-        for leg in pick.to_ready:
-            await self._move(goal_handle, planner, leg.name, leg.end, held=pick.held, obstacle=obstacle)
+        for leg in to_ready:
+            await self._move(goal_handle, planner, leg.name, leg.end, held=self.held, obstacle=obstacle)
         for attempt in range(1 + self._p("decision_retries")):
             plan, t_request, t_answer = await self._decide(goal_handle, request)
             params = KernelParams(float(plan.j_i), float(plan.j_f), float(plan.tau), float(plan.t_r))
             kernel_start = t_request + self.lead_time
             try:
                 throw, start, message = self._throw_trajectory(planner, params, float(plan.pan), kernel_start,
-                                                               pick.held, obstacle)
+                                                               self.held, obstacle)
                 break
             except PlanError as exc:
                 # A slow answer leaves too little of the lead time for the wind-up: decide again.
@@ -377,11 +375,61 @@ class ExecutorNode(Node):
                           f"{timing['home'] - timing['accepted']:.2f} s")
         self.get_logger().info(result.message)
 
-    def _select(self, world, request):
-        """(object view, its label, (target position, velocity), obstacle box or None)."""
+    async def _pick(self, goal_handle, planner, pick, label, obstacle, phase):
+        """grasping (approach, descent, close, check) and lifting."""
+        self._feedback(goal_handle, phase, "grasping", 0.05)
+        self._gripper(self._p("gripper_open"))
+        for leg in pick.approach:
+            await self._move(goal_handle, planner, leg.name, leg.end, obstacle=obstacle)
+        await self._move(goal_handle, planner, "descend", pick.grasp, obstacle=obstacle, low_tcp=True)
+        self._gripper(0.0)
+        await self._sleep(goal_handle, self._p("grasp_settle"))
+        opening = self._finger_opening()
+        if opening is None or opening < self._p("min_grasp_opening"):
+            self._gripper(self._p("gripper_open"))
+            gap = "unknown" if opening is None else f"{opening:.3f} m"
+            raise Stop("fail", f"the fingers closed on nothing (pads {gap} apart): the {label} was not grasped")
+        self.holding = True
+        self._feedback(goal_handle, phase, "lifting", 0.35)
+        await self._move(goal_handle, planner, "lift", pick.pre_grasp, held=pick.held, obstacle=obstacle,
+                         low_tcp=True)
+
+    @staticmethod
+    def _checked(function, what: str, *args, **kwargs):
+        """function(*args, **kwargs); a PlanError ends the goal with the reason."""
+        try:
+            return function(*args, **kwargs)
+        except PlanError as exc:
+            raise Stop("fail", f"{what} refused ({exc.reason}): {exc}") from None
+
+    def _fresh(self, world):
         age = self._now() - to_seconds(world.header.stamp)
         if age > self._p("world_model_max_age"):
             raise Stop("fail", f"the world model is {age:.3f} s old (limit {self._p('world_model_max_age')} s)")
+
+    def _target(self, world, request):
+        """(position, velocity) of the target: the tracked basket, or the track request.target_id."""
+        self._fresh(world)
+        target_id = request.target_id or world.basket_id
+        target = next((o for o in world.objects if o.id == target_id), None) if target_id else None
+        if target is None:
+            raise Stop("fail", "the world model has no basket" if not request.target_id
+                       else f"no track has id {request.target_id}")
+        if not target.tracked or (target_id == world.basket_id and not world.basket_tracked):
+            raise Stop("fail", f"the target (id {target.id}) is not seen now")
+        return (np.array([target.pose.position.x, target.pose.position.y, target.pose.position.z]),
+                np.array([target.velocity.x, target.velocity.y, 0.0]))
+
+    @staticmethod
+    def _obstacle(world) -> Box | None:
+        obstacle = next((o for o in world.objects if o.label == "obstacle" and o.tracked), None)
+        if obstacle is None:
+            return None
+        p, o, size = obstacle.pose.position, obstacle.pose.orientation, obstacle.size
+        return Box(np.array([p.x, p.y, p.z]), np.array([size.x, size.y, size.z]), np.array([o.x, o.y, o.z, o.w]))
+
+    def _object(self, world, request) -> tuple[ObjectView, str]:
+        """The object to pick: request.object_id, or the graspable track seen now with the lowest id."""
         objects = [o for o in world.objects if o.label not in NOT_OBJECTS]
         if request.object_id:
             chosen = next((o for o in objects if o.id == request.object_id), None)
@@ -396,27 +444,11 @@ class ExecutorNode(Node):
         why = self._graspable(chosen)
         if why is not None:
             raise Stop("fail", f"{chosen.label} {chosen.id} cannot be picked: {why}")
-        target_id = request.target_id or world.basket_id
-        target = next((o for o in world.objects if o.id == target_id), None) if target_id else None
-        if target is None:
-            raise Stop("fail", "the world model has no basket" if not request.target_id
-                       else f"no track has id {request.target_id}")
-        if not target.tracked or (target_id == world.basket_id and not world.basket_tracked):
-            raise Stop("fail", f"the target (id {target.id}) is not seen now")
-        obstacle = next((o for o in world.objects if o.label == "obstacle" and o.tracked), None)
-        box = None if obstacle is None else Box(
-            np.array([obstacle.pose.position.x, obstacle.pose.position.y, obstacle.pose.position.z]),
-            np.array([obstacle.size.x, obstacle.size.y, obstacle.size.z]),
-            np.array([obstacle.pose.orientation.x, obstacle.pose.orientation.y, obstacle.pose.orientation.z,
-                      obstacle.pose.orientation.w]))
-        g = chosen.grasp_pose
-        view = ObjectView(np.array([chosen.pose.position.x, chosen.pose.position.y, chosen.pose.position.z]),
-                          np.array([chosen.size.x, chosen.size.y, chosen.size.z]),
+        p, g, size = chosen.pose.position, chosen.grasp_pose, chosen.size
+        view = ObjectView(np.array([p.x, p.y, p.z]), np.array([size.x, size.y, size.z]),
                           np.array([g.position.x, g.position.y, g.position.z]),
                           np.array([g.orientation.x, g.orientation.y, g.orientation.z, g.orientation.w]))
-        goal = (np.array([target.pose.position.x, target.pose.position.y, target.pose.position.z]),
-                np.array([target.velocity.x, target.velocity.y, 0.0]))
-        return view, f"{chosen.label} (id {chosen.id})", goal, box
+        return view, f"{chosen.label} (id {chosen.id})"
 
     def _graspable(self, track) -> str | None:
         """None when the track can be picked, else why not."""
