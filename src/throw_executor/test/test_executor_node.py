@@ -184,9 +184,13 @@ def test_one_throw_lands_in_a_static_basket(stack):
           f" ms after kernel_start + t_r; trajectory received {1000 * (throw[0][1] - throw[0][0]):.1f} ms before its "
           f"start; decision latency {1000 * result.decision_latency:.1f} ms (sim); cycle {t['home'] - t['accepted']:.2f} s "
           f"sim, {wall:.1f} s wall")
-    # What the policy was trained with is t_r + the gripper latency. Here five nodes share one GIL on
-    # a loaded machine: the clock reaches the executor up to ~0.1 s late at times (printed above).
-    assert abs(release_error - latency) < 0.05
+    # The executor sends the open command at kernel_start + t_r by its estimate of the sim clock...
+    assert abs(t["release_sent"] - t["release_planned"]) < 0.03
+    # ... and the fingers should let go the gripper latency later, as in training. Here five nodes
+    # share one GIL on a machine whose two cores also train policies: the clock reaches the executor
+    # up to ~0.1 s late and the sim's callbacks wait behind its physics steps, so the end-to-end
+    # error was measured between -3 and +80 ms (printed above); the bound only catches gross errors.
+    assert abs(release_error - latency) < 0.15
     assert outcome.success, f"{outcome.category}: landed {outcome.landing_point}, rest {outcome.final_position}"
 
 

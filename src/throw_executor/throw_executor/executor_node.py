@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 import threading
 import time
+from collections import deque
 
 import numpy as np
 import rclpy
@@ -117,6 +118,8 @@ class ExecutorNode(Node):
             if bounds is not None:
                 descriptor.floating_point_range = [FloatingPointRange(from_value=bounds[0], to_value=bounds[1])]
             self.declare_parameter(name, default, descriptor)
+        self.busy = False
+        self.use_sim_time = bool(self.get_parameter("use_sim_time").value)   # read on every clock tick
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.cfg = load_config()
         self.kernel = ThrowKernel(self.cfg["robot"], self.cfg["throw"])
@@ -132,7 +135,9 @@ class ExecutorNode(Node):
         self.clock_gap = 1.0 / 240.0             # s between the clock ticks this node sees (running mean)
         self.release_at: float | None = None     # sim time to send the open command
         self.release_sent: float | None = None   # sim time it was sent
-        self.busy = False
+        self.release_pending = False             # a callback is waiting to send it
+        self.clock_samples: deque = deque(maxlen=120)   # (wall, sim) of the recent clock ticks
+        self.clock_stats = [0, 0.0, -math.inf]   # clock ticks seen, largest wall gap between them, last wall time
         self.holding = False                     # the gripper closed on the object and has not opened
         self.held: Held | None = None            # the object in the hand, for the clearance checks
         self.last_throw: dict = {}               # timings of the last goal (sim seconds), for tests and logs
@@ -164,6 +169,9 @@ class ExecutorNode(Node):
                 return SetParametersResult(successful=False, reason="home_aim must be 2 numbers, at least 0.3 m out")
             if p.name == "use_sim_time" and self.busy:
                 return SetParametersResult(successful=False, reason="not while a goal runs")
+        for p in params:
+            if p.name == "use_sim_time":
+                self.use_sim_time = bool(p.value)
         return SetParametersResult(successful=True)
 
     def _planner(self) -> MotionPlanner:
@@ -176,7 +184,7 @@ class ExecutorNode(Node):
 
     # --- inputs ---------------------------------------------------------------------------------
     def _sim_time(self) -> bool:
-        return bool(self._p("use_sim_time"))
+        return self.use_sim_time
 
     def _now(self) -> float:
         if self._sim_time():
@@ -184,12 +192,27 @@ class ExecutorNode(Node):
         return self.get_clock().now().nanoseconds * 1e-9
 
     def _on_clock(self, msg: Clock):
-        t = to_seconds(msg.clock)
+        t, wall = to_seconds(msg.clock), time.monotonic()
+        stats = self.clock_stats
+        stats[0], stats[1], stats[2] = stats[0] + 1, max(stats[1], wall - stats[2]), wall
         if self.sim_now is not None and 0.0 < t - self.sim_now < 0.1:
             self.clock_gap += 0.05 * ((t - self.sim_now) - self.clock_gap)
+        if self.sim_now is not None and t < self.sim_now - 1.0:
+            self.clock_samples.clear()   # the clock went back: a restarted sim
         self.sim_now = t if self.sim_now is None else max(self.sim_now, t)
-        self._check_release(t)
+        self.clock_samples.append((wall, t))
+        self._check_release(t, wall)
         self._check_waits()
+
+    def _sim_rate(self) -> float | None:
+        """Sim seconds per wall second over the recent clock ticks (None until they span 0.2 s)."""
+        if len(self.clock_samples) < 2:
+            return None
+        (w0, t0), (w1, t1) = self.clock_samples[0], self.clock_samples[-1]
+        if w1 - w0 < 0.2:
+            return None
+        rate = (t1 - t0) / (w1 - w0)
+        return rate if 0.02 < rate < 50.0 else None
 
     def _on_joint_state(self, msg: JointState):
         self.joint_state, self.joint_state_time = msg, to_seconds(msg.header.stamp)
@@ -197,18 +220,34 @@ class ExecutorNode(Node):
 
     def _on_watchdog(self):
         if not self._sim_time():
-            self._check_release(self._now())
+            self._check_release(self._now(), time.monotonic())
         self._check_waits()
 
-    def _check_release(self, t: float):
-        """Send the open command at the clock tick nearest the release time: at the first tick from
-        half the usual gap between ticks (as they reach this node) before it."""
+    def _check_release(self, t: float, wall: float):
+        """Send the open command at the release time. Clock ticks reach this node irregularly when
+        its process waits for the CPU (42 of the sim's 240 per second, up to 0.2 s apart, were
+        measured on a loaded machine), so when the release falls before the next tick is likely to
+        come, this callback sleeps until the wall time at which the sim clock, running at its recent
+        rate, reaches it. Otherwise the open command goes at the tick nearest the release time."""
         with self.lock:
-            if self.release_at is None or t < self.release_at - 0.5 * self.clock_gap:
+            if self.release_at is None:
                 return
+            remaining = self.release_at - t
+            rate = self._sim_rate() if self._sim_time() else 1.0
+            window = min(0.1, 3.0 * self.clock_gap)
+            if remaining > 0.5 * self.clock_gap and (rate is None or remaining > window):
+                return
+            self.release_at = None   # this callback owns the release now
+            self.release_pending = True
+        if remaining > 0.5 * self.clock_gap:
+            time.sleep(max(0.0, wall + remaining / rate - time.monotonic()))
+            t = t + rate * (time.monotonic() - wall)   # the sim time now, as estimated
+        with self.lock:
+            if not self.release_pending:
+                return   # called off (a cancelled goal) while waiting
             self.gripper_pub.publish(GripperCommand(position=float(self._p("gripper_open")),
                                                     max_effort=float(self._p("gripper_effort"))))
-            self.release_sent, self.release_at, self.holding = t, None, False
+            self.release_sent, self.release_pending, self.holding = t, False, False
 
     def _check_waits(self):
         now, wall = self._now(), time.monotonic()
@@ -271,7 +310,8 @@ class ExecutorNode(Node):
             result.success = True
         except Stop as stop:
             with self.lock:
-                self.release_at = None   # a pending release is called off: the object stays in the hand
+                # a pending release is called off: the object stays in the hand
+                self.release_at, self.release_pending = None, False
                 holding = self.holding
             if phase[0] != "planning":
                 self._hold()
@@ -357,9 +397,14 @@ class ExecutorNode(Node):
         with self.lock:
             self.release_sent = None
             self.release_at = kernel_start + params.t_r - self._p("release_advance")
+        self.clock_stats[:2] = [0, 0.0]
+        wall = time.monotonic()
         await self._run(goal_handle, throw, stamp=start, message=message)
+        timing["clock_ticks_per_sim_s"] = self.clock_stats[0] / max(throw.duration, 1e-9)
+        timing["clock_max_wall_gap"] = self.clock_stats[1]
+        timing["throw_wall_s"] = time.monotonic() - wall
         with self.lock:
-            sent, self.release_at = self.release_sent, None
+            sent, self.release_at, self.release_pending = self.release_sent, None, False
         if sent is None:
             raise Stop("fail", "the kernel ended before the release was commanded")
         timing["release_sent"] = sent
@@ -372,7 +417,9 @@ class ExecutorNode(Node):
         self._feedback(goal_handle, phase, "returning", 1.0)
         result.message = (f"thrown: kernel started at {kernel_start:.3f} s (sim), open commanded "
                           f"{sent - kernel_start:.3f} s into it (t_r {params.t_r:.3f} s), cycle "
-                          f"{timing['home'] - timing['accepted']:.2f} s")
+                          f"{timing['home'] - timing['accepted']:.2f} s; during the throw "
+                          f"{timing['clock_ticks_per_sim_s']:.0f} clock ticks per sim second reached this node, "
+                          f"at most {1000 * timing['clock_max_wall_gap']:.0f} ms of wall time apart")
         self.get_logger().info(result.message)
 
     async def _pick(self, goal_handle, planner, pick, label, obstacle, phase):
