@@ -76,7 +76,8 @@ def test_pick_poses_put_the_tcp_at_the_grasp_tool_down_elbow_up(name):
         points, _, _ = arm_points(PLANNER.dh, q, PLANNER.tcp_offset)
         shoulder, elbow, wrist = points[0], points[3], points[6]   # origins of DH frames 1, 2, 3
         along = (elbow - shoulder) @ (wrist - shoulder) / np.sum((wrist - shoulder) ** 2)
-        assert elbow[2] > shoulder[2] + along * (wrist[2] - shoulder[2]) + 0.1   # elbow up: over the shoulder-wrist line
+        # elbow up: the elbow over the shoulder-wrist line
+        assert elbow[2] > shoulder[2] + along * (wrist[2] - shoulder[2]) + 0.1
         assert points[:, 2].min() > 0.0
     # the descent is short and straight: the pre-grasp is on the grasp's branch
     assert np.max(np.abs(pre - grasp)) < math.radians(40)
@@ -98,8 +99,8 @@ def test_every_planned_trajectory_keeps_the_ur5e_limits(name, dx, dy, yaw, actio
     try:
         pick = PLANNER.plan_pick(home, obj, basket, obstacle)
     except PlanError as exc:
-        # Only an obstacle right beside the object may block the pick (2.7% of Task 3 layouts, seen in 300 random ones):
-        # the hand or the held object would pass within the margin of it.
+        # Only an obstacle right beside the object may block the pick (2.7% of 300 random Task 3
+        # layouts): the hand or the held object would pass within the margin of it.
         assert exc.reason == "obstacle" and np.linalg.norm(obstacle.centre[:2] - obj.position[:2]) < 0.3, exc
         return
     moves = pick.moves()

@@ -3,15 +3,19 @@
 Serves the /throw_object action (throw_interfaces/action/ThrowObject). For a goal it reads the
 world model (/world_model), plans the pick (planning.MotionPlanner), picks the object, lifts it,
 goes to the ready pose aimed at the target and asks the policy for the throw (/plan_throw). The
-kernel starts exactly ``lead_time`` after that request (the policy predicted the basket to then):
-the wind-up and the kernel go out as ONE JointTrajectory stamped to start shortly after the answer,
-and the gripper open command is sent at kernel_start + t_r from the /clock callback (each sim step).
-Then the arm goes home. Feedback names the phase: planning | grasping | lifting | aiming | throwing |
-returning. Publishes trajectory_msgs/JointTrajectory on /arm/joint_trajectory and GripperCommand on
-/gripper/command; reads /joint_states and /clock. A cancelled goal brings the arm to rest where it is
-(a trajectory holding the current position) and keeps the object in the hand. Every wait is on the
-sim clock, with a timeout; the execute callback is a coroutine on a reentrant callback group, so
-waiting never blocks the callbacks it waits for (spin it with a MultiThreadedExecutor).
+kernel starts exactly the lead time (config/throw.yaml stack.wind_up_time, the policy's too) after
+that request, when the policy predicted the basket to be where it aimed: the wind-up and the kernel
+go out as ONE JointTrajectory stamped to start ``start_margin`` after the answer, and the gripper
+open command is sent at kernel_start + t_r from the /clock callback (at the nearest tick, or on the
+clock's recent rate when ticks come too sparsely). Then the arm goes home. Feedback names the
+phase: planning | grasping | lifting | aiming | throwing | returning. Publishes
+trajectory_msgs/JointTrajectory on /arm/joint_trajectory and GripperCommand on /gripper/command;
+reads /joint_states and /clock. A cancelled goal brings the arm to rest where it is (a trajectory
+holding the current position) and keeps the object in the hand; the next goal throws it without a
+pick. Every wait is on the sim clock, with a timeout; the execute callback is a coroutine on a
+reentrant callback group, so waiting never blocks the callbacks it waits for (spin the node with a
+MultiThreadedExecutor, as main() does). ThrowObject's decision_latency is the sim time from the
+/plan_throw request (arm in the ready pose) to its answer.
 """
 from __future__ import annotations
 
@@ -106,7 +110,8 @@ class _Wait:
     callbacks with 'done', 'cancel' or 'timeout'."""
 
     def __init__(self, done, sim_deadline: float, wall_deadline: float, goal_handle):
-        self.done, self.sim_deadline, self.wall_deadline, self.goal_handle = done, sim_deadline, wall_deadline, goal_handle
+        self.done, self.goal_handle = done, goal_handle
+        self.sim_deadline, self.wall_deadline = sim_deadline, wall_deadline
         self.future = Future()
 
 
@@ -618,7 +623,8 @@ class ExecutorNode(Node):
         stop = self._p("stop_time")
         limit = np.asarray(self.cfg["robot"]["ur5e"]["position_limit"], dtype=float)
         q_stop = np.clip(q + qd * stop / 2, -limit, limit)
-        self.trajectory_pub.publish(self._message(Trajectory("hold", np.array([stop]), q_stop[None, :], np.zeros((1, 6)))))
+        hold = Trajectory("hold", np.array([stop]), q_stop[None, :], np.zeros((1, 6)))
+        self.trajectory_pub.publish(self._message(hold))
 
 
 def main(args=None):

@@ -4,8 +4,11 @@ From a tracked object (position, size, top-down grasp pose) and a target, the pl
 joint trajectories the executor sends, each sampled at ``rate`` Hz with velocities:
 
     home/ready -> pre-grasp (``pregrasp_height`` above the grasp) -> grasp -> [close] -> lift
-    (both via a transit pose high over the object when the obstacle is in the way) -> ready pose (the kernel's throwing posture, shoulder at ``ready_shoulder_deg``, aimed at the
+    -> ready pose (the kernel's throwing posture, shoulder at ``ready_shoulder_deg``, aimed at the
     target) -> wind-up to the kernel's start (pan, j_i) -> the kernel -> home.
+
+The moves to the pre-grasp and from it to the ready pose go through a transit pose high over the
+object when the obstacle blocks the direct way.
 
 The pick poses come from the DH inverse kinematics (``throw_sim.kinematics``) seeded on the
 elbow-up, tool-down branch. Every move but the kernel is a minimum-jerk (quintic) profile whose
@@ -31,7 +34,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from throw_sim.kernel import KernelParams, ThrowKernel
-from throw_sim.kinematics import IKError, forward_kinematics, inverse_kinematics, tool_pose
+from throw_sim.kinematics import IKError, inverse_kinematics, tool_pose
 
 QUINTIC_PEAK = 1.875   # peak speed of a rest-to-rest quintic / mean speed
 CUBIC_PEAK = 1.5       # the same for a rest-to-rest cubic
@@ -432,9 +435,9 @@ class MotionPlanner:
         ramp = 1.0 - mean   # peak = mean / (1 - ramp) = allowed
         if ramp < self.settings.min_windup_ramp:
             j = int(np.argmax(delta / allowed))
-            raise PlanError("too_fast", f"the wind-up ({math.degrees(delta[j]):.0f} deg of joint {j}) in {duration:.3f} s "
-                                        f"needs more than {self.settings.windup_speed_fraction:.0%} of the speed limit: "
-                                        "lead time too short (or the decision came too late)")
+            raise PlanError("too_fast", f"the wind-up ({math.degrees(delta[j]):.0f} deg of joint {j}) in "
+                                        f"{duration:.3f} s needs more than {self.settings.windup_speed_fraction:.0%} "
+                                        "of the speed limit: lead time too short (or the decision came too late)")
         return profile_move("wind-up", q_from, q_to, duration, self.dt, kind="trapezoid", ramp=min(ramp, 0.5),
                             first=self.settings.first_point)
 
@@ -449,9 +452,10 @@ class MotionPlanner:
                                          "outside the kernel's ranges")
         if not 0.0 < params.t_r < params.tau:
             raise PlanError("bad_input", f"t_r {params.t_r:.3f} s must lie inside the kernel (tau {params.tau:.3f} s)")
-        if params.tau < k.min_tau(params.j_i, params.j_f) * (1 - 1e-6):
-            raise PlanError("limits", f"tau {params.tau:.3f} s is shorter than the {k.min_tau(params.j_i, params.j_f):.3f} s "
-                                      "the shoulder's speed limit allows")
+        shortest = k.min_tau(params.j_i, params.j_f)
+        if params.tau < shortest * (1 - 1e-6):
+            raise PlanError("limits", f"tau {params.tau:.3f} s is shorter than the {shortest:.3f} s the shoulder's "
+                                      "speed limit allows")
 
     # --- checks -----------------------------------------------------------------------------
     def check(self, traj: Trajectory, q_start, held: Held | None = None, obstacle: Box | None = None,
