@@ -6,6 +6,7 @@
 #   make test        bootstrap, colcon test (pytest, verbose), colcon test-result;
 #                    fails on a failing test, on zero tests, on the unittest fallback
 #   make demo        bootstrap, then the throw_demo console script   DEMO_ARGS="--throws 5"
+#   make demo-stack  bootstrap, then throws through the four ROS nodes (throw_bringup demo)  STACK_ARGS=...
 #   make bench       bootstrap, then python -m throw_sim.bench       BENCH_ARGS=...
 #   make results     bootstrap, then docs/results.md from the shipped models (evaluates, ~10 min)
 #   make train       retrain every model, then BC and the results page (scripts/train_all.sh, ~2.5 h)
@@ -27,8 +28,9 @@ PYTEST_ARGS ?= -v -rfEs
 DEMO_ARGS ?=
 BENCH_ARGS ?=
 RESULTS_ARGS ?=
+STACK_ARGS ?=
 
-.PHONY: help bootstrap build test demo bench results train lock clean
+.PHONY: help bootstrap build test demo demo-stack bench results train lock clean
 
 help:
 	@sed -n 's/^#   //p' Makefile
@@ -56,6 +58,10 @@ test: bootstrap
 demo: bootstrap
 	$(ENV)
 	exec install/throw_sim/lib/throw_sim/throw_demo $(DEMO_ARGS)
+
+demo-stack: bootstrap
+	$(ENV)
+	exec ros2 run throw_bringup demo $(STACK_ARGS)
 
 bench: bootstrap
 	$(ENV)

@@ -11,7 +11,7 @@ from sensor_msgs.msg import Image
 
 from throw_interfaces.action import ThrowObject
 from throw_interfaces.msg import ThrowOutcome
-from throw_interfaces.srv import StartEpisode
+from throw_interfaces.srv import GetWorldModel, StartEpisode
 
 
 class ThrowCommander:
@@ -19,6 +19,7 @@ class ThrowCommander:
         self.node = node
         self.executor = executor
         self.episode_client = node.create_client(StartEpisode, "/sim/start_episode")
+        self.world_client = node.create_client(GetWorldModel, "/world_model")
         self.throw_client = ActionClient(node, ThrowObject, "/throw_object")
         latched = QoSProfile(depth=100, reliability=QoSReliabilityPolicy.RELIABLE,
                              durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
@@ -50,6 +51,22 @@ class ThrowCommander:
         if not self.spin_until(future.done, 30.0):
             raise TimeoutError("/sim/start_episode did not answer")
         return future.result()
+
+    def wait_for_scene(self, timeout: float = 30.0) -> bool:
+        """Until the world model holds a tracked basket and an object to throw."""
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if not self.world_client.service_is_ready():
+                self.spin_until(lambda: False, 0.2)
+                continue
+            future = self.world_client.call_async(GetWorldModel.Request())
+            if self.spin_until(future.done, 5.0):
+                world = future.result()
+                things = [o for o in world.objects if o.tracked and o.label not in ("basket", "obstacle")]
+                if world.basket_tracked and things:
+                    return True
+            self.spin_until(lambda: False, 0.2)
+        return False
 
     def throw(self, object_id: int = 0, target_id: int = 0, timeout: float = 120.0):
         """Send a ThrowObject goal and wait for its result (None if it was rejected)."""

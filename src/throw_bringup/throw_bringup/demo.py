@@ -36,7 +36,7 @@ def write_video(frames, path: Path, fps: float = 30.0) -> bool:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--throws", type=int, default=10)
-    parser.add_argument("--task", type=int, default=2, choices=(1, 2, 3))
+    parser.add_argument("--task", type=int, default=3, choices=(1, 2, 3))
     parser.add_argument("--objects", default="unseen", help="seen, unseen, all or a catalog path")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--video", default="outputs/demo/throw.mp4")
@@ -49,6 +49,7 @@ def main(argv=None) -> int:
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     counts = collections.Counter()
+    video_written = False
     try:
         if stack:
             stack.start()
@@ -67,11 +68,16 @@ def main(argv=None) -> int:
                 print(f"{i:>3} episode refused: {episode.message}")
                 counts["no_episode"] += 1
                 continue
-            commander.spin_until(lambda: False, 1.0)      # let perception see the new scene
-            commander.frames = [] if i == 0 else None
+            if not commander.wait_for_scene():
+                print(f"{i:>3} {episode.object_name:<15} perception did not find the basket and the object")
+                counts["not_seen"] += 1
+                continue
+            record = not video_written
+            commander.frames = [] if record else None
             result = commander.throw()
             if result is None or not result.success:
                 counts["not_thrown"] += 1
+                commander.frames = None
                 print(f"{i:>3} {episode.object_name:<15} not thrown: {result.message if result else 'goal rejected'}")
                 continue
             outcome = commander.wait_outcome(episode.episode)
@@ -80,9 +86,10 @@ def main(argv=None) -> int:
             print(f"{i:>3} {episode.object_name:<15} {category:<12} j_i {np.degrees(result.j_i):6.1f} "
                   f"j_f {np.degrees(result.j_f):6.1f} tau {result.tau:4.2f} t_r {result.t_r:4.2f} "
                   f"decision {1000 * result.decision_latency:5.1f} ms", flush=True)
-            if i == 0 and commander.frames is not None:
+            if record and commander.frames is not None:
                 frames, commander.frames = commander.frames, None
-                if write_video(frames, Path(args.video)):
+                video_written = write_video(frames, Path(args.video))
+                if video_written:
                     print(f"    video of this throw: {args.video} ({len(frames)} frames)")
         n = args.throws
         print(f"\nsuccess {counts['success']}/{n} = {100 * counts['success'] / n:.0f}%   "
