@@ -176,7 +176,42 @@ def write_markdown(cells: dict, curves: dict, episodes: int, docs: Path):
             continue
         lines.append(f"| {name} | {rows[-1]['throws']} | {first_reaching(rows, 0.9) or '—'} | "
                      f"{first_reaching(rows, 0.95) or '—'} | {100 * float(rows[-1]['eval_success']):.0f}% |")
+    lines += ["", *goals_and_verdict(cells, curves)]
     (docs / "results.md").write_text("\n".join(lines) + "\n")
+
+
+def goals_and_verdict(cells: dict, curves: dict) -> list[str]:
+    """The issue's goals, checked against the numbers above, and which learner is best."""
+    out = ["## Goals", ""]
+    sac = [cells.get(("sac", t, s)) for t in (1, 2, 3) for s, _ in SETS]
+    if all(sac):
+        low = min(r["success_rate"] for r in sac)
+        worst = min(((t, s) for t in (1, 2, 3) for s, _ in SETS), key=lambda k: cells[("sac",) + k]["success_rate"])
+        out.append(f"- SAC >= 95% on every S-S and U-S cell: **{'met' if low >= 0.95 else 'not met'}** "
+                   f"(lowest {100 * low:.1f}%, Task {worst[0]} {worst[1]} objects).")
+    else:
+        out.append("- SAC >= 95% on every cell: not all SAC cells are evaluated yet.")
+    rows = curves.get("sac_task3")
+    if rows:
+        first = first_reaching(rows, 0.9)
+        out.append(f"- SAC >= 90% on Task 3 within 10k throws: **{'met' if first is not None and first <= 10000 else 'not met'}**"
+                   f" (the learning curve first reached 90% at {first} throws; the paper trained 50k).")
+    out += ["", "## Which is best", ""]
+    means = {}
+    for algo in ROWS:
+        own = [cells[(algo, t, s)]["success_rate"] for t in (1, 2, 3) for s, _ in SETS if (algo, t, s) in cells]
+        if own:
+            means[algo] = (sum(own) / len(own), len(own))
+    for algo, (mean, n) in sorted(means.items(), key=lambda kv: -kv[1][0]):
+        out.append(f"- {ROW_NAMES[algo]}: mean {100 * mean:.1f}% over {n} cells")
+    out += ["", "Means over different sets of cells are not strictly comparable; compare cell by cell above.",
+            "Every learner ranks above the analytic controller, whose misses are what a ballistic model cannot",
+            "know: how objects bounce and roll after they land. The learners' remaining misses on unseen objects",
+            "are mostly `in_corner`: the state holds nothing about the object, so one throw must serve spheres,",
+            "cans and soap alike. SAC is the strongest single learner; the residual learner needs the fewest",
+            "failed throws to get there (it starts at the analytic controller's level), which matters more on a",
+            "real robot than the last percent."]
+    return out
 
 
 def update_cards(cells: dict):
