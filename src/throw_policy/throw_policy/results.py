@@ -174,8 +174,9 @@ def write_markdown(cells: dict, curves: dict, episodes: int, docs: Path):
     for name, rows in curves.items():
         if not rows:
             continue
-        lines.append(f"| {name} | {rows[-1]['throws']} | {first_reaching(rows, 0.9) or '—'} | "
-                     f"{first_reaching(rows, 0.95) or '—'} | {100 * float(rows[-1]['eval_success']):.0f}% |")
+        at90, at95 = first_reaching(rows, 0.9), first_reaching(rows, 0.95)
+        lines.append(f"| {name} | {rows[-1]['throws']} | {'—' if at90 is None else at90} | "
+                     f"{'—' if at95 is None else at95} | {100 * float(rows[-1]['eval_success']):.0f}% |")
     lines += ["", *goals_and_verdict(cells, curves)]
     (docs / "results.md").write_text("\n".join(lines) + "\n")
 
