@@ -240,6 +240,9 @@ class ThrowWorld:
         self.obstacle_id = self.pb.createMultiBody(0, col, vis, PARK_POSITION)
         self.pb.changeDynamics(self.obstacle_id, -1, lateralFriction=o["friction"], restitution=o["restitution"])
         self.obstacle_half = half
+        # Above this height an object's centre cannot be touching the table, basket or obstacle
+        # (the obstacle's top plus the longest object diagonal, with room to spare).
+        self.contact_ceiling = 2 * half[2] + 0.3
 
     def _object_shapes(self, spec: dict) -> tuple[int, int]:
         if spec["name"] in self._shape_cache:
@@ -608,7 +611,9 @@ class FlightWatch:
             self.trajectory.append(list(pos))
         if not released:
             return
-        if self.landing is None:
+        # Nothing but the robot (which the object does not collide with) reaches this high: no
+        # contact query is needed while the object flies above it.
+        if self.landing is None and pos[2] < w.contact_ceiling:
             contacts = pb.getContactPoints(bodyA=w.object_id, physicsClientId=cid)
             if contacts:
                 self.landing = list(contacts[0][5])
