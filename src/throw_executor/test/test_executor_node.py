@@ -198,7 +198,10 @@ def test_one_throw_lands_in_a_static_basket(stack):
 def test_a_goal_without_anything_to_pick_is_refused_with_the_reason(stack):
     start_episode(stack, task=1, object_name="apple", seed=3, basket_position=(1.2, 0.0))
     in_sim(stack, stack["sim"].runner.clear_object)   # nothing left on the table (the track goes after 1 s)
-    assert wait_for(lambda: not any(o.label not in ("basket", "obstacle") for o in world_model(stack).objects), 30.0)
+    def nothing_to_pick_but_basket_seen():
+        world = world_model(stack)
+        return world.basket_tracked and not any(o.label not in ("basket", "obstacle") for o in world.objects)
+    assert wait_for(nothing_to_pick_but_basket_seen, 30.0)
     phases = []
     handle = send_goal(stack, phases, object_id=0, target_id=0)
     result_future = handle.get_result_async()
