@@ -26,7 +26,6 @@ from collections import deque
 
 import numpy as np
 import rclpy
-from builtin_interfaces.msg import Duration, Time
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
@@ -45,6 +44,7 @@ from throw_interfaces.msg import GripperCommand
 from throw_interfaces.srv import GetWorldModel, PlanThrow
 from throw_sim.config import load_config
 from throw_sim.kernel import KernelParams, ThrowKernel
+from throw_sim.ros_time import to_duration, to_seconds, to_time
 
 from .planning import Box, Held, MotionPlanner, ObjectView, PlanError, Settings, Trajectory
 
@@ -81,20 +81,6 @@ PARAMETERS = {
 }
 # Refusals of the policy node that the next camera frame may lift (throw_policy.planner.Refusal reasons).
 TRANSIENT_REFUSALS = ("basket_not_tracked", "stale_world_model")
-
-
-def to_seconds(stamp) -> float:
-    return stamp.sec + stamp.nanosec * 1e-9
-
-
-def to_time(seconds: float) -> Time:
-    sec = int(math.floor(seconds))
-    return Time(sec=sec, nanosec=min(999_999_999, int(round((seconds - sec) * 1e9))))
-
-
-def to_duration(seconds: float) -> Duration:
-    sec = int(math.floor(seconds))
-    return Duration(sec=sec, nanosec=min(999_999_999, int(round((seconds - sec) * 1e9))))
 
 
 class Stop(Exception):

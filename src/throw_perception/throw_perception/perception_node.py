@@ -12,7 +12,6 @@ from collections import deque
 
 import numpy as np
 import rclpy
-from builtin_interfaces.msg import Duration, Time
 from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
 from rclpy.executors import ExternalShutdownException
@@ -24,21 +23,14 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from throw_interfaces.msg import TrackedObject
 from throw_interfaces.srv import GetWorldModel
+from throw_sim.ros_time import to_duration, to_seconds
+from throw_sim.ros_time import to_time as to_stamp
 
 from .perception import Perception
 from .tracking import WorldModel
 
 BASE_FRAME = "base_link"
 ENCODINGS = {"rgb8": (np.uint8, 3), "32FC1": (np.float32, 1), "16UC1": (np.uint16, 1)}
-
-
-def to_seconds(stamp) -> float:
-    return stamp.sec + stamp.nanosec * 1e-9
-
-
-def to_stamp(seconds: float) -> Time:
-    sec, nanosec = divmod(int(round(seconds * 1e9)), 1_000_000_000)
-    return Time(sec=sec, nanosec=nanosec)
 
 
 def image_array(msg: Image, expected: tuple[str, ...]) -> np.ndarray:
@@ -190,7 +182,7 @@ class PerceptionNode(Node):
 
     def _markers(self, tracks, t: float) -> MarkerArray:
         life = self.get_parameter("marker_lifetime").value
-        lifetime = Duration(sec=int(life), nanosec=int((life % 1) * 1e9))
+        lifetime = to_duration(life)
         out = MarkerArray()
         for track in tracks:
             colour = {"basket": (0.2, 0.4, 1.0), "obstacle": (1.0, 0.2, 0.2)}.get(track.kind, (0.2, 0.9, 0.3))

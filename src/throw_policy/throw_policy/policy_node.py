@@ -17,13 +17,10 @@ from rclpy.node import Node
 from throw_interfaces.srv import GetWorldModel, PlanThrow
 from throw_sim.config import load_config
 from throw_sim.kernel import ThrowKernel
+from throw_sim.ros_time import to_seconds as seconds
 
 from .agents import ALGOS, load_controller
 from .planner import Refusal, ThrowPlanner, TrackView, WorldView
-
-
-def seconds(stamp) -> float:
-    return stamp.sec + stamp.nanosec * 1e-9
 
 
 def world_view(response) -> WorldView:

@@ -14,7 +14,6 @@ import time
 
 import numpy as np
 import rclpy
-from builtin_interfaces.msg import Time
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
@@ -28,16 +27,11 @@ from throw_interfaces.msg import GripperCommand, ThrowOutcome
 from throw_interfaces.srv import StartEpisode
 
 from .config import ConfigError, load_config
+from .ros_time import to_time as stamp
 from .sim_runner import CommandError, SimRunner
 
 OPTICAL_FRAME = "camera_color_optical_frame"   # depth is registered to colour: one frame
 MAX_WALL_PER_TICK = 0.02                        # s of stepping per timer callback, so commands get served
-
-
-def stamp(seconds: float) -> Time:
-    # Whole nanoseconds first: rounding the fraction alone turns 0.9999999999 s into (0 s, 1e9 ns).
-    sec, nanosec = divmod(int(round(seconds * 1e9)), 1_000_000_000)
-    return Time(sec=sec, nanosec=nanosec)
 
 
 class SimNode(Node):
