@@ -128,6 +128,8 @@ def test_each_catalog_object_alone_is_labelled(sim, cfg, perception, intrinsics,
             np.array(sim.world.pb.getMatrixFromQuaternion(info[4])).reshape(3, 3).T
         origin = np.asarray(com) - rot @ np.asarray(info[3])
         intended = origin + rot @ grasp_point(spec, cfg["robot"])
+        # ... with the fingertips 5 mm above the table (flat objects: soap, banana)
+        intended[2] = max(intended[2], cfg["robot"]["gripper"]["finger_size"][2] / 2 + 0.005)
         # xy: over the centroid (the catalog's CoM offset is at most 12 mm off it); z: the rule
         assert np.linalg.norm(det.grasp_position[:2] - intended[:2]) <= OBJECT_TOL + 0.012
         assert abs(det.grasp_position[2] - intended[2]) <= OBJECT_TOL

@@ -35,11 +35,16 @@ def catalog_extent(spec: dict) -> tuple[np.ndarray, np.ndarray]:
     return np.min(lows, axis=0), np.max(highs, axis=0)
 
 
-def grasp_height(com_z: float, top: float, gripper_cfg: dict) -> float:
+def grasp_height(com_z: float, top: float, gripper_cfg: dict, floor: float | None = None) -> float:
     """Height of a top-down grasp: at the centre of mass, but no deeper than the fingers reach
-    without the palm touching the top, and at least 1.5 cm below the top (``throw_sim.world.grasp_point``)."""
+    without the palm touching the top, and at least 1.5 cm below the top (``throw_sim.world.grasp_point``).
+    With ``floor`` (the surface the object stands on), the fingertips also stay 5 mm above it: a flat
+    object (the soap, 3 cm) is then held by the top of its sides instead of pressing the pads into the table."""
     tcp_to_palm = gripper_cfg["tcp_offset"] - gripper_cfg["palm_size"][2]
-    return float(np.clip(com_z, top - tcp_to_palm + 0.005, top - 0.015))
+    z = float(np.clip(com_z, top - tcp_to_palm + 0.005, top - 0.015))
+    if floor is not None:
+        z = max(z, floor + gripper_cfg["finger_size"][2] / 2 + 0.005)
+    return z
 
 
 def yaw_quaternion(yaw: float) -> np.ndarray:

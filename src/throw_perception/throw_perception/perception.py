@@ -437,7 +437,7 @@ class Perception:
             com_z = bottom + (entry.com[2] - entry.low[2])
         else:
             com_z = (top + bottom) / 2
-        grasp_z = grasp_height(com_z, top, self.gripper_cfg)
+        grasp_z = grasp_height(com_z, top, self.gripper_cfg, floor=0.0)   # standing on the table top
         stroke = float(self.gripper_cfg["stroke"])
         std = self.pcfg["tracking"]["measurement_std"][OBJECT]
         return Detection(kind=OBJECT, label=label, label_confidence=confidence,
