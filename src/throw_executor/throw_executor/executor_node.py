@@ -25,13 +25,11 @@ import time
 from collections import deque
 
 import numpy as np
-import rclpy
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.clock import Clock as RosClock
 from rclpy.clock import ClockType
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, QoSReliabilityPolicy
 from rclpy.task import Future
@@ -47,6 +45,7 @@ from throw_sim.kernel import KernelParams, ThrowKernel
 from throw_sim.ros_time import to_duration, to_seconds, to_time
 
 from .planning import Box, Held, MotionPlanner, ObjectView, PlanError, Settings, Trajectory
+from throw_sim.ros_main import spin_node
 
 NOT_OBJECTS = ("basket", "obstacle")
 PHASES = ("planning", "grasping", "lifting", "aiming", "throwing", "returning")
@@ -614,19 +613,7 @@ class ExecutorNode(Node):
 
 
 def main(args=None):
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = ExecutorNode()
-        executor = MultiThreadedExecutor(num_threads=3)
-        executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    spin_node(ExecutorNode, args, threads=3)
 
 
 if __name__ == "__main__":

@@ -8,10 +8,8 @@ tracked, target outside the throwing envelope).
 """
 from __future__ import annotations
 
-import rclpy
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.callback_groups import ReentrantCallbackGroup
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 
 from throw_interfaces.srv import GetWorldModel, PlanThrow
@@ -21,6 +19,7 @@ from throw_sim.ros_time import to_seconds as seconds
 
 from .agents import ALGOS, load_controller
 from .planner import Refusal, ThrowPlanner, TrackView, WorldView
+from throw_sim.ros_main import spin_node
 
 
 def world_view(response) -> WorldView:
@@ -98,19 +97,7 @@ class PolicyNode(Node):
 
 
 def main(args=None):
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = PolicyNode()
-        executor = MultiThreadedExecutor(num_threads=2)
-        executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    spin_node(PolicyNode, args, threads=2)
 
 
 if __name__ == "__main__":

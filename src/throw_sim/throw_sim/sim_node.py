@@ -13,9 +13,7 @@ import math
 import time
 
 import numpy as np
-import rclpy
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile, QoSReliabilityPolicy, qos_profile_sensor_data
 from rosgraph_msgs.msg import Clock
@@ -29,6 +27,7 @@ from throw_interfaces.srv import StartEpisode
 from .config import ConfigError, load_config
 from .ros_time import to_time as stamp
 from .sim_runner import CommandError, SimRunner
+from .ros_main import spin_node
 
 OPTICAL_FRAME = "camera_color_optical_frame"   # depth is registered to colour: one frame
 MAX_WALL_PER_TICK = 0.02                        # s of stepping per timer callback, so commands get served
@@ -225,17 +224,7 @@ class SimNode(Node):
 
 
 def main(args=None):
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = SimNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    spin_node(SimNode, args)
 
 
 if __name__ == "__main__":
