@@ -59,7 +59,8 @@ def test_pre_throw_state_follows_the_documented_layout(env):
     assert names["obs_x"] == names["obs_y"] == names["obs_z"] == names["obs_d"] == 0.0   # Task 1: none
     goal = env.world.basket_centre()
     assert np.allclose(obs[5:8], goal, atol=1e-6) and np.allclose(obs[8:11], 0.0)
-    hand = env.ready_object_position(goal[:2])
+    # The object in the hand: arm straight up in the throwing posture, aimed at the goal.
+    hand = env.kernel.tcp_position(env.kernel.joint_positions(env.kernel.pan_for_aim(goal[:2]), env.ready_shoulder))
     assert names["goal_d"] == pytest.approx(np.linalg.norm(goal - hand), abs=1e-5)
     assert names["goal_dx"] == pytest.approx(goal[0] - hand[0], abs=1e-5)
 

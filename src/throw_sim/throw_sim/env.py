@@ -91,11 +91,6 @@ class ThrowEnv(gym.Env):
     def sample_episode(self) -> EpisodeSpec:
         return sample_episode(self.np_random, self.cfg["throw"], self.task, self.object_names)
 
-    def ready_object_position(self, goal_xy) -> np.ndarray:
-        """Where the object is before the throw: in the hand, arm straight up, aimed at the goal."""
-        pan = self.kernel.pan_for_aim(goal_xy)
-        return self.kernel.tcp_position(self.kernel.joint_positions(pan, self.ready_shoulder))
-
     def _observe(self, proprio, object_pos, timing) -> np.ndarray:
         return build_state(proprio, self.world.basket_centre(), self.world.basket_velocity(), object_pos,
                            self.world.obstacle_centre(), timing)
