@@ -112,7 +112,7 @@ def test_every_planned_trajectory_keeps_the_ur5e_limits(name, dx, dy, yaw, actio
         assert np.allclose(traj.positions[0], q0, atol=0.05) and np.allclose(traj.velocities[-1], 0.0)
     kernel = PLANNER.kernel
     params = kernel.params_from_action(action)
-    pan = kernel.pan_for_aim(kernel.aim_point(np.r_[basket, 0.075], np.zeros(3), params.t_r)[:2])
+    _, pan = kernel.aim_and_pan(np.r_[basket, 0.075], np.zeros(3), params.t_r)
     windup = LEAD - MARGIN - latency
     throw = PLANNER.windup_and_kernel(pick.ready, params, pan, windup, held=pick.held, obstacle=obstacle)
     sim_accepts(throw, pick.ready)

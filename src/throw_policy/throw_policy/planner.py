@@ -112,6 +112,5 @@ class ThrowPlanner:
         state = pre_throw_state(self.kernel, self.ready_shoulder, goal, velocity,
                                 None if obstacle is None else np.asarray(obstacle.position, float))
         params = self.kernel.params_from_action(self.controller.act(state))
-        aim = self.kernel.aim_point(goal, velocity, params.t_r)
-        pan = self.kernel.pan_for_aim(aim[:2])
+        aim, pan = self.kernel.aim_and_pan(goal, velocity, params.t_r)
         return ThrowPlan(params, pan, aim, state, goal, kernel_start, time.perf_counter() - started)

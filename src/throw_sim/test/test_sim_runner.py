@@ -124,7 +124,7 @@ def test_pick_and_kernel_throw_through_the_runner_lands_in_a_static_basket(runne
     assert runner.held
     goal = runner.world.basket_centre()
     params = AnalyticThrower.from_config(runner.kernel, cfg).solve(goal)
-    pan = runner.kernel.pan_for_aim(runner.kernel.aim_point(goal, np.zeros(3), params.t_r)[:2])
+    _, pan = runner.kernel.aim_and_pan(goal, np.zeros(3), params.t_r)
     start_q, _ = runner.kernel.sample(params, pan, 0.0)
     move(runner, runner.kernel.joint_positions(pan, -math.pi / 2), 3.0)   # the ready pose first
     move(runner, start_q, 2.0)

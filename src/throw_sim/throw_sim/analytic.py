@@ -110,7 +110,7 @@ class AnalyticThrower:
             for q_r in self.angles:
                 # The kernel turns the plane by its own aim rule; solve in that plane.
                 t_r_guess = best[2].t_r if best else 0.4
-                pan = self.kernel.pan_for_aim(self.kernel.aim_point(goal_pos, goal_vel, t_r_guess)[:2])
+                _, pan = self.kernel.aim_and_pan(goal_pos, goal_vel, t_r_guess)
                 found = self._solve_angle(q_r, pan, target, obstacle)
                 if found and (best is None or found[0] > best[0]):
                     best = found

@@ -20,8 +20,8 @@ def _throw(env: ThrowEnv, seed: int, action, after_step=None, record_every: int 
     """Reset to the seed's scene and throw (the env is deterministic for a seed)."""
     env.reset(seed=seed)
     params = env.kernel.params_from_action(action)
-    aim = env.kernel.aim_point(env.world.basket_centre(), env.world.basket_velocity(), params.t_r)
-    return env.world.throw(params, env.kernel.pan_for_aim(aim[:2]), env.open_latency,
+    _, pan = env.kernel.aim_and_pan(env.world.basket_centre(), env.world.basket_velocity(), params.t_r)
+    return env.world.throw(params, pan, env.open_latency,
                            record_every=record_every, after_step=after_step)
 
 

@@ -115,8 +115,7 @@ class ThrowEnv(gym.Env):
             raise RuntimeError("call reset() before step(): one throw per episode")
         params = self.kernel.params_from_action(action)
         goal, velocity = self.world.basket_centre(), self.world.basket_velocity()
-        aim = self.kernel.aim_point(goal, velocity, params.t_r)
-        pan = self.kernel.pan_for_aim(aim[:2])
+        _, pan = self.kernel.aim_and_pan(goal, velocity, params.t_r)
         outcome = self.world.throw(params, pan, self.draws.get("open_latency", self.open_latency))
         if outcome.obstacle_contact:
             reward = float(self.rewards["obstacle_contact"])

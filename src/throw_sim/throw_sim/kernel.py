@@ -142,6 +142,11 @@ class ThrowKernel:
         lead = t_r + self.nominal_flight_time(math.hypot(goal_pos[0], goal_pos[1]))
         return goal_pos + np.asarray(goal_vel, dtype=float) * lead
 
+    def aim_and_pan(self, goal_pos, goal_vel, t_r: float) -> tuple[np.ndarray, float]:
+        """The kernel's aiming rule in one call: the led aim point and the pan that faces it."""
+        aim = self.aim_point(goal_pos, goal_vel, t_r)
+        return aim, self.pan_for_aim(aim[:2])
+
     # --- trajectories -----------------------------------------------------------------------
     def duration(self, params: KernelParams) -> float:
         return params.tau + self.hold_after
