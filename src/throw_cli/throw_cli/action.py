@@ -1,5 +1,5 @@
 """ros2 action send_goal ACTION TYPE VALUES [--feedback]."""
-from throw_cli.convert import FieldError, fill_message, message_to_yaml, parse_yaml
+from throw_cli.convert import FieldError, message_from_yaml, message_to_yaml
 from throw_cli.interfaces import InterfaceError, get_interface
 
 STATUS = {0: 'UNKNOWN', 1: 'ACCEPTED', 2: 'EXECUTING', 3: 'CANCELING', 4: 'SUCCEEDED',
@@ -23,9 +23,8 @@ def send_goal_main(args):
         action_type = get_interface(args.action_type, 'action')
     except InterfaceError as exc:
         return str(exc)
-    goal = action_type.Goal()
     try:
-        fill_message(goal, parse_yaml(args.goal))
+        goal = message_from_yaml(action_type.Goal, args.goal)
     except FieldError as exc:
         return f'Failed to populate field: {exc}'
 

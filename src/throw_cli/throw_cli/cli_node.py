@@ -93,3 +93,20 @@ def add_spin_time_argument(parser):
     parser.add_argument(
         '--no-daemon', action='store_true',
         help='accepted for compatibility; there is no daemon, the node is always direct')
+
+
+def is_hidden(name):
+    """A name with a part starting with '_' is hidden, as ros2cli treats it."""
+    return any(part.startswith('_') for part in name.split('/'))
+
+
+def print_names_and_types(entries, include_hidden, count, show_types):
+    """What `topic list` and `service list` print: names (with types), or their count."""
+    if not include_hidden:
+        entries = [(n, t) for n, t in entries if not is_hidden(n)]
+    if count:
+        print(len(entries))
+        return 0
+    for name, types in entries:
+        print(f"{name} [{', '.join(types)}]" if show_types else name)
+    return 0

@@ -1,8 +1,8 @@
 """ros2 service call | list | type."""
 import time
 
-from throw_cli.cli_node import add_spin_time_argument
-from throw_cli.convert import FieldError, fill_message, parse_yaml
+from throw_cli.cli_node import add_spin_time_argument, print_names_and_types
+from throw_cli.convert import FieldError, message_from_yaml
 from throw_cli.interfaces import InterfaceError, get_interface
 
 
@@ -38,9 +38,8 @@ def call_main(args):
         srv_type = get_interface(args.service_type, 'srv')
     except InterfaceError as exc:
         return str(exc)
-    request = srv_type.Request()
     try:
-        fill_message(request, parse_yaml(args.values))
+        request = message_from_yaml(srv_type.Request, args.values)
     except FieldError as exc:
         return f'Failed to populate field: {exc}'
     if args.rate is not None and args.rate <= 0:
@@ -71,23 +70,12 @@ def call_main(args):
     return 0
 
 
-def _is_hidden(name):
-    return any(part.startswith('_') for part in name.split('/'))
-
-
 def list_main(args):
     from throw_cli.cli_node import cli_node
     with cli_node('service_list') as node:
         node.discover(args.spin_time)
         services = sorted(node.get_service_names_and_types())
-    if not args.include_hidden_services:
-        services = [(n, t) for n, t in services if not _is_hidden(n)]
-    if args.count_services:
-        print(len(services))
-        return 0
-    for name, types in services:
-        print(f"{name} [{', '.join(types)}]" if args.show_types else name)
-    return 0
+    return print_names_and_types(services, args.include_hidden_services, args.count_services, args.show_types)
 
 
 def _absolute(name):

@@ -4,7 +4,7 @@ import sys
 import time
 from collections import deque
 
-from throw_cli.cli_node import add_spin_time_argument
+from throw_cli.cli_node import add_spin_time_argument, print_names_and_types
 from throw_cli.convert import DEFAULT_TRUNCATE_LENGTH, message_to_yaml
 from throw_cli.interfaces import InterfaceError, get_message_class
 
@@ -57,10 +57,6 @@ def add_arguments(parser):
     hz.set_defaults(func=hz_main)
 
 
-def _is_hidden(name):
-    return any(part.startswith('_') for part in name.split('/'))
-
-
 def _absolute(name):
     return name if name.startswith('/') else '/' + name
 
@@ -70,14 +66,7 @@ def list_main(args):
     with cli_node('topic_list') as node:
         node.discover(args.spin_time)
         topics = sorted(node.get_topic_names_and_types())
-    if not args.include_hidden_topics:
-        topics = [(n, t) for n, t in topics if not _is_hidden(n)]
-    if args.count_topics:
-        print(len(topics))
-        return 0
-    for name, types in topics:
-        print(f"{name} [{', '.join(types)}]" if args.show_types else name)
-    return 0
+    return print_names_and_types(topics, args.include_hidden_topics, args.count_topics, args.show_types)
 
 
 def _topic_type(node, topic, spin_time, timeout=None):
