@@ -49,6 +49,9 @@ _tb_env() {
   fi
 
   export RMW_IMPLEMENTATION=rmw_fastrtps_cpp   # the only rmw the wheels provide
+  # Large shared-memory segments, so that camera frames are not lost in UDP fragments
+  # (config/fastdds.xml says why); a caller's own profile file wins.
+  export FASTRTPS_DEFAULT_PROFILES_FILE="${FASTRTPS_DEFAULT_PROFILES_FILE:-$THROW_WS/config/fastdds.xml}"
   export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
   export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-42}"
   export THROW_CONFIG_DIR="$THROW_WS/config"
