@@ -69,6 +69,17 @@ def test_pan_puts_the_aim_point_in_the_throwing_plane(kernel, aim):
     assert direction @ (np.asarray(aim) - a[:2]) > 0    # thrown toward it, not away
 
 
+def test_pan_has_no_seam_in_front_of_the_robot(kernel, cfg):
+    """Aims sweeping across the front half-plane ask for pans that change smoothly (a seam at y = 0
+    once asked the base for a 307 degree wind-up) and that the base joint can reach."""
+    limit = cfg["robot"]["ur5e"]["position_limit"][0]
+    for x in (0.4, 1.0, 1.5):
+        pans = np.array([kernel.pan_for_aim((x, y)) for y in np.linspace(-2.0, 2.0, 401)])
+        assert np.max(np.abs(np.diff(pans))) < math.radians(5)
+        assert np.all(np.abs(pans) <= limit)
+    assert kernel.pan_for_aim((1.0, 0.0)) == pytest.approx(kernel.forward_pan)
+
+
 def test_the_simulated_robot_matches_the_dh_kinematics(world, cfg):
     rng = np.random.default_rng(2)
     tcp = cfg["robot"]["gripper"]["tcp_offset"]

@@ -81,6 +81,11 @@ class ThrowKernel:
         self.forward_azimuth_at_zero_pan = math.atan2(forward[1], forward[0])
         left = np.array([-math.sin(self.forward_azimuth_at_zero_pan), math.cos(self.forward_azimuth_at_zero_pan)])
         self.plane_offset = float(tcp[:2] @ left)
+        # Pans are given within half a turn of the pan that faces +x. At pan 0 this arm throws
+        # towards -x, so wrapping to [-pi, pi) would put the seam straight ahead, through the
+        # goal region: a basket crossing y = 0 would ask for a 360 degree swing of the base.
+        forward_pan = -math.asin(self.plane_offset) - self.forward_azimuth_at_zero_pan
+        self.forward_pan = math.atan2(math.sin(forward_pan), math.cos(forward_pan))
 
     # --- actions and parameters -------------------------------------------------------------
     @staticmethod
@@ -123,14 +128,15 @@ class ThrowKernel:
         return flange[:3, 3] + self.tcp_offset * flange[:3, 2]
 
     def pan_for_aim(self, aim_xy) -> float:
-        """Pan angle that puts the aim point in the throwing plane, ahead of the robot."""
+        """Pan angle that puts the aim point in the throwing plane, ahead of the robot; within half a
+        turn of ``forward_pan`` (the base joint's range is +-2 pi, so every such pan is reachable)."""
         x, y = float(aim_xy[0]), float(aim_xy[1])
         r = math.hypot(x, y)
         if r <= abs(self.plane_offset) + 1e-3:
             raise ValueError(f"aim point ({x:.3f}, {y:.3f}) is too close to the base to throw at")
         heading = math.atan2(y, x) - math.asin(self.plane_offset / r)
-        pan = heading - self.forward_azimuth_at_zero_pan
-        return math.atan2(math.sin(pan), math.cos(pan))
+        offset = heading - self.forward_azimuth_at_zero_pan - self.forward_pan
+        return self.forward_pan + math.atan2(math.sin(offset), math.cos(offset))
 
     def nominal_flight_time(self, horizontal_distance: float) -> float:
         """Flight time of a 45 degree throw at the nominal release speed over this distance."""
