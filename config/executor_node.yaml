@@ -11,9 +11,6 @@ executor_node:
     # starts when planned. It covers this node's clock lagging the sim's (in the one-process test
     # on a loaded machine: median 4 ms, p95 25-35 ms, max 67-133 ms) and the transit.
     start_margin: 0.1             # s
-    # The gripper open command is sent this long before kernel_start + t_r (0 = on time; the
-    # gripper's own latency, which the policy was trained with, stays).
-    release_advance: 0.0          # s
     trajectory_rate: 100.0        # Hz, samples of every trajectory (positions + velocities)
     speed_fraction: 0.5           # of 180 deg/s: every move but the wind-up and the kernel
     # of 180 deg/s: the wind-up, whose duration the lead time fixes. Its shape adapts (a cubic, else

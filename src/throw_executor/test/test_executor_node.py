@@ -178,20 +178,17 @@ def test_one_throw_lands_in_a_static_basket(stack):
     assert to_seconds(result.release_commanded) == pytest.approx(t["release_sent"])
     release_error = outcome.release_time - t["kernel_start"] - result.t_r
     latency = sim.runner.gripper_latency
-    command_late = t["release_sent"] - t["release_planned"]
     print(f"\nthrow: {outcome.category}, release at kernel + {outcome.release_time - t['kernel_start']:.4f} s for "
           f"t_r {result.t_r:.4f} s: {release_error * 1000:.1f} ms late ({(release_error - latency) * 1000:+.1f} ms "
-          f"beyond the {latency * 1000:.0f} ms gripper latency); open command {1000 * command_late:.1f} ms after "
-          f"kernel_start + t_r; trajectory received {1000 * (throw[0][1] - throw[0][0]):.1f} ms before its start; "
+          f"beyond the {latency * 1000:.0f} ms gripper latency); trajectory received {1000 * (throw[0][1] - throw[0][0]):.1f} ms before its start; "
           f"decision latency {1000 * result.decision_latency:.1f} ms (sim); cycle "
           f"{t['home'] - t['accepted']:.2f} s sim, {wall:.1f} s wall")
-    # The executor sends the open command at kernel_start + t_r by its estimate of the sim clock...
-    assert abs(t["release_sent"] - t["release_planned"]) < 0.03
-    # ... and the fingers should let go the gripper latency later, as in training. Here five nodes
-    # share one GIL on a machine whose two cores also train policies: the clock reaches the executor
-    # up to ~0.1 s late and the sim's callbacks wait behind its physics steps, so the end-to-end
-    # error was measured between -3 and +80 ms (printed above); the bound only catches gross errors.
-    assert abs(release_error - latency) < 0.15
+    # The open command is stamped kernel_start + t_r and the sim's gripper acts on it then: the
+    # fingers let go the gripper latency later (as in training), to the physics step, however late
+    # the clock reaches this process.
+    assert t["release_sent"] == pytest.approx(t["release_planned"])
+    step = sim.runner.world.dt
+    assert -1e-9 <= release_error - latency <= step + 1e-9
     assert outcome.success, f"{outcome.category}: landed {outcome.landing_point}, rest {outcome.final_position}"
 
 

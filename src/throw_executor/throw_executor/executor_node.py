@@ -5,9 +5,9 @@ world model (/world_model), plans the pick (planning.MotionPlanner), picks the o
 goes to the ready pose aimed at the target and asks the policy for the throw (/plan_throw). The
 kernel starts exactly the lead time (config/throw.yaml stack.wind_up_time, the policy's too) after
 that request, when the policy predicted the basket to be where it aimed: the wind-up and the kernel
-go out as ONE JointTrajectory stamped to start ``start_margin`` after the answer, and the gripper
-open command is sent at kernel_start + t_r from the /clock callback (at the nearest tick, or on the
-clock's recent rate when ticks come too sparsely). Then the arm goes home. Feedback names the
+go out as ONE JointTrajectory stamped to start ``start_margin`` after the answer, and with it the
+gripper open command, stamped kernel_start + t_r: the sim's gripper acts on it then (to the physics
+step), however late this process gets the CPU. Then the arm goes home. Feedback names the
 phase: planning | grasping | lifting | aiming | throwing | returning. Publishes
 trajectory_msgs/JointTrajectory on /arm/joint_trajectory and GripperCommand on /gripper/command;
 reads /joint_states and /clock. A cancelled goal brings the arm to rest where it is (a trajectory
@@ -22,7 +22,6 @@ from __future__ import annotations
 import math
 import threading
 import time
-from collections import deque
 
 import numpy as np
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
@@ -54,7 +53,6 @@ FINGERS = ("left_finger_joint", "right_finger_joint")
 # name: (default, description, range or None)
 PARAMETERS = {
     "start_margin": (0.1, "s between the decision's arrival and the throw trajectory's stamp", (0.0, 0.5)),
-    "release_advance": (0.0, "s the open command is sent before kernel_start + t_r", (0.0, 0.2)),
     "trajectory_rate": (100.0, "Hz, samples of every trajectory", (10.0, 500.0)),
     "speed_fraction": (0.5, "share of the joint speed limit for every move but wind-up and kernel", (0.05, 1.0)),
     "windup_speed_fraction": (0.5, "share of the joint speed limit for the wind-up", (0.05, 1.0)),
@@ -122,11 +120,7 @@ class ExecutorNode(Node):
         self.joint_state: JointState | None = None
         self.joint_state_time = -math.inf
         self.sim_now: float | None = None
-        self.clock_gap = 1.0 / 240.0             # s between the clock ticks this node sees (running mean)
-        self.release_at: float | None = None     # sim time to send the open command
-        self.release_sent: float | None = None   # sim time it was sent
-        self.release_pending = False             # a callback is waiting to send it
-        self.clock_samples: deque = deque(maxlen=120)   # (wall, sim) of the recent clock ticks
+        self.release_scheduled = False           # an open command is stamped for later
         self.clock_stats = [0, 0.0, -math.inf]   # clock ticks seen, largest wall gap between them, last wall time
         self.holding = False                     # the gripper closed on the object and has not opened
         self.held: Held | None = None            # the object in the hand, for the clearance checks
@@ -185,59 +179,15 @@ class ExecutorNode(Node):
         t, wall = to_seconds(msg.clock), time.monotonic()
         stats = self.clock_stats
         stats[0], stats[1], stats[2] = stats[0] + 1, max(stats[1], wall - stats[2]), wall
-        if self.sim_now is not None and 0.0 < t - self.sim_now < 0.1:
-            self.clock_gap += 0.05 * ((t - self.sim_now) - self.clock_gap)
-        if self.sim_now is not None and t < self.sim_now - 1.0:
-            self.clock_samples.clear()   # the clock went back: a restarted sim
         self.sim_now = t if self.sim_now is None else max(self.sim_now, t)
-        self.clock_samples.append((wall, t))
-        self._check_release(t, wall)
         self._check_waits()
-
-    def _sim_rate(self) -> float | None:
-        """Sim seconds per wall second over the recent clock ticks (None until they span 0.2 s)."""
-        if len(self.clock_samples) < 2:
-            return None
-        (w0, t0), (w1, t1) = self.clock_samples[0], self.clock_samples[-1]
-        if w1 - w0 < 0.2:
-            return None
-        rate = (t1 - t0) / (w1 - w0)
-        return rate if 0.02 < rate < 50.0 else None
 
     def _on_joint_state(self, msg: JointState):
         self.joint_state, self.joint_state_time = msg, to_seconds(msg.header.stamp)
         self._check_waits()
 
     def _on_watchdog(self):
-        if not self._sim_time():
-            self._check_release(self._now(), time.monotonic())
         self._check_waits()
-
-    def _check_release(self, t: float, wall: float):
-        """Send the open command at the release time. Clock ticks reach this node irregularly when
-        its process waits for the CPU (42 of the sim's 240 per second, up to 0.2 s apart, were
-        measured on a loaded machine), so when the release falls before the next tick is likely to
-        come, this callback sleeps until the wall time at which the sim clock, running at its recent
-        rate, reaches it. Otherwise the open command goes at the tick nearest the release time."""
-        with self.lock:
-            if self.release_at is None:
-                return
-            remaining = self.release_at - t
-            rate = self._sim_rate() if self._sim_time() else 1.0
-            window = min(0.1, 3.0 * self.clock_gap)
-            if remaining > 0.5 * self.clock_gap and (rate is None or remaining > window):
-                return
-            self.release_at = None   # this callback owns the release now
-            self.release_pending = True
-        if remaining > 0.5 * self.clock_gap:
-            time.sleep(max(0.0, wall + remaining / rate - time.monotonic()))
-            t = t + rate * (time.monotonic() - wall)   # the sim time now, as estimated
-        with self.lock:
-            if not self.release_pending:
-                return   # called off (a cancelled goal) while waiting
-            self.gripper_pub.publish(GripperCommand(position=float(self._p("gripper_open")),
-                                                    max_effort=float(self._p("gripper_effort"))))
-            self.release_sent, self.release_pending, self.holding = t, False, False
 
     def _check_waits(self):
         now, wall = self._now(), time.monotonic()
@@ -300,9 +250,10 @@ class ExecutorNode(Node):
             result.success = True
         except Stop as stop:
             with self.lock:
-                # a pending release is called off: the object stays in the hand
-                self.release_at, self.release_pending = None, False
                 holding = self.holding
+            if self.release_scheduled and holding:
+                self._gripper(0.0)   # calls the scheduled open off: the object stays in the hand
+            self.release_scheduled = False
             if phase[0] != "planning":
                 self._hold()
             result.success = False
@@ -384,19 +335,16 @@ class ExecutorNode(Node):
         # throwing: ONE trajectory, wind-up then kernel; the release from the clock callback
         self._feedback(goal_handle, phase, "throwing", 0.65)
         timing.update(trajectory_start=start, kernel_start=kernel_start, release_planned=kernel_start + params.t_r)
-        with self.lock:
-            self.release_sent = None
-            self.release_at = kernel_start + params.t_r - self._p("release_advance")
+        sent = kernel_start + params.t_r   # the gripper's own latency, trained with, follows
         self.clock_stats[:2] = [0, 0.0]
         wall = time.monotonic()
-        await self._run(goal_handle, throw, stamp=start, message=message)
+        await self._run(goal_handle, throw, stamp=start, message=message, release_at=sent)
         timing["clock_ticks_per_sim_s"] = self.clock_stats[0] / max(throw.duration, 1e-9)
         timing["clock_max_wall_gap"] = self.clock_stats[1]
         timing["throw_wall_s"] = time.monotonic() - wall
         with self.lock:
-            sent, self.release_at, self.release_pending = self.release_sent, None, False
-        if sent is None:
-            raise Stop("fail", "the kernel ended before the release was commanded")
+            self.holding = False
+        self.release_scheduled = False
         timing["release_sent"] = sent
         result.release_commanded = to_time(sent)
 
@@ -499,8 +447,12 @@ class ExecutorNode(Node):
         return None
 
     # --- motions --------------------------------------------------------------------------------
-    def _gripper(self, opening: float):
-        self.gripper_pub.publish(GripperCommand(position=float(opening), max_effort=float(self._p("gripper_effort"))))
+    def _gripper(self, opening: float, at: float | None = None):
+        """Command the gripper now, or (``at``, sim time) have it act then."""
+        msg = GripperCommand(position=float(opening), max_effort=float(self._p("gripper_effort")))
+        if at is not None:
+            msg.header.stamp = to_time(at)
+        self.gripper_pub.publish(msg)
 
     def _throw_trajectory(self, planner, params, pan, kernel_start, held, obstacle):
         """The wind-up and the kernel, stamped ``start_margin`` from now, as (trajectory, start,
@@ -548,12 +500,18 @@ class ExecutorNode(Node):
             raise Stop("fail", f"{name} refused ({exc.reason}): {exc}") from None
         await self._run(goal_handle, traj)
 
-    async def _run(self, goal_handle, traj: Trajectory, stamp: float | None = None, message=None):
+    async def _run(self, goal_handle, traj: Trajectory, stamp: float | None = None, message=None,
+                   release_at: float | None = None):
+        """Play a trajectory and wait until the arm arrived; ``release_at``: the gripper open
+        command, stamped to act then, goes out with it."""
         message = message or self._message(traj, stamp)
         start = self._now() if stamp is None else stamp
         end = start + traj.duration
         target, tolerance, settled = traj.end, self._p("position_tolerance"), self._p("settled_speed")
         self.trajectory_pub.publish(message)
+        if release_at is not None:
+            self._gripper(self._p("gripper_open"), at=release_at)
+            self.release_scheduled = True
 
         def arrived():
             if self._now() < end or self.joint_state_time < end:

@@ -1,6 +1,7 @@
 """The free-running sim behind the sim node: trajectory refusals, execution, gripper latency,
 grasping, and a whole pick-and-throw that lands."""
 import math
+from collections import deque
 
 import numpy as np
 import pytest
@@ -85,6 +86,32 @@ def test_gripper_commands_apply_after_the_latency(cfg):
             r.command_gripper(0.5)
         with pytest.raises(CommandError):
             r.command_gripper(float("nan"))
+    finally:
+        r.close()
+
+
+def test_a_stamped_gripper_command_acts_at_its_stamp_and_a_stop_calls_it_off(cfg):
+    r = SimRunner(cfg, gripper_latency=0.02)
+    try:
+        r.start_episode(task=1, object_name="apple", seed=0)
+        start, at = r._finger_opening(), r.time + 0.3
+        r.command_gripper(0.0, at=at)
+        applied = None
+        while applied is None and r.time < at + 0.2:
+            r.step()
+            if r.pending_gripper == deque():
+                applied = r.time
+        # acted on at the stamp plus the latency, to the physics step
+        assert at + 0.02 <= applied <= at + 0.02 + 2 * r.world.dt
+        assert r._finger_opening() < start
+        # a later command replaces one not acted on yet; a protective stop calls a scheduled one off
+        r.command_gripper(0.14, at=r.time + 0.5)
+        r.command_gripper(0.0, at=r.time + 1.0)
+        assert len(r.pending_gripper) == 1
+        r.stop_arm()
+        assert not r.pending_gripper
+        with pytest.raises(CommandError, match="finite"):
+            r.command_gripper(0.1, at=float("inf"))
     finally:
         r.close()
 

@@ -116,7 +116,8 @@ class SimNode(Node):
 
     def _on_gripper(self, msg: GripperCommand):
         try:
-            self.runner.command_gripper(msg.position, msg.max_effort)
+            at = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+            self.runner.command_gripper(msg.position, msg.max_effort, at=at if at > 0 else None)
         except CommandError as exc:
             self.get_logger().error(f"gripper command refused: {exc}")
 

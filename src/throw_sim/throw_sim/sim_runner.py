@@ -261,15 +261,23 @@ class SimRunner:
         self.follower.start(checked, start, q_now)
 
     def stop_arm(self):
+        """A protective stop: the arm holds where it is and a scheduled gripper command is called
+        off (an object in the hand stays there)."""
         self.follower.stop(self.arm_positions())
+        self.pending_gripper.clear()
 
-    def command_gripper(self, position: float, max_effort: float | None = None):
-        """Opening between the pads (0 .. stroke); applied ``gripper_latency`` later."""
+    def command_gripper(self, position: float, max_effort: float | None = None, at: float | None = None):
+        """Opening between the pads (0 .. stroke), acted on at sim time ``at`` (None or past: now)
+        and applied ``gripper_latency`` after that. It replaces any command not acted on yet."""
         if not math.isfinite(position) or not 0.0 <= position <= 2 * self.world.finger_open + 1e-9:
             raise CommandError(f"gripper position must lie in [0, {2 * self.world.finger_open:.3f}] m, got {position}")
         if max_effort is not None and (not math.isfinite(max_effort) or max_effort < 0):
             raise CommandError(f"gripper max_effort must be a non-negative number, got {max_effort}")
-        self.pending_gripper.append((self.time + self.gripper_latency, position / 2))
+        if at is not None and not math.isfinite(at):
+            raise CommandError(f"gripper command time must be finite, got {at}")
+        start = self.time if at is None else max(self.time, float(at))
+        self.pending_gripper.clear()
+        self.pending_gripper.append((start + self.gripper_latency, position / 2))
 
     # --- stepping -------------------------------------------------------------------------------
     def step(self):
