@@ -6,6 +6,7 @@ import time
 
 from rclpy.action import ActionClient
 from rclpy.node import Node
+from rosgraph_msgs.msg import Clock
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile, QoSReliabilityPolicy, qos_profile_sensor_data
 from sensor_msgs.msg import Image
 
@@ -28,6 +29,12 @@ class ThrowCommander:
         self.frames: list | None = None
         node.create_subscription(Image, "/camera/color/image_raw", self._on_image, qos_profile_sensor_data)
         self.feedback: list[str] = []
+        self.sim_time = 0.0                 # latest /clock
+        self.episode_started = 0.0          # sim time when the last episode's start was answered
+        node.create_subscription(Clock, "/clock", self._on_clock, 10)
+
+    def _on_clock(self, msg: Clock):
+        self.sim_time = msg.clock.sec + msg.clock.nanosec * 1e-9
 
     def _on_image(self, msg: Image):
         if self.frames is not None and msg.encoding == "rgb8":
@@ -50,10 +57,13 @@ class ThrowCommander:
                                                                      object_name=object_name))
         if not self.spin_until(future.done, 30.0):
             raise TimeoutError("/sim/start_episode did not answer")
+        self.episode_started = self.sim_time
         return future.result()
 
-    def wait_for_scene(self, timeout: float = 30.0) -> bool:
-        """Until the world model holds a tracked basket and an object to throw."""
+    def wait_for_scene(self, timeout: float = 30.0, settle: float = 0.3) -> bool:
+        """Until the world model holds a tracked basket and an object to throw, seen in frames taken
+        at least ``settle`` s of sim time after the episode started: the tracks of the scene before
+        (the last object, lying in the basket) stay "tracked" for a few frames after a reset."""
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             if not self.world_client.service_is_ready():
@@ -62,6 +72,10 @@ class ThrowCommander:
             future = self.world_client.call_async(GetWorldModel.Request())
             if self.spin_until(future.done, 5.0):
                 world = future.result()
+                stamp = world.header.stamp.sec + world.header.stamp.nanosec * 1e-9
+                if stamp < self.episode_started + settle:
+                    self.spin_until(lambda: False, 0.1)
+                    continue
                 things = [o for o in world.objects if o.tracked and o.label not in ("basket", "obstacle")]
                 if world.basket_tracked and things:
                     return True
