@@ -9,9 +9,14 @@ profiles:
     mass_scale: [0.8, 1.2]
     friction_scale: [0.7, 1.3]
     restitution_add: [-0.05, 0.15]
-  # What the full-stack evaluation adds on top (issue 5): the gripper's latency too.
+  # The full-stack evaluation (issue 5; `make results-stack`): what the sim node varies per episode
+  # and the policies never saw in training -- object physics, the gripper's open latency (trained
+  # with 20 ms), the basket's speed (Task 2-3) and per-pixel camera noise.
   full_stack:
     mass_scale: [0.8, 1.2]
     friction_scale: [0.7, 1.3]
     restitution_add: [0.0, 0.2]
     open_latency: [0.0, 0.06]
+    basket_speed_scale: [0.8, 1.2]
+    depth_noise_std: [0.0, 0.005]     # m: the Xtion's ~1.5 mm at 1 m grows with depth squared
+    rgb_noise_std: [0.0, 6.0]         # 0..255 grey levels

@@ -168,3 +168,27 @@ def test_pick_and_kernel_throw_through_the_runner_lands_in_a_static_basket(runne
         outcome = runner.poll_outcome()
     assert outcome is not None and outcome.release_time is not None
     assert outcome.success, outcome.category
+
+
+def test_randomised_episodes_draw_within_the_profile_and_keep_the_scene(cfg):
+    plain, randomised = SimRunner(cfg), SimRunner(cfg, randomization="full_stack")
+    try:
+        for seed in range(5):
+            a = plain.start_episode(task=2, object_set="unseen", seed=seed)
+            b = randomised.start_episode(task=2, object_set="unseen", seed=seed)
+            draws = b["randomization"]
+            assert set(draws) == {"mass_scale", "friction_scale", "restitution_add", "open_latency",
+                                  "basket_speed_scale", "depth_noise_std", "rgb_noise_std"}
+            assert 0.8 <= draws["mass_scale"] <= 1.2 and 0.0 <= draws["open_latency"] <= 0.06
+            # the same scene, the basket faster or slower by the drawn scale
+            assert a["object_name"] == b["object_name"]
+            assert b["spec"].basket_xy == pytest.approx(a["spec"].basket_xy)
+            assert np.asarray(b["spec"].basket_velocity) == pytest.approx(
+                np.asarray(a["spec"].basket_velocity) * draws["basket_speed_scale"])
+            mass = randomised.world.pb.getDynamicsInfo(randomised.world.object_id, -1)[0]
+            assert mass == pytest.approx(cfg["objects"][b["object_name"]]["mass"] * draws["mass_scale"])
+            assert randomised.gripper_latency == draws["open_latency"]
+        assert plain.draws == {} and plain.gripper_latency == cfg["throw"]["gripper"]["open_latency"]
+    finally:
+        plain.close()
+        randomised.close()

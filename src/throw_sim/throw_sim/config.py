@@ -176,7 +176,12 @@ def select_objects(catalog: dict[str, dict], which: str) -> dict[str, dict]:
     return chosen
 
 
-RANDOMIZATION_KEYS = ("mass_scale", "friction_scale", "restitution_add", "open_latency")
+# mass_scale, friction_scale, restitution_add: the object's physics; open_latency: s from the open
+# command to the fingers acting; basket_speed_scale: times the task's drawn basket speed;
+# depth_noise_std (m) and rgb_noise_std (0..255): per-pixel Gaussian noise of the camera images
+# (the sim node only: the env has no camera).
+RANDOMIZATION_KEYS = ("mass_scale", "friction_scale", "restitution_add", "open_latency", "basket_speed_scale",
+                      "depth_noise_std", "rgb_noise_std")
 
 
 def load_randomization(profile: str | dict | None, directory: str | os.PathLike | None = None) -> dict:

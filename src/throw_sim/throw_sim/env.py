@@ -101,6 +101,9 @@ class ThrowEnv(gym.Env):
         episode = (options or {}).get("episode") or self.sample_episode()
         # Drawn after the episode, and only when randomising: without it the seeds give the same scenes.
         self.draws = {k: float(self.np_random.uniform(*b)) for k, b in self.randomization.items()}
+        if self.draws.get("basket_speed_scale", 1.0) != 1.0:
+            scale = self.draws["basket_speed_scale"]
+            episode.basket_velocity = tuple(float(v) * scale for v in episode.basket_velocity)
         objects = self.objects
         if self.draws:
             objects = {episode.object_name: randomized_object(self.objects[episode.object_name], self.draws)}

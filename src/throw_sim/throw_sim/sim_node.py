@@ -24,7 +24,7 @@ from trajectory_msgs.msg import JointTrajectory
 from throw_interfaces.msg import GripperCommand, ThrowOutcome
 from throw_interfaces.srv import StartEpisode
 
-from .config import ConfigError, load_config
+from .config import ConfigError, load_config, load_randomization
 from .ros_time import to_time as stamp
 from .sim_runner import CommandError, SimRunner
 from .ros_main import spin_node
@@ -53,10 +53,12 @@ class SimNode(Node):
         self._declare("start_task", 0, "start an episode of this task at launch (0 = none)", read_only=True,
                       integer_range=IntegerRange(from_value=0, to_value=3))
         self._declare("start_seed", 0, "seed of that first episode", read_only=True)
+        self._declare("randomization", "none", "domain randomisation profile of config/randomization.yaml, drawn "
+                      "per episode (object physics, gripper latency, basket speed, image noise); none = off")
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self.runner = SimRunner(load_config(), gripper_latency=self._param("gripper_latency"),
-                                object_set=self._param("object_set"))
+                                object_set=self._param("object_set"), randomization=self._param("randomization"))
         self.width, self.height = self._param("image_width"), self._param("image_height")
         self.intrinsics = self.runner.world.camera_intrinsics(self.width, self.height)
         latched = QoSProfile(depth=100, reliability=QoSReliabilityPolicy.RELIABLE,
@@ -73,6 +75,7 @@ class SimNode(Node):
         self.create_service(StartEpisode, "/sim/start_episode", self._on_start_episode)
         self.create_service(Trigger, "/sim/stop_arm", self._on_stop_arm)
         self.next_camera = 0.0
+        self.noise_rng = np.random.default_rng(self._param("start_seed"))
         self.next_joint_state = 0.0
         self.episode = 0
         self.object_name = ""
@@ -98,8 +101,16 @@ class SimNode(Node):
 
     def _on_set_parameters(self, params) -> SetParametersResult:
         for p in params:
+            if p.name == "randomization":
+                try:
+                    profile = load_randomization(p.value)
+                except ConfigError as exc:
+                    return SetParametersResult(successful=False, reason=str(exc))
+                if hasattr(self, "runner"):   # from the next episode on
+                    self.runner.randomization = profile
+        for p in params:
             if p.name == "gripper_latency" and hasattr(self, "runner"):
-                self.runner.gripper_latency = float(p.value)
+                self.runner.gripper_latency = self.runner.nominal_gripper_latency = float(p.value)
             if p.name == "real_time_factor":   # restart the pacing from here
                 self.wall_origin, self.sim_origin = time.monotonic(), self.runner.time if hasattr(self, "runner") else 0.0
         return SetParametersResult(successful=True)
@@ -185,6 +196,7 @@ class SimNode(Node):
 
     def _publish_camera(self, now: float):
         rgb, depth = self.runner.world.render(self.width, self.height)
+        rgb, depth = self._noisy(rgb, depth)
         header_stamp = stamp(now)
         # array('B') goes into the message as it is; a bytes or list value is checked element by element.
         colour = Image(height=self.height, width=self.width, encoding="rgb8", is_bigendian=0, step=3 * self.width,
@@ -201,6 +213,18 @@ class SimNode(Node):
         self.depth_pub.publish(depth_msg)
         self.info_pub.publish(info)
         self.depth_info_pub.publish(info)
+
+    def _noisy(self, rgb, depth):
+        """The episode's drawn image noise (randomisation), per pixel."""
+        draws = self.runner.draws
+        rgb_std, depth_std = draws.get("rgb_noise_std", 0.0), draws.get("depth_noise_std", 0.0)
+        if rgb_std > 0:
+            noise = self.noise_rng.standard_normal(rgb.shape, dtype=np.float32) * np.float32(rgb_std)
+            rgb = np.clip(rgb.astype(np.float32) + noise, 0, 255).astype(np.uint8)
+        if depth_std > 0:
+            noise = self.noise_rng.standard_normal(depth.shape, dtype=np.float32) * np.float32(depth_std)
+            depth = depth.astype(np.float32) + noise
+        return rgb, depth
 
     def _publish_outcome(self, outcome, now: float):
         msg = ThrowOutcome(episode=self.episode, object_name=self.object_name, success=outcome.success,

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
-from .config import select_objects
+from .config import load_randomization, randomized_object, select_objects
 from .env import sample_episode
 from .world import GRASP_ROTATION, EpisodeSpec, FlightWatch, Outcome, ThrowWorld, _quat_from_matrix, object_extent
 
@@ -147,7 +147,8 @@ class TrajectoryFollower:
 
 
 class SimRunner:
-    def __init__(self, cfg: dict, gripper_latency: float | None = None, object_set: str = "all"):
+    def __init__(self, cfg: dict, gripper_latency: float | None = None, object_set: str = "all",
+                 randomization: str | dict | None = None):
         self.cfg = cfg
         self.world = ThrowWorld(cfg)
         self.kernel = self.world.kernel
@@ -157,8 +158,12 @@ class SimRunner:
         self.follower = TrajectoryFollower(self.joint_names, arm["position_limit"], arm["velocity_limit"])
         self.gripper_latency = float(cfg["throw"]["gripper"]["open_latency"] if gripper_latency is None
                                      else gripper_latency)
+        self.nominal_gripper_latency = self.gripper_latency
         self.catalog = cfg["objects"]
         self.object_set = object_set
+        # Domain randomisation (config/randomization.yaml): drawn per episode from its seed.
+        self.randomization = load_randomization(randomization)
+        self.draws: dict[str, float] = {}
         self.pending_gripper: deque = deque()
         self.finger_target = self.world.finger_open
         self.held = False
@@ -191,6 +196,11 @@ class SimRunner:
         rng = np.random.default_rng(seed)
         spec = sample_episode(rng, self.cfg["throw"], task, sorted(objects))
         centre = np.asarray(spec.basket_xy) + np.asarray(spec.basket_velocity) * self.cfg["throw"]["goal_region"]["reference_time"]
+        # A generator of its own, so that a seed lays out the same scene with or without randomisation.
+        dr_rng = np.random.default_rng([seed, 0xD0])
+        self.draws = {k: float(dr_rng.uniform(*b)) for k, b in self.randomization.items()}
+        spec.basket_velocity = tuple(float(v) * self.draws.get("basket_speed_scale", 1.0) for v in spec.basket_velocity)
+        self.gripper_latency = self.draws.get("open_latency", self.nominal_gripper_latency)
         half = None
         if any(spec.basket_velocity):
             half = self._path_half_length(centre, np.asarray(spec.basket_velocity))
@@ -207,11 +217,14 @@ class SimRunner:
                 spec.obstacle_xy, spec.obstacle_yaw = (float(obstacle[0]), float(obstacle[1])), math.atan2(line[1], line[0])
         self.clear_object()
         self.clock_offset += self.world.time
-        self.world.setup(spec, objects | {spec.object_name: self.catalog[spec.object_name]})
+        placed = randomized_object(self.catalog[spec.object_name], self.draws) if self.draws \
+            else self.catalog[spec.object_name]
+        self.world.setup(spec, objects | {spec.object_name: placed})
         self._reset_arm(self.home)
-        self.world.object_id = self._place_on_table(self.catalog[spec.object_name], rng)
+        self.world.object_id = self._place_on_table(placed, rng)
         self.episode_count += 1
-        return {"episode": self.episode_count, "object_name": spec.object_name, "spec": spec}
+        return {"episode": self.episode_count, "object_name": spec.object_name, "spec": spec,
+                "randomization": dict(self.draws)}
 
     def _path_half_length(self, centre, velocity) -> float:
         """Longest back-and-forth path (up to the configured one) whose ends stay in the goal region."""
