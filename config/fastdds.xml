@@ -6,6 +6,9 @@
   whole frame when one fragment is lost: python -m throw_sim.bench_camera lost 60% of the frames
   (12 of 30 per sim second, idle machine). With 16 MB shared-memory segments the frames go whole
   through shared memory: 0% lost. UDP stays for discovery and for anything the segment cannot take.
+  A new participant announces itself 30 times at 50 ms (Fast DDS: 5 in 0.5 s), so that a process
+  started next to running ones finds them at once (the `ros2` stand-in's own profile,
+  src/throw_cli/throw_cli/fastdds_cli.xml, does the same when no profile file is named).
 -->
 <profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <transport_descriptors>
@@ -27,6 +30,14 @@
         <transport_id>udp_loopback</transport_id>
       </userTransports>
       <useBuiltinTransports>false</useBuiltinTransports>
+      <builtin>
+        <discovery_config>
+          <initialAnnouncements>
+            <count>30</count>
+            <period><sec>0</sec><nanosec>50000000</nanosec></period>
+          </initialAnnouncements>
+        </discovery_config>
+      </builtin>
     </rtps>
   </participant>
 </profiles>

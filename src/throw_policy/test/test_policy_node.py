@@ -104,3 +104,21 @@ def test_refusals_reach_the_caller_with_their_reason(ros):
     response = plan(client_node, executor, "/missing/plan_throw")
     assert not response.success and response.message.startswith("model_not_loaded")
     assert plan(client_node, executor).success     # and the node still serves
+
+
+def test_the_model_is_switched_on_set_and_a_bad_one_refused_with_the_reason(ros, tmp_path):
+    _, nodes, _, _ = ros
+    node = nodes["missing"]
+    assert node.planner.controller is None
+    ok = node.set_parameters([Parameter("model_dir", value=""), Parameter("algo", value="sac"),
+                              Parameter("task", value=1)])
+    assert all(r.successful for r in ok)
+    assert node.planner.controller is not None and node.get_parameter("task").value == 1
+    loaded = node.planner.controller
+    (tmp_path / "model.zip").write_bytes(b"not a zip")
+    for bad in ([Parameter("algo", value="nonsense")], [Parameter("model_dir", value=str(tmp_path))],
+                [Parameter("task", value=7)]):
+        result = node.set_parameters(bad)[0]
+        assert not result.successful and result.reason, bad
+        assert node.planner.controller is loaded            # the loaded model stays
+    assert node.get_parameter("algo").value == "sac" and node.get_parameter("model_dir").value == ""

@@ -35,26 +35,27 @@ def world_view(response) -> WorldView:
 class PolicyNode(Node):
     def __init__(self, **kwargs):
         super().__init__("policy_node", **kwargs)
-        self.declare_parameter("algo", "sac", ParameterDescriptor(description=f"one of {ALGOS}", read_only=True))
+        # algo, task and model_dir may be set while running: the new model is loaded in the set
+        # call, and a model that does not load refuses the set with the reason (the old one stays).
+        self.declare_parameter("algo", "sac", ParameterDescriptor(description=f"one of {ALGOS}"))
         self.declare_parameter("task", 3, ParameterDescriptor(
-            description="task of the model to load (models/<algo>_task<task>)", read_only=True,
-            integer_range=[IntegerRange(from_value=1, to_value=3)]))
-        self.declare_parameter("model_dir", "", ParameterDescriptor(description="model folder (overrides algo/task)",
-                                                                   read_only=True))
+            description="task of the model to load (models/<algo>_task<task>)",
+            integer_range=[IntegerRange(from_value=1, to_value=3, step=1)]))
+        self.declare_parameter("model_dir", "", ParameterDescriptor(description="model folder (overrides algo/task)"))
         self.declare_parameter("max_world_model_age", 0.25, ParameterDescriptor(
             description="s: an older world model is refused",
             floating_point_range=[FloatingPointRange(from_value=0.01, to_value=10.0)]))
         self.declare_parameter("envelope_margin", 0.05, ParameterDescriptor(
             description="m beyond the training region a basket may be",
             floating_point_range=[FloatingPointRange(from_value=0.0, to_value=1.0)]))
-        cfg = load_config()
-        kernel = ThrowKernel(cfg["robot"], cfg["throw"])
+        cfg = self.cfg = load_config()
+        kernel = self.kernel = ThrowKernel(cfg["robot"], cfg["throw"])
         algo, task = self.get_parameter("algo").value, self.get_parameter("task").value
         controller = None
         try:
             controller = load_controller(algo, cfg, kernel, self.get_parameter("model_dir").value or None, task)
             self.get_logger().info(f"policy_node up: {algo} for task {task}")
-        except (FileNotFoundError, ValueError) as exc:
+        except (FileNotFoundError, ValueError, KeyError) as exc:
             self.get_logger().error(f"no policy loaded, every request will be refused: {exc}")
         self.planner = ThrowPlanner(cfg, kernel, controller, self.get_parameter("max_world_model_age").value,
                                     cfg["throw"]["stack"]["wind_up_time"], self.get_parameter("envelope_margin").value)
@@ -65,6 +66,18 @@ class PolicyNode(Node):
 
     def _on_set_parameters(self, params):
         from rcl_interfaces.msg import SetParametersResult
+        model = {name: self.get_parameter(name).value for name in ("algo", "task", "model_dir")}
+        changed = {p.name: p.value for p in params if p.name in model}
+        if changed and any(changed[k] != model[k] for k in changed):
+            model.update(changed)
+            try:
+                controller = load_controller(model["algo"], self.cfg, self.kernel, model["model_dir"] or None,
+                                             int(model["task"]))
+            except Exception as exc:   # a missing, corrupt or wrong-shaped model: refuse, keep serving
+                return SetParametersResult(successful=False, reason=f"model not loaded, the current one stays: "
+                                                                    f"{type(exc).__name__}: {exc}")
+            self.planner.controller = controller
+            self.get_logger().info(f"loaded {model['algo']} for task {model['task']}")
         for p in params:
             if p.name == "max_world_model_age":
                 self.planner.max_age = float(p.value)
