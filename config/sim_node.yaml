@@ -5,6 +5,10 @@ sim_node:
     camera_rate: 30.0          # Hz of sim time, colour + depth + camera info
     image_width: 640           # the Asus Xtion's resolution
     image_height: 480
+    # /clock: every node on sim time runs a Python callback per tick; at the physics rate (240 Hz)
+    # that cost the executor ~70% of a core. Timing-critical acts are stamped (trajectory start,
+    # gripper open) and executed here to the physics step, so the nodes need no finer clock.
+    clock_rate: 100.0          # Hz of sim time
     joint_state_rate: 120.0    # Hz of sim time (every second 240 Hz physics step)
     gripper_latency: 0.02      # s from a gripper command to the fingers acting on it
     object_set: all            # objects an episode draws from: seen, unseen, all or a catalog path

@@ -24,6 +24,7 @@ setup(
         'console_scripts': [
             'bringup = throw_bringup.bringup:main',
             'demo = throw_bringup.demo:main',
+            'evaluate = throw_bringup.evaluate:main',
         ],
     },
 )

@@ -289,6 +289,13 @@ class ExecutorNode(Node):
         world = await self._call(goal_handle, self.world_client, GetWorldModel.Request(), "/world_model")
         target, obstacle = self._target(world, request), self._obstacle(world)
         q_now, _ = self._arm()
+        opening = self._finger_opening()
+        if self.holding and (opening is None or opening < self._p("min_grasp_opening")
+                             or opening > self._p("gripper_open") - 0.005):
+            # The fingers are shut on nothing or wide open: the object kept from an earlier goal is
+            # gone (dropped, or taken out of the hand -- the sim's reset does that). Pick anew.
+            self.get_logger().info("the object kept in the hand is no longer there: picking anew")
+            self.holding = False
         if self.holding and self.held is not None:
             # A cancelled goal left the object in the hand: no pick, straight to the ready pose.
             to_ready = [self._checked(planner.move, "the move to the ready pose", "to_ready", q_now,
@@ -300,10 +307,11 @@ class ExecutorNode(Node):
             def plan(aim):
                 return self._checked(planner.plan_pick, f"pick of the {label}", q_now, obj, aim, obstacle)
 
+            # The ready pose faces the target where it is now: the pick takes ~8 s, longer than a
+            # moving basket keeps one heading, and a young track's speed extrapolated that far put
+            # the ready pose 100 deg of base rotation away from the throw. The wind-up turns the
+            # base the rest of the way.
             pick = plan(target[0][:2])
-            # Aim the ready pose where the target will be when the arm gets there.
-            pick = plan(target[0][:2] + target[1][:2] * (sum(t.duration for t in pick.moves())
-                                                         + self._p("grasp_settle")))
             timing["planned"] = self._now()
             await self._pick(goal_handle, planner, pick, label, obstacle, phase)
             self.held = pick.held

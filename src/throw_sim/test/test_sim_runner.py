@@ -192,3 +192,22 @@ def test_randomised_episodes_draw_within_the_profile_and_keep_the_scene(cfg):
     finally:
         plain.close()
         randomised.close()
+
+
+def test_a_moving_baskets_path_stays_in_the_goal_region(cfg):
+    """Both ends of the back-and-forth path lie in the region's radius and azimuth bounds (the
+    policy refuses a basket outside them): once only the radius was kept. A centre close to the
+    edge keeps the shortest path, 2 cm either side: that much slack."""
+    region = cfg["throw"]["goal_region"]
+    r = SimRunner(cfg)
+    try:
+        for seed in range(60):
+            spec = r.start_episode(task=2, seed=seed)["spec"]
+            direction = np.asarray(spec.basket_velocity) / np.linalg.norm(spec.basket_velocity)
+            for sign in (-1, 1):
+                end = np.asarray(spec.basket_xy) + sign * spec.basket_path_half_length * direction
+                assert region["radius"][0] - 0.02 <= np.linalg.norm(end) <= region["radius"][1] + 0.02
+                azimuth = math.degrees(math.atan2(end[1], end[0]))
+                assert region["azimuth_deg"][0] - 1.2 <= azimuth <= region["azimuth_deg"][1] + 1.2, seed
+    finally:
+        r.close()

@@ -9,6 +9,7 @@ limits), takes gripper commands on /gripper/command, and starts episodes on /sim
 from __future__ import annotations
 
 import array
+import json
 import math
 import time
 
@@ -44,6 +45,8 @@ class SimNode(Node):
                       integer_range=IntegerRange(from_value=16, to_value=4096))
         self._declare("image_height", 480, "image height (px)", read_only=True,
                       integer_range=IntegerRange(from_value=16, to_value=4096))
+        self._declare("clock_rate", 240.0, "/clock messages per second of sim time (at most one per physics step)",
+                      FloatingPointRange(from_value=1.0, to_value=240.0))
         self._declare("joint_state_rate", 120.0, "joint state messages per second of sim time",
                       FloatingPointRange(from_value=1.0, to_value=240.0))
         self._declare("gripper_latency", 0.02, "s from a gripper command to the fingers acting on it",
@@ -75,6 +78,7 @@ class SimNode(Node):
         self.create_service(StartEpisode, "/sim/start_episode", self._on_start_episode)
         self.create_service(Trigger, "/sim/stop_arm", self._on_stop_arm)
         self.next_camera = 0.0
+        self.next_clock = 0.0
         self.noise_rng = np.random.default_rng(self._param("start_seed"))
         self.next_joint_state = 0.0
         self.episode = 0
@@ -145,6 +149,7 @@ class SimNode(Node):
             return response
         self.episode, self.object_name = info["episode"], info["object_name"]
         response.success, response.episode, response.object_name = True, info["episode"], info["object_name"]
+        response.randomization = json.dumps(info["randomization"], sort_keys=True)
         response.message = f"episode {info['episode']}: task {request.task}, {info['object_name']}"
         self.get_logger().info(response.message)
         return response
@@ -163,7 +168,9 @@ class SimNode(Node):
         while self.runner.time + dt <= target and time.monotonic() < deadline:
             self.runner.step()
             now = self.runner.time
-            self.clock_pub.publish(Clock(clock=stamp(now)))
+            if now + 1e-9 >= self.next_clock:
+                self.clock_pub.publish(Clock(clock=stamp(now)))
+                self.next_clock += 1.0 / self._param("clock_rate")
             if now + 1e-9 >= self.next_joint_state:
                 self._publish_joint_state(now)
                 self.next_joint_state += 1.0 / self._param("joint_state_rate")

@@ -227,13 +227,18 @@ class SimRunner:
                 "randomization": dict(self.draws)}
 
     def _path_half_length(self, centre, velocity) -> float:
-        """Longest back-and-forth path (up to the configured one) whose ends stay in the goal region."""
-        low, high = self.cfg["throw"]["goal_region"]["radius"]
+        """Longest back-and-forth path (up to the configured one) whose ends stay in the goal region
+        (radius and azimuth: a basket beyond either is outside the policies' throwing envelope)."""
+        region = self.cfg["throw"]["goal_region"]
+        low, high = region["radius"]
+        az_low, az_high = region["azimuth_deg"]
         direction = velocity / np.linalg.norm(velocity)
         half = float(self.cfg["throw"]["sim"]["basket_path_half_length"])
+
+        def inside(p):
+            return low <= np.linalg.norm(p) <= high and az_low <= math.degrees(math.atan2(p[1], p[0])) <= az_high
         while half > 0.02:
-            ends = [np.linalg.norm(centre + sign * half * direction) for sign in (-1, 1)]
-            if all(low <= e <= high for e in ends):
+            if all(inside(centre + sign * half * direction) for sign in (-1, 1)):
                 return half
             half *= 0.8
         return 0.02

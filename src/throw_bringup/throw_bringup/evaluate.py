@@ -1,0 +1,265 @@
+"""The full-stack evaluation -- the paper's "real robot" (U-R) column: unseen objects, 20 throws
+per object per task, through the four nodes (perception from rendered RGB-D, the executor's own
+IK and timing), with domain randomisation the policies never saw in training (sim_node parameter
+randomization, config/randomization.yaml: full_stack).
+
+    ros2 run throw_bringup evaluate [--tasks 1 2 3] [--per-object 20] [--algo sac] [--out results/stack]
+
+Every throw is one JSON line in <out>/throws.jsonl, written when it ends; a run that is stopped
+resumes where it was (same seeds). Each line has the outcome (sim ground truth, read here only),
+the failure class, the decision latency, the release timing and the node processes' memory,
+threads and file descriptors (the soak figures). <out>/summary.json is rewritten after every
+throw; `python -m throw_policy.results` puts it on docs/results.md.
+
+Failure classes (the paper's failure analysis):
+  tracking        perception did not give a fresh basket/object when asked (stale, not seen)
+  grasp           nothing picked (fingers closed on nothing, no graspable object, pick refused)
+  release_timing  thrown, missed, and the fingers opened more than --timing-tolerance from the
+                  time the policy planned for (the trained gripper latency)
+  parameters      thrown, missed, released on time: the throw parameters were wrong for this
+                  object/scene (incl. obstacle hits)
+  refused         the policy or the executor refused the throw (envelope, limits)
+  no_outcome      thrown but the sim reported no outcome in time
+"""
+from __future__ import annotations
+
+import argparse
+import collections
+import json
+import os
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import rclpy
+from rcl_interfaces.msg import Parameter as ParameterMsg
+from rcl_interfaces.msg import ParameterType, ParameterValue
+from rcl_interfaces.srv import SetParameters
+from rclpy.executors import SingleThreadedExecutor
+
+from throw_sim.config import load_config, select_objects
+from throw_sim.ros_time import to_seconds
+
+from .bringup import Stack
+from .commander import ThrowCommander
+
+TRACKING_SIGNS = ("stale", "not seen", "not_tracked", "old (limit", "perception did not")
+GRASP_SIGNS = ("closed on nothing", "no graspable", "cannot be picked", "pick of the", "grasp")
+REFUSAL_SIGNS = ("outside_envelope", "refused", "limits", "too_fast")
+
+
+def classify(record: dict, tolerance: float) -> str:
+    if record["status"] == "success":
+        return "success"
+    if record["status"] == "no_outcome":
+        return "no_outcome"
+    message = record.get("message", "")
+    if record["status"] == "not_seen" or any(s in message for s in TRACKING_SIGNS):
+        return "tracking"
+    if record["status"] == "not_thrown":
+        if any(s in message for s in GRASP_SIGNS):
+            return "grasp"
+        return "refused" if any(s in message for s in REFUSAL_SIGNS) else "other"
+    deviation = record.get("release_deviation")
+    if deviation is not None and abs(deviation) > tolerance:
+        return "release_timing"
+    return "parameters"
+
+
+def process_figures(stack: Stack) -> dict:
+    """RSS (kB), threads and open file descriptors of each node process (Linux /proc)."""
+    out = {}
+    for name, proc in stack.processes:
+        try:
+            status = Path(f"/proc/{proc.pid}/status").read_text().splitlines()
+            fields = dict(line.split(":", 1) for line in status if ":" in line)
+            out[name] = {"rss_kb": int(fields["VmRSS"].split()[0]), "threads": int(fields["Threads"]),
+                         "fds": len(os.listdir(f"/proc/{proc.pid}/fd"))}
+        except (OSError, KeyError, ValueError):
+            out[name] = None
+    return out
+
+
+def set_policy_task(node, executor, task: int, algo: str) -> None:
+    client = node.create_client(SetParameters, "/policy_node/set_parameters")
+    if not client.wait_for_service(timeout_sec=30.0):
+        raise RuntimeError("policy_node's parameter service is not up")
+    params = [ParameterMsg(name="algo", value=ParameterValue(type=ParameterType.PARAMETER_STRING, string_value=algo)),
+              ParameterMsg(name="task", value=ParameterValue(type=ParameterType.PARAMETER_INTEGER, integer_value=task))]
+    future = client.call_async(SetParameters.Request(parameters=params))
+    end = time.monotonic() + 60.0
+    while not future.done() and time.monotonic() < end:
+        executor.spin_once(timeout_sec=0.05)
+    results = future.result().results if future.done() else []
+    if not results or not all(r.successful for r in results):
+        raise RuntimeError(f"policy_node did not load {algo} for task {task}: "
+                           f"{[r.reason for r in results] or 'no answer'}")
+    node.destroy_client(client)
+
+
+def summarise(records: list[dict], args) -> dict:
+    by_task = {}
+    for task in sorted({r["task"] for r in records}):
+        rows = [r for r in records if r["task"] == task]
+        classes = collections.Counter(r["class"] for r in rows)
+        thrown = [r for r in rows if r["status"] in ("success", "missed")]
+        deviations = [abs(r["release_error"]) for r in thrown if r.get("release_error") is not None]
+        latencies = [r["decision_latency"] for r in rows if r.get("decision_latency") is not None]
+        cycles = [r["cycle_sim"] for r in thrown if r.get("cycle_sim")]
+        by_task[str(task)] = {
+            "throws": len(rows), "success": classes["success"],
+            "success_rate": classes["success"] / len(rows) if rows else None,
+            "failures": {k: v for k, v in sorted(classes.items()) if k != "success"},
+            "per_object": {o: sum(r["class"] == "success" for r in rows if r["object"] == o)
+                           for o in sorted({r["object"] for r in rows})},
+            "release_error_ms": _quantiles([1000 * d for d in deviations]),
+            "decision_latency_ms": _quantiles([1000 * d for d in latencies]),
+            "cycle_sim_s": _quantiles(cycles),
+        }
+    figures = [r["processes"] for r in records if r.get("processes")]
+    soak = {}
+    if figures:
+        for name in figures[0]:
+            series = [f[name] for f in figures if f.get(name)]
+            if series:
+                soak[name] = {k: {"first": series[0][k], "last": series[-1][k], "max": max(s[k] for s in series)}
+                              for k in ("rss_kb", "threads", "fds")}
+    return {"protocol": {"objects": args.objects, "per_object": args.per_object, "algo": args.algo,
+                         "randomization": args.randomization, "image": [args.image_width, args.image_height],
+                         "real_time_factor": args.rtf, "timing_tolerance_s": args.timing_tolerance},
+            "tasks": by_task, "throws": len(records), "soak": soak,
+            "node_restarts": sum(r.get("restarted", False) for r in records)}
+
+
+def _quantiles(values):
+    if not values:
+        return None
+    values = sorted(values)
+    return {"median": statistics.median(values), "p95": values[min(len(values) - 1, int(0.95 * len(values)))],
+            "max": values[-1], "n": len(values)}
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--tasks", type=int, nargs="+", default=[1, 2, 3], choices=(1, 2, 3))
+    parser.add_argument("--per-object", type=int, default=20, help="throws per object per task")
+    parser.add_argument("--objects", default="unseen")
+    parser.add_argument("--algo", default="sac")
+    parser.add_argument("--randomization", default="full_stack", help="profile of config/randomization.yaml")
+    parser.add_argument("--image-width", type=int, default=320, help="the Xtion's QVGA mode (see README)")
+    parser.add_argument("--image-height", type=int, default=240)
+    parser.add_argument("--rtf", type=float, default=1.0, help="requested real-time factor of the sim")
+    parser.add_argument("--timing-tolerance", type=float, default=0.02,
+                        help="s: a miss released further than this from the planned time is a timing failure")
+    parser.add_argument("--out", default="results/stack")
+    parser.add_argument("--seed", type=int, default=5000)
+    args = parser.parse_args(argv)
+    if args.per_object < 1:
+        parser.error("--per-object must be at least 1")
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    throws_file = out / "throws.jsonl"
+    records = [json.loads(line) for line in throws_file.read_text().splitlines() if line.strip()] \
+        if throws_file.is_file() else []
+    done = {(r["task"], r["object"], r["seed"]) for r in records}
+    cfg = load_config()
+    objects = sorted(select_objects(cfg["objects"], args.objects))
+    trained_latency = float(cfg["throw"]["gripper"]["open_latency"])
+    plan = [(task, name, args.seed + 1000 * task + 100 * k + i) for task in args.tasks
+            for k, name in enumerate(objects) for i in range(args.per_object)]
+    todo = [p for p in plan if p not in done]
+    print(f"full-stack evaluation: {len(plan)} throws ({len(plan) - len(todo)} done before), "
+          f"objects {', '.join(objects)}; log in {throws_file}", flush=True)
+    if not todo:
+        (out / "summary.json").write_text(json.dumps(summarise(records, args), indent=1) + "\n")
+        return 0
+
+    domain = int(os.environ.get("ROS_DOMAIN_ID", "42"))
+    stack = Stack({"sim_node": [f"randomization:={args.randomization}", f"real_time_factor:={args.rtf}",
+                                f"image_width:={args.image_width}", f"image_height:={args.image_height}",
+                                f"object_set:={args.objects}"],
+                   "policy_node": [f"algo:={args.algo}", f"task:={todo[0][0]}"]},
+                  log_dir=out / "logs", domain_id=domain)
+    rclpy.init()
+    node = rclpy.create_node("throw_evaluate")
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    started = time.monotonic()
+    try:
+        stack.start()
+        commander = ThrowCommander(node, executor)
+        if not commander.wait_for_servers():
+            print(f"evaluate: the node suite did not come up; see {out / 'logs'}", file=sys.stderr)
+            return 1
+        task_loaded = None
+        for n, (task, name, seed) in enumerate(todo):
+            stack.check()
+            if task != task_loaded:
+                set_policy_task(node, executor, task, args.algo)
+                task_loaded = task
+            wall = time.monotonic()
+            record = {"task": task, "object": name, "seed": seed}
+            episode = commander.start_episode(task, args.objects, seed, object_name=name)
+            if not episode.success:
+                raise RuntimeError(f"episode refused: {episode.message}")
+            draws = json.loads(episode.randomization or "{}")
+            record["randomization"] = draws
+            t_goal = commander.sim_time
+            if not commander.wait_for_scene():
+                record.update(status="not_seen", message="perception did not find the basket and the object")
+            else:
+                t_goal = commander.sim_time
+                result = commander.throw()
+                t_done = commander.sim_time
+                record["message"] = result.message if result else "goal rejected"
+                if result is not None and result.decision_latency > 0:
+                    record["decision_latency"] = result.decision_latency
+                if result is None or not result.success:
+                    record["status"] = "not_thrown"
+                else:
+                    record.update(params=[result.j_i, result.j_f, result.tau, result.t_r, result.pan],
+                                  cycle_sim=t_done - t_goal)
+                    outcome = commander.wait_outcome(episode.episode)
+                    if outcome is None:
+                        record["status"] = "no_outcome"
+                    else:
+                        record.update(status="success" if outcome.success else "missed", category=outcome.category)
+                        latency = draws.get("open_latency", trained_latency)
+                        opened = outcome.release_time
+                        commanded = to_seconds(result.release_commanded)
+                        # the sim's own timing: fingers vs commanded time + this episode's latency
+                        record["release_error"] = opened - commanded - latency
+                        # what the policy met: fingers vs the time it planned for (trained latency)
+                        record["release_deviation"] = opened - commanded - trained_latency
+            record["class"] = classify(record, args.timing_tolerance)
+            record["wall_s"] = time.monotonic() - wall
+            if n % 10 == 0 or n == len(todo) - 1:
+                record["processes"] = process_figures(stack)
+            records.append(record)
+            with throws_file.open("a") as f:
+                f.write(json.dumps(record) + "\n")
+            (out / "summary.json").write_text(json.dumps(summarise(records, args), indent=1) + "\n")
+            rate = sum(r["class"] == "success" for r in records if r["task"] == task) / \
+                max(1, sum(r["task"] == task for r in records))
+            eta = (time.monotonic() - started) / (n + 1) * (len(todo) - n - 1)
+            print(f"[{len(plan) - len(todo) + n + 1}/{len(plan)}] task {task} {name:<12} {record['class']:<14} "
+                  f"task {task} so far {100 * rate:5.1f}%  ({record['wall_s']:.0f} s, eta {eta / 60:.0f} min)",
+                  flush=True)
+    except KeyboardInterrupt:
+        print("evaluate: stopped; run again to resume", file=sys.stderr)
+        return 130
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+        stack.stop()
+    summary = summarise(records, args)
+    (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
+    for task, row in summary["tasks"].items():
+        print(f"Task {task}: {row['success']}/{row['throws']} = {100 * row['success_rate']:.1f}%  failures {row['failures']}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
