@@ -43,3 +43,6 @@ executor_node:
     # stale_world_model) is asked again; each retry is a new decision, with its own lead time.
     decision_retries: 5           # (also when a slow answer left too little of the lead time for the wind-up)
     decision_retry_wait: 0.1      # s of sim time between the tries
+    # A moving basket predicted outside the throwing envelope (near the end of its path, before it
+    # turns back) is asked about again, every decision_retry_wait, for this long.
+    envelope_wait: 3.0            # s of sim time

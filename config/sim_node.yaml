@@ -12,5 +12,12 @@ sim_node:
     joint_state_rate: 120.0    # Hz of sim time (every second 240 Hz physics step)
     gripper_latency: 0.02      # s from a gripper command to the fingers acting on it
     object_set: all            # objects an episode draws from: seen, unseen, all or a catalog path
+    # A moving basket (Task 2): back_and_forth keeps it going to and fro from the episode's start
+    # (0.3 m either side); on_trigger (the demo and the evaluation) keeps it standing until
+    # /sim/move_basket, then moves it straight on at its speed, as the training env does -- a basket
+    # that turns back between the decision and the landing is a manoeuvre no constant-velocity
+    # prediction foresees (it was 6 of the 7 Task 2 misses of a 10-throw full-stack trial).
+    basket_motion: back_and_forth
+    basket_lead_in: 2.0        # s, on_trigger: from the trigger to the basket at its sampled start
     start_task: 0              # 1-3: start an episode of this task at launch; 0: wait for /sim/start_episode
     start_seed: 0

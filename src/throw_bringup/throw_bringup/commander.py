@@ -9,6 +9,7 @@ from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile, QoSReliabilityPolicy, qos_profile_sensor_data
 from sensor_msgs.msg import Image
+from std_srvs.srv import Trigger
 
 from throw_interfaces.action import ThrowObject
 from throw_interfaces.msg import ThrowOutcome
@@ -29,6 +30,10 @@ class ThrowCommander:
         self.frames: list | None = None
         node.create_subscription(Image, "/camera/color/image_raw", self._on_image, qos_profile_sensor_data)
         self.feedback: list[str] = []
+        # The experimenter's hand: with sim_node's basket_motion on_trigger, a moving basket sets
+        # off when the arm heads for the ready pose (feedback "aiming").
+        self.move_basket_client = node.create_client(Trigger, "/sim/move_basket")
+        self.trigger_basket = False
         self.sim_time = 0.0                 # latest /clock
         self.episode_started = 0.0          # sim time when the last episode's start was answered
         node.create_subscription(Clock, "/clock", self._on_clock, 10)
@@ -85,9 +90,14 @@ class ThrowCommander:
     def throw(self, object_id: int = 0, target_id: int = 0, timeout: float = 120.0):
         """Send a ThrowObject goal and wait for its result (None if it was rejected)."""
         self.feedback = []
+
+        def on_feedback(fb):
+            phase = fb.feedback.phase
+            if phase == "aiming" and "aiming" not in self.feedback and self.trigger_basket:
+                self.move_basket_client.call_async(Trigger.Request())
+            self.feedback.append(phase)
         goal_future = self.throw_client.send_goal_async(
-            ThrowObject.Goal(object_id=object_id, target_id=target_id),
-            feedback_callback=lambda fb: self.feedback.append(fb.feedback.phase))
+            ThrowObject.Goal(object_id=object_id, target_id=target_id), feedback_callback=on_feedback)
         if not self.spin_until(goal_future.done, 30.0):
             raise TimeoutError("the executor did not answer the goal")
         handle = goal_future.result()

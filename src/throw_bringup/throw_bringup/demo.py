@@ -43,7 +43,8 @@ def main(argv=None) -> int:
     parser.add_argument("--no-bringup", action="store_true", help="the nodes are already running")
     args = parser.parse_args(argv)
     stack = None if args.no_bringup else Stack(
-        {"policy_node": [f"task:={args.task}"]}, domain_id=int(os.environ.get("ROS_DOMAIN_ID", "42")))
+        {"policy_node": [f"task:={args.task}"], "sim_node": ["basket_motion:=on_trigger"]},
+        domain_id=int(os.environ.get("ROS_DOMAIN_ID", "42")))
     rclpy.init()
     node = rclpy.create_node("throw_demo")
     executor = SingleThreadedExecutor()
@@ -54,6 +55,7 @@ def main(argv=None) -> int:
         if stack:
             stack.start()
         commander = ThrowCommander(node, executor)
+        commander.trigger_basket = True   # a moving basket sets off as the arm aims (sim: on_trigger)
         print("waiting for the nodes ...", flush=True)
         if not commander.wait_for_servers():
             print("demo: the node suite did not come up; see log/stack/*.log", file=sys.stderr)

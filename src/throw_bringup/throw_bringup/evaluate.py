@@ -20,6 +20,9 @@ Failure classes (the paper's failure analysis):
                   object/scene (incl. obstacle hits)
   refused         the policy or the executor refused the throw (envelope, limits)
   no_outcome      thrown but the sim reported no outcome in time
+  basket_turned   a miss (or refusal) while the moving basket turned back at the end of its path
+                  between the decision and the landing: the constant-velocity prediction of the
+                  tracker and the policy cannot foresee it (the training env's basket never turns)
 """
 from __future__ import annotations
 
@@ -40,6 +43,7 @@ from rclpy.executors import SingleThreadedExecutor
 
 from throw_sim.config import load_config, select_objects
 from throw_sim.ros_time import to_seconds
+from throw_sim.world import basket_travel
 
 from .bringup import Stack
 from .commander import ThrowCommander
@@ -49,11 +53,25 @@ GRASP_SIGNS = ("closed on nothing", "no graspable", "cannot be picked", "pick of
 REFUSAL_SIGNS = ("outside_envelope", "refused", "limits", "too_fast")
 
 
+def basket_turned(basket: dict, start: float, end: float) -> bool:
+    """Ground truth: did the basket's motion change direction between sim times start and end?"""
+    speed = float(sum(v * v for v in basket["velocity"]) ** 0.5)
+    if speed == 0.0 or basket["half_length"] is None:
+        return False
+    t0, t1 = start - basket["start_time"], end - basket["start_time"]
+    steps = max(2, int((t1 - t0) / 0.01))
+    signs = {basket_travel(speed, basket["half_length"], t0 + (t1 - t0) * i / steps)[1] for i in range(steps + 1)}
+    return len(signs) > 1
+
+
 def classify(record: dict, tolerance: float) -> str:
     if record["status"] == "success":
         return "success"
     if record["status"] == "no_outcome":
         return "no_outcome"
+    if record.get("basket_turned") and record["status"] in ("missed", "not_thrown") \
+            and ("outside_envelope" in record.get("message", "") or record["status"] == "missed"):
+        return "basket_turned"
     message = record.get("message", "")
     if record["status"] == "not_seen" or any(s in message for s in TRACKING_SIGNS):
         return "tracking"
@@ -167,6 +185,7 @@ def main(argv=None) -> int:
     cfg = load_config()
     objects = sorted(select_objects(cfg["objects"], args.objects))
     trained_latency = float(cfg["throw"]["gripper"]["open_latency"])
+    lead_time = float(cfg["throw"]["stack"]["wind_up_time"])
     plan = [(task, name, args.seed + 1000 * task + 100 * k + i) for task in args.tasks
             for k, name in enumerate(objects) for i in range(args.per_object)]
     todo = [p for p in plan if p not in done]
@@ -179,7 +198,7 @@ def main(argv=None) -> int:
     domain = int(os.environ.get("ROS_DOMAIN_ID", "42"))
     stack = Stack({"sim_node": [f"randomization:={args.randomization}", f"real_time_factor:={args.rtf}",
                                 f"image_width:={args.image_width}", f"image_height:={args.image_height}",
-                                f"object_set:={args.objects}"],
+                                f"object_set:={args.objects}", "basket_motion:=on_trigger"],
                    "policy_node": [f"algo:={args.algo}", f"task:={todo[0][0]}"]},
                   log_dir=out / "logs", domain_id=domain)
     rclpy.init()
@@ -190,6 +209,7 @@ def main(argv=None) -> int:
     try:
         stack.start()
         commander = ThrowCommander(node, executor)
+        commander.trigger_basket = True
         if not commander.wait_for_servers():
             print(f"evaluate: the node suite did not come up; see {out / 'logs'}", file=sys.stderr)
             return 1
@@ -204,7 +224,8 @@ def main(argv=None) -> int:
             episode = commander.start_episode(task, args.objects, seed, object_name=name)
             if not episode.success:
                 raise RuntimeError(f"episode refused: {episode.message}")
-            draws = json.loads(episode.randomization or "{}")
+            truth = json.loads(episode.truth or "{}")
+            draws = truth.get("randomization", {})
             record["randomization"] = draws
             t_goal = commander.sim_time
             if not commander.wait_for_scene():
@@ -214,6 +235,11 @@ def main(argv=None) -> int:
                 result = commander.throw()
                 t_done = commander.sim_time
                 record["message"] = result.message if result else "goal rejected"
+                # the window the policy predicted over: from the decision (or the refusals, late in
+                # the goal) to the landing (or the goal's end)
+                decided = to_seconds(result.release_commanded) - result.t_r - lead_time \
+                    if result is not None and result.success else t_done - 3.5
+                window_end = t_done
                 if result is not None and result.decision_latency > 0:
                     record["decision_latency"] = result.decision_latency
                 if result is None or not result.success:
@@ -225,6 +251,7 @@ def main(argv=None) -> int:
                     if outcome is None:
                         record["status"] = "no_outcome"
                     else:
+                        window_end = outcome.release_time + max(0.0, outcome.flight_time)   # the landing
                         record.update(status="success" if outcome.success else "missed", category=outcome.category)
                         latency = draws.get("open_latency", trained_latency)
                         opened = outcome.release_time
@@ -233,6 +260,8 @@ def main(argv=None) -> int:
                         record["release_error"] = opened - commanded - latency
                         # what the policy met: fingers vs the time it planned for (trained latency)
                         record["release_deviation"] = opened - commanded - trained_latency
+                if truth.get("basket"):
+                    record["basket_turned"] = basket_turned(truth["basket"], decided, window_end)
             record["class"] = classify(record, args.timing_tolerance)
             record["wall_s"] = time.monotonic() - wall
             if n % 10 == 0 or n == len(todo) - 1:

@@ -13,8 +13,8 @@ trajectory_msgs/JointTrajectory on /arm/joint_trajectory and GripperCommand on /
 reads /joint_states and /clock. A cancelled goal brings the arm to rest where it is (a trajectory
 holding the current position) and keeps the object in the hand; the next goal throws it without a
 pick. Every wait is on the sim clock, with a timeout; the execute callback is a coroutine on a
-reentrant callback group, so waiting never blocks the callbacks it waits for (spin the node with a
-MultiThreadedExecutor, as main() does). ThrowObject's decision_latency is the sim time from the
+reentrant callback group, so waiting never blocks the callbacks it waits for (one thread is enough,
+as main() spins it; a MultiThreadedExecutor works too). ThrowObject's decision_latency is the sim time from the
 /plan_throw request (arm in the ready pose) to its answer.
 """
 from __future__ import annotations
@@ -75,6 +75,7 @@ PARAMETERS = {
     "service_timeout": (10.0, "s of wall time for /world_model and /plan_throw", (0.1, 120.0)),
     "decision_retries": (5, "times a transient refusal of the policy is asked again", None),
     "decision_retry_wait": (0.1, "s of sim time before asking again", (0.0, 2.0)),
+    "envelope_wait": (3.0, "s of sim time a basket predicted outside the envelope is waited for", (0.0, 30.0)),
 }
 # Refusals of the policy node that the next camera frame may lift (throw_policy.planner.Refusal reasons).
 TRANSIENT_REFUSALS = ("basket_not_tracked", "stale_world_model")
@@ -485,15 +486,20 @@ class ExecutorNode(Node):
 
     async def _decide(self, goal_handle, request):
         """Ask the policy; a transient refusal (basket missed in a frame, world model late) is asked
-        again, up to ``decision_retries`` times. Returns (plan, request time, answer time)."""
+        again, up to ``decision_retries`` times; a basket predicted outside the throwing envelope
+        (a moving one turns back at the end of its path) is asked about again for up to
+        ``envelope_wait`` s. Returns (plan, request time, answer time)."""
         plan_request = PlanThrow.Request(object_id=int(request.object_id), target_id=int(request.target_id))
-        for attempt in range(1 + self._p("decision_retries")):
+        transient, first = 0, self._now()
+        while True:
             t_request = self._now()
             plan = await self._call(goal_handle, self.plan_client, plan_request, "/plan_throw")
             t_answer = self._now()
             if plan.success:
                 return plan, t_request, t_answer
-            if not plan.message.startswith(TRANSIENT_REFUSALS) or attempt == self._p("decision_retries"):
+            if plan.message.startswith(TRANSIENT_REFUSALS) and transient < self._p("decision_retries"):
+                transient += 1
+            elif not (plan.message.startswith("outside_envelope") and t_answer - first < self._p("envelope_wait")):
                 break
             self.get_logger().info(f"policy refused ({plan.message}): asking again")
             await self._sleep(goal_handle, self._p("decision_retry_wait"))
@@ -579,7 +585,7 @@ class ExecutorNode(Node):
 
 
 def main(args=None):
-    spin_node(ExecutorNode, args, threads=3)
+    spin_node(ExecutorNode, args)   # every wait is a coroutine: one thread (rclpy's MultiThreadedExecutor cost ~3x the CPU)
 
 
 if __name__ == "__main__":

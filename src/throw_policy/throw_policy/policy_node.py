@@ -110,7 +110,7 @@ class PolicyNode(Node):
 
 
 def main(args=None):
-    spin_node(PolicyNode, args, threads=2)
+    spin_node(PolicyNode, args)   # its one coroutine callback awaits /world_model: one thread is enough
 
 
 if __name__ == "__main__":

@@ -211,3 +211,31 @@ def test_a_moving_baskets_path_stays_in_the_goal_region(cfg):
                 assert region["azimuth_deg"][0] - 1.2 <= azimuth <= region["azimuth_deg"][1] + 1.2, seed
     finally:
         r.close()
+
+
+def test_a_triggered_basket_stands_until_moved_then_reaches_its_start_after_the_lead_in(cfg):
+    r = SimRunner(cfg)
+    try:
+        reference = r.start_episode(task=2, seed=4)["spec"]          # back and forth, for the sampled start
+        r2 = SimRunner(cfg)
+        try:
+            info = r2.start_episode(task=2, seed=4, basket_motion="on_trigger", basket_lead_in=1.5)
+            spec = info["spec"]
+            assert spec.basket_path_half_length is None
+            waiting = r2.world.basket_centre().copy()
+            run_for(r2, 0.5)
+            assert r2.world.basket_centre() == pytest.approx(waiting)       # stands
+            assert np.all(r2.world.basket_velocity() == 0)
+            assert r2.move_basket() and not r2.move_basket()
+            run_for(r2, 1.5)
+            # sample_episode's start: one reference time before the back-and-forth path's centre
+            velocity = np.asarray(spec.basket_velocity)
+            start = np.asarray(reference.basket_xy) - velocity * cfg["throw"]["goal_region"]["reference_time"]
+            assert r2.world.basket_centre()[:2] == pytest.approx(start, abs=2 * np.linalg.norm(velocity) * r2.world.dt)
+            assert r2.world.basket_velocity()[:2] == pytest.approx(velocity)
+        finally:
+            r2.close()
+        with pytest.raises(CommandError):
+            r.start_episode(task=2, seed=4, basket_motion="sideways")
+    finally:
+        r.close()

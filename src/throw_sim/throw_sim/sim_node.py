@@ -58,6 +58,10 @@ class SimNode(Node):
         self._declare("start_seed", 0, "seed of that first episode", read_only=True)
         self._declare("randomization", "none", "domain randomisation profile of config/randomization.yaml, drawn "
                       "per episode (object physics, gripper latency, basket speed, image noise); none = off")
+        self._declare("basket_motion", "back_and_forth", "a moving basket (Task 2): back_and_forth from the episode's "
+                      "start, or on_trigger: it stands until /sim/move_basket, then moves straight on")
+        self._declare("basket_lead_in", 2.0, "s (on_trigger): the basket reaches its sampled start this long after "
+                      "the trigger", FloatingPointRange(from_value=0.0, to_value=10.0))
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self.runner = SimRunner(load_config(), gripper_latency=self._param("gripper_latency"),
@@ -77,6 +81,7 @@ class SimNode(Node):
         self.create_subscription(GripperCommand, "/gripper/command", self._on_gripper, 10)
         self.create_service(StartEpisode, "/sim/start_episode", self._on_start_episode)
         self.create_service(Trigger, "/sim/stop_arm", self._on_stop_arm)
+        self.create_service(Trigger, "/sim/move_basket", self._on_move_basket)   # evaluation: the basket sets off
         self.next_camera = 0.0
         self.next_clock = 0.0
         self.noise_rng = np.random.default_rng(self._param("start_seed"))
@@ -105,6 +110,8 @@ class SimNode(Node):
 
     def _on_set_parameters(self, params) -> SetParametersResult:
         for p in params:
+            if p.name == "basket_motion" and p.value not in ("back_and_forth", "on_trigger"):
+                return SetParametersResult(successful=False, reason="basket_motion must be back_and_forth or on_trigger")
             if p.name == "randomization":
                 try:
                     profile = load_randomization(p.value)
@@ -142,16 +149,25 @@ class SimNode(Node):
             info = self.runner.start_episode(
                 int(request.task), request.object_name, request.object_set or None, int(request.seed),
                 basket_position=(request.basket_position.x, request.basket_position.y) if custom else None,
-                basket_velocity=(request.basket_velocity.x, request.basket_velocity.y) if custom else None)
+                basket_velocity=(request.basket_velocity.x, request.basket_velocity.y) if custom else None,
+                basket_motion=self._param("basket_motion"), basket_lead_in=self._param("basket_lead_in"))
         except (CommandError, ConfigError, ValueError) as exc:
             response.success, response.message = False, str(exc)
             self.get_logger().error(f"start_episode refused: {exc}")
             return response
         self.episode, self.object_name = info["episode"], info["object_name"]
         response.success, response.episode, response.object_name = True, info["episode"], info["object_name"]
-        response.randomization = json.dumps(info["randomization"], sort_keys=True)
+        spec = info["spec"]
+        response.truth = json.dumps({"randomization": info["randomization"], "basket": {
+            "xy": list(spec.basket_xy), "velocity": list(spec.basket_velocity),
+            "half_length": spec.basket_path_half_length, "start_time": self.runner.clock_offset}}, sort_keys=True)
         response.message = f"episode {info['episode']}: task {request.task}, {info['object_name']}"
         self.get_logger().info(response.message)
+        return response
+
+    def _on_move_basket(self, request, response):
+        response.success = self.runner.move_basket()
+        response.message = "basket moving" if response.success else "no basket waiting to move"
         return response
 
     def _on_stop_arm(self, request, response):

@@ -183,9 +183,18 @@ class SimRunner:
 
     # --- episodes -------------------------------------------------------------------------------
     def start_episode(self, task: int, object_name: str = "", object_set: str | None = None, seed: int = 0,
-                      basket_position=None, basket_velocity=None) -> dict:
-        """Lay out a new scene: basket (moving back and forth in Task 2), obstacle (Task 3) and the
-        object on the table's pick area; the arm goes home, the gripper opens."""
+                      basket_position=None, basket_velocity=None, basket_motion: str = "back_and_forth",
+                      basket_lead_in: float = 2.0) -> dict:
+        """Lay out a new scene: basket (moving in Task 2), obstacle (Task 3) and the object on the
+        table's pick area; the arm goes home, the gripper opens. A moving basket goes back and forth
+        from the start (``basket_motion`` back_and_forth), or stands until ``move_basket`` is
+        called and then moves straight on at constant speed, as in training (on_trigger): it waits
+        where it reaches the sampled start ``basket_lead_in`` s after the trigger (about when the
+        stack decides), so the tracker has seen it move for that long."""
+        if basket_motion not in ("back_and_forth", "on_trigger"):
+            raise CommandError(f"basket_motion must be back_and_forth or on_trigger, got {basket_motion!r}")
+        if not math.isfinite(basket_lead_in) or basket_lead_in < 0:
+            raise CommandError(f"basket_lead_in must be a non-negative number of seconds, got {basket_lead_in}")
         if task not in (1, 2, 3):
             raise CommandError(f"task must be 1, 2 or 3, got {task}")
         objects = select_objects(self.catalog, object_set or self.object_set)
@@ -202,15 +211,20 @@ class SimRunner:
         spec.basket_velocity = tuple(float(v) * self.draws.get("basket_speed_scale", 1.0) for v in spec.basket_velocity)
         self.gripper_latency = self.draws.get("open_latency", self.nominal_gripper_latency)
         half = None
-        if any(spec.basket_velocity):
+        if any(spec.basket_velocity) and basket_motion == "back_and_forth":
             half = self._path_half_length(centre, np.asarray(spec.basket_velocity))
-        spec.basket_xy = (float(centre[0]), float(centre[1]))
+            spec.basket_xy = (float(centre[0]), float(centre[1]))
         spec.basket_path_half_length = half
+        if any(spec.basket_velocity) and basket_motion == "on_trigger":
+            spec.basket_motion_start = math.inf
+            spec.basket_xy = tuple(float(c) for c in np.asarray(spec.basket_xy)
+                                   - np.asarray(spec.basket_velocity) * basket_lead_in)
         if basket_position is not None:
             spec.basket_xy = (float(basket_position[0]), float(basket_position[1]))
             spec.basket_velocity = tuple(float(v) for v in (basket_velocity if basket_velocity is not None else (0, 0))[:2])
             spec.basket_path_half_length = (self.cfg["throw"]["sim"]["basket_path_half_length"] if any(spec.basket_velocity)
                                             else None)
+            spec.basket_motion_start = 0.0
             if task == 3:
                 line = np.asarray(spec.basket_xy) / np.linalg.norm(spec.basket_xy)
                 obstacle = np.asarray(spec.basket_xy) - line * self.cfg["throw"]["tasks"][3]["obstacle_before_goal"]
@@ -225,6 +239,15 @@ class SimRunner:
         self.episode_count += 1
         return {"episode": self.episode_count, "object_name": spec.object_name, "spec": spec,
                 "randomization": dict(self.draws)}
+
+    def move_basket(self) -> bool:
+        """Start a waiting basket (on_trigger) at its constant velocity now. False when no basket
+        waits (a static one, or one already moving)."""
+        spec = self.world.episode
+        if not math.isinf(spec.basket_motion_start) or not any(spec.basket_velocity):
+            return False
+        spec.basket_motion_start = self.world.time
+        return True
 
     def _path_half_length(self, centre, velocity) -> float:
         """Longest back-and-forth path (up to the configured one) whose ends stay in the goal region

@@ -64,6 +64,9 @@ class EpisodeSpec:
     # None: the basket moves on a straight line (the env: one throw). A length: it goes back and
     # forth this far either side of basket_xy (the sim node: a basket pushed to and fro).
     basket_path_half_length: float | None = None
+    # World time at which the basket starts moving (before it, it stands at basket_xy); inf: not
+    # yet (the sim node's basket_motion on_trigger waits for /sim/move_basket).
+    basket_motion_start: float = 0.0
 
 
 @dataclass
@@ -139,6 +142,19 @@ def grasp_point(spec: dict, robot_cfg: dict) -> np.ndarray:
     com = np.asarray(spec["com_offset"], dtype=float)
     z = float(np.clip(com[2], high[2] - tcp_to_palm + 0.005, high[2] - 0.015))
     return np.array([com[0], com[1], z])
+
+
+def basket_travel(speed: float, half_length: float | None, t: float) -> tuple[float, float]:
+    """Distance along the basket's heading from its path centre at time t (s from the episode's
+    start) and the sign of its motion: straight on, or back and forth over +-half_length."""
+    if half_length is None or speed == 0.0:
+        return speed * t, 1.0
+    u = (speed * t) % (4 * half_length)          # triangle wave: 0 -> +half -> -half -> 0
+    if u <= half_length:
+        return u, 1.0
+    if u <= 3 * half_length:
+        return 2 * half_length - u, -1.0
+    return u - 4 * half_length, 1.0
 
 
 class ThrowWorld:
@@ -278,23 +294,13 @@ class ThrowWorld:
 
     # --- episode ----------------------------------------------------------------------------
     def _basket_travel(self, t: float) -> tuple[float, float]:
-        """Distance along the basket's heading from basket_xy at time t, and the sign of its motion."""
         ep = self.episode
-        speed = math.hypot(*ep.basket_velocity)
-        if ep.basket_path_half_length is None or speed == 0.0:
-            return speed * t, 1.0
-        half = ep.basket_path_half_length
-        u = (speed * t) % (4 * half)           # triangle wave: 0 -> +half -> -half -> 0
-        if u <= half:
-            return u, 1.0
-        if u <= 3 * half:
-            return 2 * half - u, -1.0
-        return u - 4 * half, 1.0
+        return basket_travel(math.hypot(*ep.basket_velocity), ep.basket_path_half_length, t)
 
     def basket_centre(self, t: float | None = None) -> np.ndarray:
         """Commanded basket centre (the goal) at sim time t."""
         ep = self.episode
-        t = self.time if t is None else t
+        t = max(0.0, (self.time if t is None else t) - ep.basket_motion_start)
         if ep.basket_path_half_length is None:
             return np.array([ep.basket_xy[0] + ep.basket_velocity[0] * t,
                              ep.basket_xy[1] + ep.basket_velocity[1] * t, self.basket_height / 2])
@@ -305,7 +311,10 @@ class ThrowWorld:
                          self.basket_height / 2])
 
     def basket_velocity(self, t: float | None = None) -> np.ndarray:
-        _, sign = self._basket_travel(self.time if t is None else t)
+        t = (self.time if t is None else t) - self.episode.basket_motion_start
+        if t < 0:
+            return np.zeros(3)
+        _, sign = self._basket_travel(t)
         return np.array([sign * self.episode.basket_velocity[0], sign * self.episode.basket_velocity[1], 0.0])
 
     def obstacle_centre(self) -> np.ndarray | None:
