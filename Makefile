@@ -5,8 +5,11 @@
 #   make build       colcon build
 #   make test        bootstrap, colcon test (pytest, verbose), colcon test-result;
 #                    fails on a failing test, on zero tests, on the unittest fallback
-#   make demo        bootstrap, then the throw_demo console script   DEMO_ARGS="--throws 5"
-#   make demo-stack  bootstrap, then throws through the four ROS nodes (throw_bringup demo)  STACK_ARGS=...
+#   make demo        bootstrap, then throws through the four ROS nodes (throw_bringup demo: Task 3,
+#                    unseen objects, 10 throws, video)   DEMO_ARGS="--task 2 --throws 5 --objects seen"
+#   make demo-sim    bootstrap, then analytic throws in the env alone (throw_demo, filmstrip PNG)
+#   make results-stack  bootstrap, then the full-stack (U-R) evaluation: 300 throws through the nodes,
+#                    resumable (~80 min), then docs/results.md   STACK_EVAL_ARGS=...
 #   make bench       bootstrap, then python -m throw_sim.bench       BENCH_ARGS=...
 #   make results     bootstrap, then docs/results.md from the shipped models (evaluates, ~10 min)
 #   make train       retrain every model, then BC and the results page (scripts/train_all.sh, ~2.5 h)
@@ -26,11 +29,12 @@ COLCON_BUILD_ARGS ?= --symlink-install
 # arguments that look like options)
 PYTEST_ARGS ?= -v -rfEs
 DEMO_ARGS ?=
+SIM_DEMO_ARGS ?=
 BENCH_ARGS ?=
 RESULTS_ARGS ?=
-STACK_ARGS ?=
+STACK_EVAL_ARGS ?=
 
-.PHONY: help bootstrap build test demo demo-stack bench results train lock clean
+.PHONY: help bootstrap build test demo demo-sim bench results results-stack train lock clean
 
 help:
 	@sed -n 's/^#   //p' Makefile
@@ -57,11 +61,11 @@ test: bootstrap
 
 demo: bootstrap
 	$(ENV)
-	exec install/throw_sim/lib/throw_sim/throw_demo $(DEMO_ARGS)
+	exec ros2 run throw_bringup demo $(DEMO_ARGS)
 
-demo-stack: bootstrap
+demo-sim: bootstrap
 	$(ENV)
-	exec ros2 run throw_bringup demo $(STACK_ARGS)
+	exec install/throw_sim/lib/throw_sim/throw_demo $(SIM_DEMO_ARGS)
 
 bench: bootstrap
 	$(ENV)
@@ -69,6 +73,11 @@ bench: bootstrap
 
 results: bootstrap
 	$(ENV)
+	exec python -m throw_policy.results $(RESULTS_ARGS)
+
+results-stack: bootstrap
+	$(ENV)
+	ros2 run throw_bringup evaluate $(STACK_EVAL_ARGS)
 	exec python -m throw_policy.results $(RESULTS_ARGS)
 
 train: bootstrap

@@ -18,6 +18,9 @@ sim_node:
     # that turns back between the decision and the landing is a manoeuvre no constant-velocity
     # prediction foresees (it was 6 of the 7 Task 2 misses of a 10-throw full-stack trial).
     basket_motion: back_and_forth
-    basket_lead_in: 2.0        # s, on_trigger: from the trigger to the basket at its sampled start
+    # s, on_trigger: from the trigger to the basket at its sampled start. The env's kernel starts
+    # with the basket there; in the stack the kernel starts the lead time (1.3 s) after the
+    # decision, which comes when the arm reaches the ready pose (~2 s after "aiming").
+    basket_lead_in: 3.3
     start_task: 0              # 1-3: start an episode of this task at launch; 0: wait for /sim/start_episode
     start_seed: 0

@@ -56,6 +56,9 @@ analytic:
 # speed, this far either side of the middle of its path (shortened to stay in the goal region).
 sim:
   basket_path_half_length: 0.3
+  # A basket waiting for its trigger (sim_node basket_motion on_trigger) stands at least this far
+  # from the base axis, beyond the arm's 0.85 m reach and the pick area.
+  basket_wait_min_radius: 0.95
 # The node suite's timing, shared by the policy node and the executor (not part of the env).
 stack:
   # s from the decision (arm waiting in the ready pose) to the kernel's start: the executor winds

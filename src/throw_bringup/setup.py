@@ -25,6 +25,7 @@ setup(
             'bringup = throw_bringup.bringup:main',
             'demo = throw_bringup.demo:main',
             'evaluate = throw_bringup.evaluate:main',
+            'bench_decision = throw_bringup.bench_decision:main',
         ],
     },
 )

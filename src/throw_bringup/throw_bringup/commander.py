@@ -90,11 +90,14 @@ class ThrowCommander:
     def throw(self, object_id: int = 0, target_id: int = 0, timeout: float = 120.0):
         """Send a ThrowObject goal and wait for its result (None if it was rejected)."""
         self.feedback = []
+        self.aiming_time = None   # sim time of the first "aiming" feedback
 
         def on_feedback(fb):
             phase = fb.feedback.phase
-            if phase == "aiming" and "aiming" not in self.feedback and self.trigger_basket:
-                self.move_basket_client.call_async(Trigger.Request())
+            if phase == "aiming" and "aiming" not in self.feedback:
+                self.aiming_time = self.sim_time
+                if self.trigger_basket:
+                    self.move_basket_client.call_async(Trigger.Request())
             self.feedback.append(phase)
         goal_future = self.throw_client.send_goal_async(
             ThrowObject.Goal(object_id=object_id, target_id=target_id), feedback_callback=on_feedback)

@@ -247,6 +247,8 @@ def main(argv=None) -> int:
                 else:
                     record.update(params=[result.j_i, result.j_f, result.tau, result.t_r, result.pan],
                                   cycle_sim=t_done - t_goal)
+                    if commander.aiming_time is not None:   # the basket's trigger -> the kernel's start
+                        record["aiming_to_kernel"] = decided + lead_time - commander.aiming_time
                     outcome = commander.wait_outcome(episode.episode)
                     if outcome is None:
                         record["status"] = "no_outcome"

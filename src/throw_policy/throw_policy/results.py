@@ -149,8 +149,8 @@ def plot(cells: dict, curves: dict, docs: Path):
 def write_markdown(cells: dict, curves: dict, episodes: int, docs: Path):
     lines = ["# Results", "",
              "Regenerate with `python -m throw_policy.results` (or `make results`); every number below comes",
-             "from the JSON files in `results/` that this command writes. Simulation only: the full-stack",
-             "(U-R) column comes with the node suite.", "",
+             "from the JSON files in `results/` that this command writes (the full-stack section: from",
+             "`results/stack/`, written by `ros2 run throw_bringup evaluate`, i.e. `make results-stack`).", "",
              f"Protocol: {episodes} throws per object, five seen objects (S-S) or five unseen objects (U-S) per",
              "cell, the same seeds for every row; success = the object comes to rest inside the cylinder fitted in",
              "the basket. Models were trained on seen objects only.", "",
@@ -177,8 +177,62 @@ def write_markdown(cells: dict, curves: dict, episodes: int, docs: Path):
         at90, at95 = first_reaching(rows, 0.9), first_reaching(rows, 0.95)
         lines.append(f"| {name} | {rows[-1]['throws']} | {'—' if at90 is None else at90} | "
                      f"{'—' if at95 is None else at95} | {100 * float(rows[-1]['eval_success']):.0f}% |")
+    lines += ["", *full_stack_section(workspace() / "results" / "stack" / "summary.json")]
     lines += ["", *goals_and_verdict(cells, curves)]
     (docs / "results.md").write_text("\n".join(lines) + "\n")
+
+
+PAPER_REAL_ROBOT = {1: 90, 2: 85, 3: 80}     # the paper's U-R column, %
+STACK_GOALS = {1: 92, 2: 90, 3: 88}          # issue 5's goals, %
+STACK_FAILURES = ("tracking", "grasp", "release_timing", "parameters", "basket_turned", "refused", "no_outcome",
+                  "other")
+
+
+def full_stack_section(summary_path: Path) -> list[str]:
+    """The paper's "real robot" (U-R) column, from the full-stack evaluation's summary."""
+    out = ["## Full stack — the paper's real-robot (U-R) column", ""]
+    if not summary_path.is_file():
+        return out + ["Not run yet: `make results-stack` (about 80 min for 300 throws)."]
+    summary = json.loads(summary_path.read_text())
+    proto = summary["protocol"]
+    out += [f"Through the four nodes: perception from rendered RGB-D ({proto['image'][0]}x{proto['image'][1]}), the "
+            f"executor's own IK, grasp and release timing, the {proto['algo'].upper()} policy trained on clean sim "
+            f"with seen objects. {proto['objects'].capitalize()} objects, {proto['per_object']} throws per object per "
+            f"task, domain randomisation `{proto['randomization']}` (config/randomization.yaml) that training never "
+            "saw. A moving basket (Task 2) sets off as the arm aims and moves straight on.", "",
+            "| task | throws | success % | paper real robot % | goal % | goal | "
+            + " | ".join(STACK_FAILURES) + " |", "|---|---|---|---|---|---|" + "---|" * len(STACK_FAILURES)]
+    for task, row in sorted(summary["tasks"].items()):
+        t = int(task)
+        rate = 100 * row["success_rate"]
+        complete = row["throws"] >= 5 * proto["per_object"]
+        verdict = ("met" if rate >= STACK_GOALS[t] else "not met") if complete else "incomplete"
+        out.append(f"| {t} | {row['throws']} | {rate:.1f} | {PAPER_REAL_ROBOT[t]} | {STACK_GOALS[t]} | **{verdict}** | "
+                   + " | ".join(str(row["failures"].get(f, 0)) for f in STACK_FAILURES) + " |")
+    out += ["", "| task | per object (successes) | release error vs command + latency, ms (median / p95 / max) | "
+            "decision latency, ms of sim time (median / p95) | cycle per throw, s of sim time (median) |",
+            "|---|---|---|---|---|"]
+    for task, row in sorted(summary["tasks"].items()):
+        rel, dec, cyc = row["release_error_ms"], row["decision_latency_ms"], row["cycle_sim_s"]
+        out.append(f"| {task} | " + ", ".join(f"{o} {n}" for o, n in row["per_object"].items()) + " | "
+                   + (f"{rel['median']:.1f} / {rel['p95']:.1f} / {rel['max']:.1f}" if rel else "—") + " | "
+                   + (f"{dec['median']:.0f} / {dec['p95']:.0f}" if dec else "—") + " | "
+                   + (f"{cyc['median']:.1f}" if cyc else "—") + " |")
+    soak = summary.get("soak") or {}
+    if soak:
+        out += ["", f"Soak: the {summary['throws']} throws ran consecutively in one start of the node suite "
+                f"({summary.get('node_restarts', 0)} restarts). Per node, first / last / max sample:", "",
+                "| node | RSS MB | threads | file descriptors |", "|---|---|---|---|"]
+        for name, f in soak.items():
+            out.append(f"| {name} | {f['rss_kb']['first'] / 1024:.0f} / {f['rss_kb']['last'] / 1024:.0f} / "
+                       f"{f['rss_kb']['max'] / 1024:.0f} | {f['threads']['first']} / {f['threads']['last']} / "
+                       f"{f['threads']['max']} | {f['fds']['first']} / {f['fds']['last']} / {f['fds']['max']} |")
+    out += ["", "Failure classes: tracking = no fresh basket/object when asked; grasp = nothing picked; "
+            f"release_timing = a miss whose fingers opened more than {1000 * proto['timing_tolerance_s']:.0f} ms "
+            "from the time the policy planned for (the randomised gripper latency vs the 20 ms it was trained "
+            "with); parameters = a miss released on time; basket_turned = a miss while the basket changed "
+            "direction; refused = the policy or executor refused (envelope, limits)."]
+    return out
 
 
 def goals_and_verdict(cells: dict, curves: dict) -> list[str]:

@@ -217,8 +217,13 @@ class SimRunner:
         spec.basket_path_half_length = half
         if any(spec.basket_velocity) and basket_motion == "on_trigger":
             spec.basket_motion_start = math.inf
-            spec.basket_xy = tuple(float(c) for c in np.asarray(spec.basket_xy)
-                                   - np.asarray(spec.basket_velocity) * basket_lead_in)
+            # It waits out of the arm's reach (it must not stand on the pick area or the robot):
+            # a basket heading away from the robot gets a shorter lead-in.
+            start, velocity = np.asarray(spec.basket_xy), np.asarray(spec.basket_velocity)
+            lead_in = basket_lead_in
+            while lead_in > 0.05 and np.linalg.norm(start - velocity * lead_in) < self.cfg["throw"]["sim"]["basket_wait_min_radius"]:
+                lead_in *= 0.8
+            spec.basket_xy = tuple(float(c) for c in start - velocity * lead_in)
         if basket_position is not None:
             spec.basket_xy = (float(basket_position[0]), float(basket_position[1]))
             spec.basket_velocity = tuple(float(v) for v in (basket_velocity if basket_velocity is not None else (0, 0))[:2])
