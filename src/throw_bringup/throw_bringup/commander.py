@@ -65,10 +65,11 @@ class ThrowCommander:
         self.episode_started = self.sim_time
         return future.result()
 
-    def wait_for_scene(self, timeout: float = 30.0, settle: float = 0.3) -> bool:
-        """Until the world model holds a tracked basket and an object to throw, seen in frames taken
-        at least ``settle`` s of sim time after the episode started: the tracks of the scene before
-        (the last object, lying in the basket) stay "tracked" for a few frames after a reset."""
+    def wait_for_scene(self, timeout: float = 30.0, settle: float = 0.3, basket: bool = True) -> bool:
+        """Until the world model holds a tracked basket (unless ``basket`` is false: a basket waiting
+        for its trigger may stand out of view) and an object to throw, seen in frames taken at least
+        ``settle`` s of sim time after the episode started: the tracks of the scene before (the last
+        object, lying in the basket) stay "tracked" for a few frames after a reset."""
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             if not self.world_client.service_is_ready():
@@ -82,7 +83,7 @@ class ThrowCommander:
                     self.spin_until(lambda: False, 0.1)
                     continue
                 things = [o for o in world.objects if o.tracked and o.label not in ("basket", "obstacle")]
-                if world.basket_tracked and things:
+                if (world.basket_tracked or not basket) and things:
                     return True
             self.spin_until(lambda: False, 0.2)
         return False

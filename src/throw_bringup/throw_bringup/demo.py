@@ -70,7 +70,7 @@ def main(argv=None) -> int:
                 print(f"{i:>3} episode refused: {episode.message}")
                 counts["no_episode"] += 1
                 continue
-            if not commander.wait_for_scene():
+            if not commander.wait_for_scene(basket=args.task != 2):
                 print(f"{i:>3} {episode.object_name:<15} perception did not find the basket and the object")
                 counts["not_seen"] += 1
                 continue

@@ -228,7 +228,7 @@ def main(argv=None) -> int:
             draws = truth.get("randomization", {})
             record["randomization"] = draws
             t_goal = commander.sim_time
-            if not commander.wait_for_scene():
+            if not commander.wait_for_scene(basket=task != 2):
                 record.update(status="not_seen", message="perception did not find the basket and the object")
             else:
                 t_goal = commander.sim_time

@@ -288,7 +288,17 @@ class ExecutorNode(Node):
         # planning: the world model, the target, the obstacle, the object and the whole pick
         self._feedback(goal_handle, phase, "planning", 0.0)
         world = await self._call(goal_handle, self.world_client, GetWorldModel.Request(), "/world_model")
-        target, obstacle = self._target(world, request), self._obstacle(world)
+        obstacle = self._obstacle(world)
+        try:
+            target = self._target(world, request)
+        except Stop as exc:
+            if request.target_id:
+                raise
+            # The basket is not in view yet (a moving one may come into view while the object is
+            # picked): the ready pose faces home; the decision needs the basket, and waits for it.
+            self._fresh(world)
+            self.get_logger().info(f"{exc}: aiming the ready pose at home until the basket is seen")
+            target = (np.array([*self._p("home_aim"), 0.0]), np.zeros(3))
         q_now, _ = self._arm()
         opening = self._finger_opening()
         if self.holding and (opening is None or opening < self._p("min_grasp_opening")
