@@ -239,3 +239,46 @@ def test_a_triggered_basket_stands_until_moved_then_reaches_its_start_after_the_
             r.start_episode(task=2, seed=4, basket_motion="sideways")
     finally:
         r.close()
+
+
+def test_any_trajectory_the_controller_accepts_keeps_the_ur5e_limits(cfg):
+    """Property (hypothesis): random trajectories -- near or beyond the limits, with or without
+    velocities -- are either refused, or every setpoint the controller then plays is within the
+    position limits and, to the 1% the curve check allows, the speed limit."""
+    from hypothesis import HealthCheck, given, settings
+    from hypothesis import strategies as st
+
+    from throw_sim.sim_runner import TrajectoryFollower
+    arm = cfg["robot"]["ur5e"]
+    position_limit, velocity_limit = np.asarray(arm["position_limit"]), np.asarray(arm["velocity_limit"])
+    counts = {"accepted": 0, "refused": 0}
+    joint = st.floats(-1.2, 1.2)
+    point = st.tuples(st.floats(0.01, 1.5), st.lists(joint, min_size=6, max_size=6),
+                      st.one_of(st.none(), st.lists(st.floats(-1.2, 1.2), min_size=6, max_size=6)))
+
+    @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(start=st.lists(st.floats(-0.9, 0.9), min_size=6, max_size=6), scale=st.floats(0.5, 6.5),
+           points=st.lists(point, min_size=1, max_size=4))
+    def check(start, scale, points):
+        follower = TrajectoryFollower(arm["joint_names"], position_limit, velocity_limit)
+        q_now = np.asarray(start) * position_limit
+        t, trajectory = 0.0, []
+        for dt, q, v in points:
+            t += dt
+            trajectory.append((t, q_now + np.asarray(q) * scale,
+                               None if v is None else np.asarray(v) * velocity_limit * scale / 3))
+        try:
+            checked = follower.validate(arm["joint_names"], trajectory, q_now)
+        except CommandError:
+            counts["refused"] += 1
+            return
+        counts["accepted"] += 1
+        follower.start(checked, 0.0, q_now)
+        for s in np.arange(0.0, t + 0.05, 1 / 240):
+            q, qd = follower.setpoint(s)
+            assert np.all(np.abs(q) <= position_limit + 1e-9)
+            assert np.all(np.abs(qd) <= velocity_limit * 1.01 + 1e-9)
+
+    check()
+    print(f"\ntrajectories tried: {sum(counts.values())} ({counts['accepted']} accepted, {counts['refused']} refused)")
+    assert counts["accepted"] > 20 and counts["refused"] > 20
