@@ -6,7 +6,8 @@ node's /world_model call and the actor to the throw parameters, as the caller se
 Starts sim_node (a Task N episode, basket tracked), perception_node and policy_node (own
 processes, this ROS_DOMAIN_ID, localhost), waits until a plan succeeds, then sends --requests
 requests one after another and prints the wall-clock median, p95 and max of the answered ones,
-and the share refused. The last line is JSON.
+and the share refused; in the same run, interleaved, as many /world_model calls alone (the one hop
+the policy node makes inside a decision). The last line is JSON.
 """
 from __future__ import annotations
 
@@ -20,7 +21,7 @@ import time
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 
-from throw_interfaces.srv import PlanThrow, StartEpisode
+from throw_interfaces.srv import GetWorldModel, PlanThrow, StartEpisode
 
 from .bringup import Stack
 
@@ -61,8 +62,13 @@ def main(argv=None) -> int:
         else:
             print("bench_decision: the policy never answered with a plan", file=sys.stderr)
             return 1
-        latencies, refused = [], 0
+        world_client = node.create_client(GetWorldModel, "/world_model")
+        world_client.wait_for_service(timeout_sec=10)
+        latencies, refused, world_calls = [], 0, []
         for _ in range(args.requests):
+            start = time.perf_counter()
+            if call(node, executor, world_client, GetWorldModel.Request()) is not None:
+                world_calls.append(time.perf_counter() - start)
             start = time.perf_counter()
             answer = call(node, executor, plan_client, PlanThrow.Request())
             elapsed = time.perf_counter() - start
@@ -74,10 +80,12 @@ def main(argv=None) -> int:
         figures = {"requests": args.requests, "answered": len(latencies), "refused": refused,
                    "median_ms": 1000 * statistics.median(latencies) if latencies else None,
                    "p95_ms": 1000 * latencies[int(0.95 * (len(latencies) - 1))] if latencies else None,
-                   "max_ms": 1000 * latencies[-1] if latencies else None, "task": args.task, "algo": args.algo}
+                   "max_ms": 1000 * latencies[-1] if latencies else None, "task": args.task, "algo": args.algo,
+                   "world_model_call_median_ms": 1000 * statistics.median(world_calls) if world_calls else None}
         print(f"decision latency (/plan_throw request -> parameters, wall clock, {len(latencies)} answered, "
               f"{refused} refused): median {figures['median_ms']:.2f} ms, p95 {figures['p95_ms']:.2f} ms, "
-              f"max {figures['max_ms']:.2f} ms")
+              f"max {figures['max_ms']:.2f} ms; a /world_model call alone: median "
+              f"{figures['world_model_call_median_ms']:.2f} ms")
         print(json.dumps(figures))
     finally:
         node.destroy_node()
