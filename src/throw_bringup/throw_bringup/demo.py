@@ -35,7 +35,7 @@ def write_video(frames, path: Path, fps: float = 30.0) -> bool:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--throws", type=int, default=10)
+    parser.add_argument("--throws", type=int, default=6)
     parser.add_argument("--task", type=int, default=3, choices=(1, 2, 3))
     parser.add_argument("--objects", default="unseen", help="seen, unseen, all or a catalog path")
     parser.add_argument("--seed", type=int, default=0)
