@@ -236,3 +236,31 @@ def test_a_cancelled_goal_stops_the_arm_and_keeps_the_object_for_the_next_goal(s
     assert [p for i, p in enumerate(phases) if i == 0 or p != phases[i - 1]] == ["planning", "aiming", "throwing",
                                                                                  "returning"]
     assert wait_for(lambda: stack["outcomes"], 30.0) and stack["outcomes"][0].success, stack["outcomes"]
+
+
+def test_a_protective_stop_ends_the_goal_holds_the_arm_and_keeps_the_object(stack):
+    from std_srvs.srv import Trigger
+    sim, probe = stack["sim"], stack["probe"]
+    start_episode(stack, task=1, object_name="coke_can", seed=5, basket_position=(1.2, 0.1))
+    assert wait_for(lambda: scene_seen(stack), 30.0)
+    phases = []
+    handle = send_goal(stack, phases, object_id=0, target_id=0)
+    assert wait_for(lambda: "aiming" in phases, WALL_TIMEOUT), phases
+    client = probe.create_client(Trigger, "/protective_stop")
+    assert client.wait_for_service(timeout_sec=10.0)
+    answer = client.call_async(Trigger.Request())
+    assert wait_for(answer.done, 10.0) and answer.result().success
+    result_future = handle.get_result_async()
+    assert wait_for(result_future.done, 20.0)
+    result = result_future.result().result
+    assert not result.success and "protective stop" in result.message and "kept in the hand" in result.message
+    at_stop = sim.runner.arm_positions()
+    t0 = sim.runner.time
+    assert wait_for(lambda: sim.runner.time > t0 + 0.5, 20.0)
+    assert abs(sim.runner.arm_positions() - at_stop).max() < 0.05 and sim.runner.held
+    # the node keeps serving: the next goal throws the object in the hand
+    handle = send_goal(stack, [], object_id=0, target_id=0)
+    result_future = handle.get_result_async()
+    assert wait_for(result_future.done, WALL_TIMEOUT)
+    assert result_future.result().result.success, result_future.result().result.message
+    probe.destroy_client(client)

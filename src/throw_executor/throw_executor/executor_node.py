@@ -34,6 +34,7 @@ from rclpy.qos import QoSProfile, QoSReliabilityPolicy
 from rclpy.task import Future
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
+from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from throw_interfaces.action import ThrowObject
@@ -122,6 +123,7 @@ class ExecutorNode(Node):
         self.joint_state_time = -math.inf
         self.sim_now: float | None = None
         self.release_scheduled = False           # an open command is stamped for later
+        self.stop_requested = False              # /protective_stop: end the running goal now
         self.clock_stats = [0, 0.0, -math.inf]   # clock ticks seen, largest wall gap between them, last wall time
         self.holding = False                     # the gripper closed on the object and has not opened
         self.held: Held | None = None            # the object in the hand, for the clearance checks
@@ -136,6 +138,9 @@ class ExecutorNode(Node):
         self.create_subscription(Clock, "/clock", self._on_clock, latest, callback_group=self.group)
         self.world_client = self.create_client(GetWorldModel, "/world_model", callback_group=self.group)
         self.plan_client = self.create_client(PlanThrow, "/plan_throw", callback_group=self.group)
+        # A protective stop: the running goal ends at once, the arm holds where it is and a
+        # scheduled open is called off (the object stays in the hand).
+        self.create_service(Trigger, "/protective_stop", self._on_protective_stop, callback_group=self.group)
         self.action_server = ActionServer(self, ThrowObject, "/throw_object", execute_callback=self._execute,
                                           goal_callback=self._on_goal, cancel_callback=self._on_cancel,
                                           callback_group=self.group)
@@ -190,12 +195,29 @@ class ExecutorNode(Node):
     def _on_watchdog(self):
         self._check_waits()
 
+    def _on_protective_stop(self, request, response):
+        with self.lock:
+            running = self.busy
+            self.stop_requested = running
+            holding = self.holding
+        if not running:   # nothing to end: still hold the arm, call a scheduled open off
+            self._hold()
+            if holding:
+                self._gripper(0.0)
+        self._check_waits()
+        self.get_logger().warning("protective stop: " + ("ending the running goal" if running else "arm held"))
+        response.success, response.message = True, "arm held" + (", goal ended" if running else "") + (
+            ", object kept in the hand" if holding else "")
+        return response
+
     def _check_waits(self):
         now, wall = self._now(), time.monotonic()
         finished = []
         with self.lock:
             for w in list(self.waits):
-                if w.done():
+                if self.stop_requested:
+                    outcome = "stop"
+                elif w.done():
                     outcome = "done"
                 elif w.goal_handle is not None and w.goal_handle.is_cancel_requested:
                     outcome = "cancel"
@@ -258,7 +280,8 @@ class ExecutorNode(Node):
             if phase[0] != "planning":
                 self._hold()
             result.success = False
-            result.message = (f"{'cancelled' if stop.kind == 'cancel' else 'failed'} while {phase[0]}: {stop}; arm "
+            verb = {"cancel": "cancelled", "stop": "stopped"}.get(stop.kind, "failed")
+            result.message = (f"{verb} while {phase[0]}: {stop}; arm "
                               f"{'stopped' if phase[0] != 'planning' else 'not moved'}, "
                               f"{'object kept in the hand' if holding else 'no object in the hand'}")
             self.get_logger().warning(result.message)
@@ -276,6 +299,7 @@ class ExecutorNode(Node):
             timing["finished"] = self._now()
             with self.lock:
                 self.busy = False
+                self.stop_requested = False
         return result
 
     def _feedback(self, goal_handle, phase: list, name: str, progress: float):
@@ -578,6 +602,8 @@ class ExecutorNode(Node):
         outcome = await w.future
         if outcome == "cancel":
             raise Stop("cancel", "the goal was cancelled")
+        if outcome == "stop":
+            raise Stop("stop", "protective stop")
         return outcome
 
     def _hold(self):
