@@ -101,17 +101,33 @@ def test_over_limit_trajectory_is_refused_and_a_valid_one_executed(ros):
     assert np.allclose(_arm(inbox["joints"][-1], names), goal, atol=0.01)
 
 
+def custom(position, velocity):
+    request = StartEpisode.Request(task=2, seed=1, custom_basket=True)
+    request.basket_position.x, request.basket_position.y = position
+    request.basket_velocity.x, request.basket_velocity.y = velocity
+    return request
+
+
 def test_start_episode_service_answers_and_refuses_bad_requests(ros):
     sim, probe, executor, _, _ = ros
     client = probe.create_client(StartEpisode, "/sim/start_episode")
     assert client.wait_for_service(timeout_sec=5.0)
     for request, ok in ((StartEpisode.Request(task=2, object_name="soap", seed=3), True),
                         (StartEpisode.Request(task=7), False),
-                        (StartEpisode.Request(task=1, object_name="anvil"), False)):
+                        (StartEpisode.Request(task=1, object_name="anvil"), False),
+                        (StartEpisode.Request(task=1, object_set="nonsense"), False),
+                        (custom((float("nan"), 0.0), (0.0, 0.0)), False),
+                        (custom((1.2, 0.0), (float("inf"), 0.0)), False),
+                        (custom((50.0, 0.0), (0.0, 0.0)), False),          # off the table
+                        (custom((0.3, 0.0), (0.0, 0.0)), False),           # within the arm's reach
+                        (custom((1.2, 0.0), (3.0, 0.0)), False),           # over 1 m/s
+                        (custom((1.2, 0.1), (0.0, 0.1)), True)):
         future = client.call_async(request)
         assert spin_until(executor, future.done)
-        assert future.result().success is ok, future.result().message
-    assert sim.runner.world.episode.basket_velocity != (0.0, 0.0)   # the Task 2 episode moves
+        assert future.result().success is ok, (request, future.result().message)
+        assert ok or future.result().message
+    assert sim.runner.world.episode.basket_velocity != (0.0, 0.0)   # the last Task 2 episode moves
+    assert sim.runner.world.episode.basket_xy == pytest.approx((1.2, 0.1))
 
 
 def test_ros2_run_throw_sim_sim_node_starts_and_publishes(tmp_path):
@@ -147,3 +163,16 @@ def test_stamps_never_jump_back_at_whole_seconds():
         s = stamp(t)
         assert 0 <= s.nanosec < 1_000_000_000
         assert abs(s.sec + s.nanosec * 1e-9 - t) < 1e-9
+
+
+def test_invalid_parameters_are_refused_with_a_reason_and_valid_ones_taken(ros):
+    sim = ros[0]
+    for name, value in (("camera_rate", -1.0), ("real_time_factor", 1e6), ("randomization", "hurricane"),
+                        ("basket_motion", "sideways"), ("gripper_latency", 5.0)):
+        result = sim.set_parameters([Parameter(name, value=value)])[0]
+        assert not result.successful, name
+        assert sim.get_parameter(name).value != value
+    assert sim.set_parameters([Parameter("randomization", value="full_stack")])[0].successful
+    assert "open_latency" in sim.runner.randomization
+    assert sim.set_parameters([Parameter("randomization", value="none")])[0].successful
+    assert sim.runner.randomization == {}

@@ -193,6 +193,8 @@ class SimRunner:
         stack decides), so the tracker has seen it move for that long."""
         if basket_motion not in ("back_and_forth", "on_trigger"):
             raise CommandError(f"basket_motion must be back_and_forth or on_trigger, got {basket_motion!r}")
+        if basket_position is not None:
+            self._check_basket(basket_position, basket_velocity)
         if not math.isfinite(basket_lead_in) or basket_lead_in < 0:
             raise CommandError(f"basket_lead_in must be a non-negative number of seconds, got {basket_lead_in}")
         if task not in (1, 2, 3):
@@ -244,6 +246,21 @@ class SimRunner:
         self.episode_count += 1
         return {"episode": self.episode_count, "object_name": spec.object_name, "spec": spec,
                 "randomization": dict(self.draws)}
+
+    def _check_basket(self, position, velocity):
+        """A custom basket: finite, on the table, not over the robot, at most 1 m/s."""
+        values = [float(v) for v in position[:2]] + [float(v) for v in (velocity if velocity is not None else (0, 0))[:2]]
+        if not all(math.isfinite(v) for v in values):
+            raise CommandError(f"basket position and velocity must be finite numbers, got {values}")
+        table = self.cfg["scene"]["table"]
+        half = np.asarray(table["size"][:2]) / 2 - max(self.cfg["scene"]["basket"]["size"][:2]) / 2
+        offset = np.asarray(values[:2]) - np.asarray(table["centre_xy"])
+        if np.any(np.abs(offset) > half):
+            raise CommandError(f"basket at ({values[0]:.2f}, {values[1]:.2f}) m is off the table")
+        if math.hypot(*values[:2]) < self.cfg["throw"]["sim"]["basket_wait_min_radius"]:
+            raise CommandError(f"basket at ({values[0]:.2f}, {values[1]:.2f}) m is within the arm's reach")
+        if math.hypot(*values[2:]) > 1.0:
+            raise CommandError(f"basket speed {math.hypot(*values[2:]):.2f} m/s is over 1 m/s")
 
     def move_basket(self) -> bool:
         """Start a waiting basket (on_trigger) at its constant velocity now. False when no basket
