@@ -8,6 +8,7 @@ tracked, target outside the throwing envelope).
 """
 from __future__ import annotations
 
+import torch
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.node import Node
@@ -48,6 +49,9 @@ class PolicyNode(Node):
         self.declare_parameter("envelope_margin", 0.05, ParameterDescriptor(
             description="m beyond the training region a basket may be",
             floating_point_range=[FloatingPointRange(from_value=0.0, to_value=1.0)]))
+        # One small MLP per decision: torch's thread pool only adds wake-up jitter (p95 of a
+        # predict 8.6 ms with 2 threads, 2.5 ms with 1, on the loaded 2-core machine).
+        torch.set_num_threads(1)
         cfg = self.cfg = load_config()
         kernel = self.kernel = ThrowKernel(cfg["robot"], cfg["throw"])
         algo, task = self.get_parameter("algo").value, self.get_parameter("task").value
