@@ -109,7 +109,12 @@ def test_a_basket_out_of_view_is_not_tracked_then_dropped(stack):
     sim.runner.start_episode(task=1, object_name="apple", seed=2)
     spin_sim(executor, sim, 0.5)
     assert world_model(executor, client).basket_tracked
-    sim.runner.start_episode(task=1, object_name="apple", seed=2, basket_position=(0.3, -3.2))   # behind the camera
+    # The basket carried off the table, behind the camera (the sim refuses to lay one out there).
+    world = sim.runner.world
+    world.episode.basket_xy = (0.3, -3.2)
+    centre = world.basket_centre().tolist()
+    world.pb.resetBasePositionAndOrientation(world.basket_id, centre, [0, 0, 0, 1])
+    world.pb.changeConstraint(world.basket_hold, centre, maxForce=1e4)
     spin_sim(executor, sim, 0.4)
     response = world_model(executor, client)
     assert not response.basket_tracked

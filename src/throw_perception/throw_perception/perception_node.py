@@ -147,9 +147,10 @@ class PerceptionNode(Node):
 
     # --- outputs --------------------------------------------------------------------------------
     def _on_world_model(self, request, response):
-        now = self.get_clock().now().nanoseconds * 1e-9
         stamp = self.last_update if self.last_update is not None else 0.0
-        tracks = self.world.snapshot(max(now, stamp)) if self.last_update is not None else []
+        # Every pose and velocity predicted to the latest frame, the response's stamp: a consumer
+        # extrapolates from it (predicting to "now" here as well counted the time since twice).
+        tracks = self.world.snapshot(stamp) if self.last_update is not None else []
         response.header.stamp = to_stamp(stamp)   # when the world model was last measured
         response.header.frame_id = BASE_FRAME
         response.objects = [self._tracked_object(t) for t in tracks]

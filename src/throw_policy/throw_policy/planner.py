@@ -101,7 +101,9 @@ class ThrowPlanner:
         if not (np.all(np.isfinite(position)) and np.all(np.isfinite(velocity))):
             raise Refusal("bad_input", "the basket's position or velocity is not finite")
         kernel_start = now + self.lead_time
-        goal = position + velocity * (kernel_start - basket.stamp)
+        # Poses in the world model are predicted to its stamp (the latest frame), not to each
+        # track's last measurement: extrapolate from there.
+        goal = position + velocity * (kernel_start - world.stamp)
         goal[2] = self.basket_centre_height
         velocity = np.array([velocity[0], velocity[1], 0.0])
         if not self.in_envelope(goal[:2]):
