@@ -185,6 +185,9 @@ class ExecutorNode(Node):
         t, wall = to_seconds(msg.clock), time.monotonic()
         stats = self.clock_stats
         stats[0], stats[1], stats[2] = stats[0] + 1, max(stats[1], wall - stats[2]), wall
+        if self.sim_now is not None and t < self.sim_now - 1.0:
+            self.get_logger().warning(f"the sim clock went back ({self.sim_now:.3f} -> {t:.3f} s): a restarted sim")
+            self.sim_now = t
         self.sim_now = t if self.sim_now is None else max(self.sim_now, t)
         self._check_waits()
 
