@@ -2,13 +2,15 @@
 against the simulator's ground truth. Prints figures; the last line is JSON.
 
     python -m throw_perception.bench [--frames 120] [--quick] [--depth-noise 0.002]
+                                     [--camera-rate 10] [--drop-frames 0.3]
 
 Latency: frames are rendered first (not timed), then each is processed once more after a warm-up
 pass, on one thread (OpenCV's pool set to 1; numpy here does no multi-threaded BLAS work). Wall
 time and the thread's CPU time are both reported: on a machine shared with training jobs the wall
 time includes waiting for a core.
 Tracking: a basket at 0.1, 0.2, 0.3 m/s in four headings, a frame every 1/30 s while the world
-steps; RMS position and velocity error of the basket track from 0.5 s on.
+steps; RMS position and velocity error of the basket track from 0.5 s on (degraded camera:
+--camera-rate processes only frames at that rate, --drop-frames drops that share at random).
 """
 from __future__ import annotations
 
@@ -187,12 +189,15 @@ def bench_labels(perception: Perception, sim: _Sim, quick: bool) -> dict:
             "position_error_median_mm": float(np.median(err)), "position_error_max_mm": float(err.max())}
 
 
-def bench_tracking(perception: Perception, sim: _Sim, quick: bool) -> dict:
+def bench_tracking(perception: Perception, sim: _Sim, quick: bool, camera_rate: float = FPS,
+                   drop: float = 0.0, seed: int = 0) -> dict:
     from throw_sim.world import EpisodeSpec
     k = scene_camera(sim.cfg["scene"])[0]
     headings = [20.0, 200.0] if quick else [20.0, 110.0, 200.0, 290.0]
     seconds = 1.0 if quick else 1.5
     out = {}
+    rng = np.random.default_rng(seed)
+    every = max(1, int(round(FPS / camera_rate)))
     for speed in (0.1, 0.2, 0.3):
         pos_err, vel_err, at_half = [], [], []
         for heading in headings:
@@ -200,10 +205,11 @@ def bench_tracking(perception: Perception, sim: _Sim, quick: bool) -> dict:
             sim.world.setup(EpisodeSpec(next(iter(sim.cfg["objects"])), (1.2, 0.1),
                                         basket_velocity=(speed * math.cos(h), speed * math.sin(h))), sim.cfg["objects"])
             wm = WorldModel(perception.pcfg["tracking"])
-            for _ in range(int(round(seconds * FPS)) + 1):
+            for i in range(int(round(seconds * FPS)) + 1):
                 rgb, depth, stamp, q = sim.frame()
-                wm.update(perception.process(rgb, depth, k, stamp, q), stamp)
-                track = wm.basket()
+                if i % every == 0 and rng.random() >= drop:
+                    wm.update(perception.process(rgb, depth, k, stamp, q), stamp)
+                track = wm.basket(stamp) if wm.stamp is not None else None
                 pos, vel = sim.basket_state()
                 if track is not None and stamp >= 0.5 - 1e-9:
                     pe, ve = np.linalg.norm(track.position - pos), np.linalg.norm(track.velocity - vel)
@@ -231,6 +237,8 @@ def main(argv=None) -> int:
     parser.add_argument("--depth-noise", type=float, default=0.0,
                         help="std (m) of Gaussian depth noise at 2.5 m, growing with z^2 "
                              "(0 = the renderer's exact depth)")
+    parser.add_argument("--camera-rate", type=float, default=FPS, help="Hz of frames the tracker gets (<= 30)")
+    parser.add_argument("--drop-frames", type=float, default=0.0, help="share of those frames lost at random")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--skip", nargs="*", default=[], choices=["latency", "labels", "tracking"])
     args = parser.parse_args(argv)
@@ -241,7 +249,8 @@ def main(argv=None) -> int:
     cfg = load_config()
     perception = Perception(cfg, load_perception_config())
     sim = _Sim(cfg, args.depth_noise, args.seed)
-    result = {"depth_noise_m": args.depth_noise, "threads": 1}
+    result = {"depth_noise_m": args.depth_noise, "threads": 1, "camera_rate": args.camera_rate,
+              "drop_frames": args.drop_frames}
     try:
         if "latency" not in args.skip:
             lat = bench_latency(perception, sim, args.frames)
@@ -261,7 +270,7 @@ def main(argv=None) -> int:
                   f"median {lab['position_error_median_mm']:.1f} mm, max {lab['position_error_max_mm']:.1f} mm",
                   flush=True)
         if "tracking" not in args.skip:
-            trk = bench_tracking(perception, sim, args.quick)
+            trk = bench_tracking(perception, sim, args.quick, args.camera_rate, args.drop_frames, args.seed)
             result["tracking"] = trk
             for speed, r in trk.items():
                 print(f"tracking {speed} m/s ({r['runs']} headings, {r['seconds']} s): after 0.5 s position RMS "
