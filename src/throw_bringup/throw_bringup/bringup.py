@@ -33,6 +33,20 @@ def _default_signals():
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
+def _end(processes):
+    """SIGINT each (by its own id), SIGKILL what has not ended 10 s later."""
+    for proc in processes:
+        if proc.poll() is None:
+            proc.send_signal(signal.SIGINT)
+    deadline = time.monotonic() + 10
+    for proc in processes:
+        try:
+            proc.wait(timeout=max(0.1, deadline - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+
+
 def _interrupt(signum, frame):
     raise KeyboardInterrupt
 
@@ -53,15 +67,31 @@ class Stack:
         if ros2 is None:
             raise RuntimeError("no ros2 command on PATH: source env.sh first")
         self.log_dir.mkdir(parents=True, exist_ok=True)
-        cfg = config_dir()
+        self.ros2 = ros2
         for package, executable, params in self.nodes:
-            cmd = [ros2, "run", package, executable, "--ros-args", "--params-file", str(cfg / params)]
-            for assignment in self.overrides.get(executable, []):
-                cmd += ["-p", assignment]
-            log = open(self.log_dir / f"{executable}.log", "w")
-            self.processes.append((executable, subprocess.Popen(
-                cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT, preexec_fn=_default_signals)))
+            self.processes.append((executable, self._spawn(package, executable, params, "w")))
         return self
+
+    def _spawn(self, package, executable, params, mode):
+        cmd = [self.ros2, "run", package, executable, "--ros-args", "--params-file", str(config_dir() / params)]
+        for assignment in self.overrides.get(executable, []):
+            cmd += ["-p", assignment]
+        log = open(self.log_dir / f"{executable}.log", mode)
+        return subprocess.Popen(cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT, preexec_fn=_default_signals)
+
+    def stop_node(self, name: str):
+        """End one node (SIGINT, then SIGKILL after 10 s); fault injection."""
+        for i, (executable, proc) in enumerate(self.processes):
+            if executable == name:
+                _end([proc])
+                del self.processes[i]
+                return
+        raise KeyError(f"{name} is not running")
+
+    def start_node(self, name: str):
+        """Start one node again (its log is appended to)."""
+        package, executable, params = next(n for n in self.nodes if n[1] == name)
+        self.processes.append((executable, self._spawn(package, executable, params, "a")))
 
     def check(self):
         """Raise if a node has died (its log says why)."""
@@ -70,16 +100,7 @@ class Stack:
                 raise RuntimeError(f"{name} exited with code {proc.returncode}; see {self.log_dir / (name + '.log')}")
 
     def stop(self):
-        for _, proc in self.processes:
-            if proc.poll() is None:
-                proc.send_signal(signal.SIGINT)
-        deadline = time.monotonic() + 10
-        for _, proc in self.processes:
-            try:
-                proc.wait(timeout=max(0.1, deadline - time.monotonic()))
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait()
+        _end([proc for _, proc in self.processes])
         self.processes.clear()
 
     def __enter__(self):

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import time
 
+from rcl_interfaces.srv import SetParameters
 from rclpy.action import ActionClient
+from rclpy.parameter import Parameter
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile, QoSReliabilityPolicy, qos_profile_sensor_data
@@ -34,6 +36,7 @@ class ThrowCommander:
         # off when the arm heads for the ready pose (feedback "aiming").
         self.move_basket_client = node.create_client(Trigger, "/sim/move_basket")
         self.trigger_basket = False
+        self.feedback_hook = None    # called with each new phase (fault injection)
         self.sim_time = 0.0                 # latest /clock
         self.episode_started = 0.0          # sim time when the last episode's start was answered
         node.create_subscription(Clock, "/clock", self._on_clock, 10)
@@ -52,6 +55,20 @@ class ThrowCommander:
             if condition():
                 return True
         return False
+
+    def set_parameters(self, node_name: str, values: dict, timeout: float = 60.0) -> list[str]:
+        """Set parameters of another node (its set_parameters service); the reasons of the refused."""
+        client = self.node.create_client(SetParameters, f"/{node_name}/set_parameters")
+        try:
+            if not self.spin_until(client.service_is_ready, 30.0):
+                return [f"{node_name} has no parameter service"]
+            params = [Parameter(name, value=value).to_parameter_msg() for name, value in values.items()]
+            future = client.call_async(SetParameters.Request(parameters=params))
+            if not self.spin_until(future.done, timeout):
+                return [f"{node_name} did not answer"]
+            return [r.reason or "refused" for r in future.result().results if not r.successful]
+        finally:
+            self.node.destroy_client(client)
 
     def wait_for_servers(self, timeout: float = 60.0) -> bool:
         return self.spin_until(lambda: self.episode_client.service_is_ready() and self.throw_client.server_is_ready(),
@@ -99,6 +116,8 @@ class ThrowCommander:
                 self.aiming_time = self.sim_time
                 if self.trigger_basket:
                     self.move_basket_client.call_async(Trigger.Request())
+            if self.feedback_hook is not None and (not self.feedback or self.feedback[-1] != phase):
+                self.feedback_hook(phase)
             self.feedback.append(phase)
         goal_future = self.throw_client.send_goal_async(
             ThrowObject.Goal(object_id=object_id, target_id=target_id), feedback_callback=on_feedback)

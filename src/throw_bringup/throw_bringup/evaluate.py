@@ -36,9 +36,6 @@ import time
 from pathlib import Path
 
 import rclpy
-from rcl_interfaces.msg import Parameter as ParameterMsg
-from rcl_interfaces.msg import ParameterType, ParameterValue
-from rcl_interfaces.srv import SetParameters
 from rclpy.executors import SingleThreadedExecutor
 
 from throw_sim.config import load_config, select_objects
@@ -97,23 +94,6 @@ def process_figures(stack: Stack) -> dict:
         except (OSError, KeyError, ValueError):
             out[name] = None
     return out
-
-
-def set_policy_task(node, executor, task: int, algo: str) -> None:
-    client = node.create_client(SetParameters, "/policy_node/set_parameters")
-    if not client.wait_for_service(timeout_sec=30.0):
-        raise RuntimeError("policy_node's parameter service is not up")
-    params = [ParameterMsg(name="algo", value=ParameterValue(type=ParameterType.PARAMETER_STRING, string_value=algo)),
-              ParameterMsg(name="task", value=ParameterValue(type=ParameterType.PARAMETER_INTEGER, integer_value=task))]
-    future = client.call_async(SetParameters.Request(parameters=params))
-    end = time.monotonic() + 60.0
-    while not future.done() and time.monotonic() < end:
-        executor.spin_once(timeout_sec=0.05)
-    results = future.result().results if future.done() else []
-    if not results or not all(r.successful for r in results):
-        raise RuntimeError(f"policy_node did not load {algo} for task {task}: "
-                           f"{[r.reason for r in results] or 'no answer'}")
-    node.destroy_client(client)
 
 
 def summarise(records: list[dict], args) -> dict:
@@ -217,7 +197,9 @@ def main(argv=None) -> int:
         for n, (task, name, seed) in enumerate(todo):
             stack.check()
             if task != task_loaded:
-                set_policy_task(node, executor, task, args.algo)
+                refused = commander.set_parameters("policy_node", {"algo": args.algo, "task": task})
+                if refused:
+                    raise RuntimeError(f"policy_node did not load {args.algo} for task {task}: {refused}")
                 task_loaded = task
             wall = time.monotonic()
             record = {"task": task, "object": name, "seed": seed}

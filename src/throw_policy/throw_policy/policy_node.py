@@ -11,6 +11,8 @@ from __future__ import annotations
 import torch
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.clock import Clock as RosClock
+from rclpy.clock import ClockType
 from rclpy.node import Node
 
 from throw_interfaces.srv import GetWorldModel, PlanThrow
@@ -45,6 +47,9 @@ class PolicyNode(Node):
         self.declare_parameter("model_dir", "", ParameterDescriptor(description="model folder (overrides algo/task)"))
         self.declare_parameter("max_world_model_age", 0.25, ParameterDescriptor(
             description="s: an older world model is refused",
+            floating_point_range=[FloatingPointRange(from_value=0.01, to_value=10.0)]))
+        self.declare_parameter("world_model_timeout", 0.5, ParameterDescriptor(
+            description="s of wall time a /world_model call may take before the plan is refused",
             floating_point_range=[FloatingPointRange(from_value=0.01, to_value=10.0)]))
         self.declare_parameter("envelope_margin", 0.05, ParameterDescriptor(
             description="m beyond the training region a basket may be",
@@ -96,7 +101,20 @@ class PolicyNode(Node):
         if not self.world_client.service_is_ready():
             response.success, response.message = False, "stale_world_model: /world_model is not available"
             return response
-        world = await self.world_client.call_async(GetWorldModel.Request())
+        future = self.world_client.call_async(GetWorldModel.Request())
+        # A perception node that went away mid-call never answers: give up after a while (the
+        # caller asks again) instead of holding this request forever.
+        timer = self.create_timer(self.get_parameter("world_model_timeout").value, future.cancel,
+                                  clock=RosClock(clock_type=ClockType.STEADY_TIME))
+        try:
+            world = await future
+        finally:
+            timer.cancel()
+            self.destroy_timer(timer)
+        if world is None or future.cancelled():
+            self.world_client.remove_pending_request(future)
+            response.success, response.message = False, "stale_world_model: /world_model did not answer in time"
+            return response
         now = self.get_clock().now().nanoseconds * 1e-9
         try:
             plan = self.planner.plan(world_view(world), now, int(request.target_id))

@@ -47,6 +47,8 @@ class SimNode(Node):
                       integer_range=IntegerRange(from_value=16, to_value=4096))
         self._declare("clock_rate", 240.0, "/clock messages per second of sim time (at most one per physics step)",
                       FloatingPointRange(from_value=1.0, to_value=240.0))
+        self._declare("camera_drop", 0.0, "share of camera frames not published, at random (fault injection)",
+                      FloatingPointRange(from_value=0.0, to_value=1.0))
         self._declare("joint_state_rate", 120.0, "joint state messages per second of sim time",
                       FloatingPointRange(from_value=1.0, to_value=240.0))
         self._declare("gripper_latency", 0.02, "s from a gripper command to the fingers acting on it",
@@ -218,6 +220,8 @@ class SimNode(Node):
         return info
 
     def _publish_camera(self, now: float):
+        if self._param("camera_drop") > 0 and self.noise_rng.random() < self._param("camera_drop"):
+            return   # a lost frame (not even rendered)
         rgb, depth = self.runner.world.render(self.width, self.height)
         rgb, depth = self._noisy(rgb, depth)
         header_stamp = stamp(now)
