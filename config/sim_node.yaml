@@ -18,9 +18,11 @@ sim_node:
     # that turns back between the decision and the landing is a manoeuvre no constant-velocity
     # prediction foresees (it was 6 of the 7 Task 2 misses of a 10-throw full-stack trial).
     basket_motion: back_and_forth
-    # s, on_trigger: from the trigger to the basket at its sampled start. The env's kernel starts
-    # with the basket there; in the stack the kernel starts the lead time (1.3 s) after the
-    # decision, which comes when the arm reaches the ready pose (~2 s after "aiming").
-    basket_lead_in: 3.3
+    # s, on_trigger: from the trigger to the basket at its sampled start, where the env's kernel
+    # starts with it. Measured in the full-stack evaluation: the first "aiming" feedback comes
+    # 5.03-5.10 s before the kernel starts (median 5.07 s over 139 throws). The first guess, 3.3 s,
+    # left the basket 1.8 s further on at the kernel's start: 6 of 45 Task 2 throws were refused
+    # as outside the envelope (results/stack/task2_lead_in_3.3.jsonl).
+    basket_lead_in: 5.0
     start_task: 0              # 1-3: start an episode of this task at launch; 0: wait for /sim/start_episode
     start_seed: 0

@@ -12,6 +12,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/GripperCommand.msg"
   "msg/ThrowOutcome.msg"
   "msg/TrackedObject.msg"
+  "msg/WorldModel.msg"
   "srv/GetWorldModel.srv"
   "srv/PlanThrow.srv"
   "srv/StartEpisode.srv"

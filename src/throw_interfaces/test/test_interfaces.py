@@ -19,7 +19,7 @@ from rclpy.node import Node  # noqa: E402
 from builtin_interfaces.msg import Time  # noqa: E402
 from geometry_msgs.msg import Point, Pose, Vector3  # noqa: E402
 from throw_interfaces.action import ThrowObject  # noqa: E402
-from throw_interfaces.msg import GripperCommand, ThrowOutcome, TrackedObject  # noqa: E402
+from throw_interfaces.msg import GripperCommand, ThrowOutcome, TrackedObject, WorldModel  # noqa: E402
 from throw_interfaces.srv import GetWorldModel, PlanThrow, StartEpisode  # noqa: E402
 
 TIMEOUT = 5.0  # s, for discovery + one call
@@ -109,7 +109,11 @@ def test_field_types():
     assert StartEpisode.Request.get_fields_and_field_types()['seed'] == 'int64'
     assert ThrowOutcome.get_fields_and_field_types()['category'] == 'string'
     assert GripperCommand.get_fields_and_field_types() == {
-        'position': 'double', 'max_effort': 'double'}
+        'header': 'std_msgs/Header', 'position': 'double', 'max_effort': 'double'}
+    assert WorldModel.get_fields_and_field_types() == {
+        'header': 'std_msgs/Header', 'objects': 'sequence<throw_interfaces/TrackedObject>',
+        'basket_tracked': 'boolean', 'basket_id': 'uint32'}
+    assert StartEpisode.Response.get_fields_and_field_types()['truth'] == 'string'
     assert ThrowObject.Feedback.get_fields_and_field_types() == {
         'phase': 'string', 'progress': 'float'}
     assert ThrowObject.Result.get_fields_and_field_types()['release_commanded'] == \

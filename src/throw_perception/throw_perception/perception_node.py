@@ -20,6 +20,7 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from throw_interfaces.msg import TrackedObject
+from throw_interfaces.msg import WorldModel as WorldModelMsg
 from throw_interfaces.srv import GetWorldModel
 from throw_sim.ros_time import to_duration, to_seconds
 from throw_sim.ros_time import to_time as to_stamp
@@ -81,6 +82,9 @@ class PerceptionNode(Node):
         self.create_subscription(CameraInfo, "/camera/color/camera_info", self._on_info, qos_profile_sensor_data)
         self.create_subscription(JointState, "/joint_states", self._on_joints, 20)
         self.marker_pub = self.create_publisher(MarkerArray, "/world_model/markers", 10)
+        # The world model after each frame: a consumer that needs it often (the policy node, at
+        # each decision) reads the latest instead of asking the service (one DDS round trip less).
+        self.latest_pub = self.create_publisher(WorldModelMsg, "/world_model/latest", 1)
         self.create_service(GetWorldModel, "/world_model", self._on_world_model)
         self.get_logger().info("perception_node up: serving /world_model")
 
@@ -139,6 +143,7 @@ class PerceptionNode(Node):
             return
         self.last_update = t
         self.frames += 1
+        self.latest_pub.publish(self._fill_world_model(WorldModelMsg()))
         self.marker_pub.publish(self._markers(self.world.snapshot(t), t))
 
     def _error(self, text: str):
@@ -147,19 +152,23 @@ class PerceptionNode(Node):
 
     # --- outputs --------------------------------------------------------------------------------
     def _on_world_model(self, request, response):
+        return self._fill_world_model(response)
+
+    def _fill_world_model(self, out):
+        """GetWorldModel's answer or a WorldModel message (the same fields)."""
         stamp = self.last_update if self.last_update is not None else 0.0
-        # Every pose and velocity predicted to the latest frame, the response's stamp: a consumer
+        # Every pose and velocity predicted to the latest frame, the stamp: a consumer
         # extrapolates from it (predicting to "now" here as well counted the time since twice).
         tracks = self.world.snapshot(stamp) if self.last_update is not None else []
-        response.header.stamp = to_stamp(stamp)   # when the world model was last measured
-        response.header.frame_id = BASE_FRAME
-        response.objects = [self._tracked_object(t) for t in tracks]
+        out.header.stamp = to_stamp(stamp)   # when the world model was last measured
+        out.header.frame_id = BASE_FRAME
+        out.objects = [self._tracked_object(t) for t in tracks]
         # The basket: the one seen now, else the one seen last (an old track lingers until its timeout).
         baskets = [t for t in tracks if t.basket]
         basket = max(baskets, key=lambda t: (t.tracked, t.last_seen, t.hits)) if baskets else None
-        response.basket_tracked = bool(basket is not None and basket.tracked)
-        response.basket_id = int(basket.id) if basket is not None else 0
-        return response
+        out.basket_tracked = bool(basket is not None and basket.tracked)
+        out.basket_id = int(basket.id) if basket is not None else 0
+        return out
 
     @staticmethod
     def _pose(position, orientation) -> Pose:

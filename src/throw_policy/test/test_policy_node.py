@@ -8,7 +8,7 @@ import rclpy
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.parameter import Parameter
 
-from throw_interfaces.msg import TrackedObject
+from throw_interfaces.msg import TrackedObject, WorldModel
 from throw_interfaces.srv import GetWorldModel, PlanThrow
 from throw_policy.policy_node import PolicyNode
 from throw_sim.config import load_config
@@ -26,8 +26,16 @@ class FakeWorld:
         self.scene = None          # (basket_pos, basket_vel, obstacle_pos or None, tracked)
         self.age = 0.0
         node.create_service(GetWorldModel, "/world_model", self.answer)
+        self.publisher = node.create_publisher(WorldModel, "/world_model/latest", 1)
 
     def answer(self, request, response):
+        return self.fill(response)
+
+    def publish(self):
+        """The scene as perception_node's /world_model/latest."""
+        self.publisher.publish(self.fill(WorldModel()))
+
+    def fill(self, response):
         now = self.node.get_clock().now().nanoseconds * 1e-9 - self.age
         response.header.stamp.sec, response.header.stamp.nanosec = int(now), int((now % 1) * 1e9)
         if self.scene is None:
@@ -122,3 +130,25 @@ def test_the_model_is_switched_on_set_and_a_bad_one_refused_with_the_reason(ros,
         assert not result.successful and result.reason, bad
         assert node.planner.controller is loaded            # the loaded model stays
     assert node.get_parameter("algo").value == "sac" and node.get_parameter("model_dir").value == ""
+
+
+def test_the_latest_world_model_is_used_without_asking_the_service(ros):
+    fake, nodes, client_node, executor = ros
+    node = nodes["analytic"]
+    env = ThrowEnv(task=1, cfg=load_config())
+    try:
+        obs, _ = env.reset(seed=5)
+        w = env.world
+        fake.scene, fake.age = (w.basket_centre(), w.basket_velocity(), w.obstacle_centre(), True), 0.0
+        fake.publish()
+        end = time.monotonic() + 5
+        while node.latest is None and time.monotonic() < end:
+            executor.spin_once(timeout_sec=0.01)
+        assert node.latest is not None
+        fake.scene = None                        # the service would answer an empty world now
+        response = plan(client_node, executor)
+        assert response.success, response.message
+        assert np.allclose(response.state, obs, atol=1e-5)
+    finally:
+        node.latest = None                       # the other tests go through the service
+        env.close()

@@ -15,6 +15,7 @@ from rclpy.clock import Clock as RosClock
 from rclpy.clock import ClockType
 from rclpy.node import Node
 
+from throw_interfaces.msg import WorldModel
 from throw_interfaces.srv import GetWorldModel, PlanThrow
 from throw_sim.config import load_config
 from throw_sim.kernel import ThrowKernel
@@ -71,6 +72,9 @@ class PolicyNode(Node):
         self.add_on_set_parameters_callback(self._on_set_parameters)
         group = ReentrantCallbackGroup()
         self.world_client = self.create_client(GetWorldModel, "/world_model", callback_group=group)
+        # perception_node's world model after each frame; /world_model is asked only without one.
+        self.latest: WorldModel | None = None
+        self.create_subscription(WorldModel, "/world_model/latest", self._on_latest, 1, callback_group=group)
         self.create_service(PlanThrow, "plan_throw", self._on_plan, callback_group=group)   # /plan_throw at the root
 
     def _on_set_parameters(self, params):
@@ -94,27 +98,19 @@ class PolicyNode(Node):
                 self.planner.envelope_margin = float(p.value)
         return SetParametersResult(successful=True)
 
+    def _on_latest(self, msg: WorldModel):
+        self.latest = msg
+
     async def _on_plan(self, request, response):
         if self.planner.controller is None:
             response.success, response.message = False, "model_not_loaded: no policy model is loaded"
             return response
-        if not self.world_client.service_is_ready():
-            response.success, response.message = False, "stale_world_model: /world_model is not available"
-            return response
-        future = self.world_client.call_async(GetWorldModel.Request())
-        # A perception node that went away mid-call never answers: give up after a while (the
-        # caller asks again) instead of holding this request forever.
-        timer = self.create_timer(self.get_parameter("world_model_timeout").value, future.cancel,
-                                  clock=RosClock(clock_type=ClockType.STEADY_TIME))
-        try:
-            world = await future
-        finally:
-            timer.cancel()
-            self.destroy_timer(timer)
-        if world is None or future.cancelled():
-            self.world_client.remove_pending_request(future)
-            response.success, response.message = False, "stale_world_model: /world_model did not answer in time"
-            return response
+        world = self.latest
+        if world is None:
+            world = await self._ask_world_model()
+            if world is None:
+                response.success, response.message = False, "stale_world_model: no world model from perception"
+                return response
         now = self.get_clock().now().nanoseconds * 1e-9
         try:
             plan = self.planner.plan(world_view(world), now, int(request.target_id))
@@ -130,9 +126,28 @@ class PolicyNode(Node):
         response.state = [float(v) for v in plan.state]
         return response
 
+    async def _ask_world_model(self):
+        """/world_model's answer, or None when the service is absent or does not answer in time."""
+        if not self.world_client.service_is_ready():
+            return None
+        future = self.world_client.call_async(GetWorldModel.Request())
+        # A perception node that went away mid-call never answers: give up after a while (the
+        # caller asks again) instead of holding this request forever.
+        timer = self.create_timer(self.get_parameter("world_model_timeout").value, future.cancel,
+                                  clock=RosClock(clock_type=ClockType.STEADY_TIME))
+        try:
+            world = await future
+        finally:
+            timer.cancel()
+            self.destroy_timer(timer)
+        if world is None or future.cancelled():
+            self.world_client.remove_pending_request(future)
+            return None
+        return world
+
 
 def main(args=None):
-    spin_node(PolicyNode, args)   # its one coroutine callback awaits /world_model: one thread is enough
+    spin_node(PolicyNode, args)   # its one coroutine callback may await /world_model: one thread is enough
 
 
 if __name__ == "__main__":

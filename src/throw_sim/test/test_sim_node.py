@@ -168,7 +168,7 @@ def test_stamps_never_jump_back_at_whole_seconds():
 def test_invalid_parameters_are_refused_with_a_reason_and_valid_ones_taken(ros):
     sim = ros[0]
     for name, value in (("camera_rate", -1.0), ("real_time_factor", 1e6), ("randomization", "hurricane"),
-                        ("basket_motion", "sideways"), ("gripper_latency", 5.0)):
+                        ("basket_motion", "sideways"), ("gripper_latency", 5.0), ("camera_drop", 1.5)):
         result = sim.set_parameters([Parameter(name, value=value)])[0]
         assert not result.successful, name
         assert sim.get_parameter(name).value != value
