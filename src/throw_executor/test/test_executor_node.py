@@ -205,6 +205,13 @@ def test_a_goal_without_anything_to_pick_is_refused_with_the_reason(stack):
     assert wait_for(result_future.done, 20.0)
     result = result_future.result().result
     assert not result.success and "no graspable object" in result.message and "not moved" in result.message
+    # unknown object and target ids: refused with the id named, and the node keeps serving
+    for fields, text in (({"object_id": 9999, "target_id": 0}, "9999"), ({"object_id": 0, "target_id": 8888}, "8888")):
+        handle = send_goal(stack, [], **fields)
+        result_future = handle.get_result_async()
+        assert wait_for(result_future.done, 20.0)
+        result = result_future.result().result
+        assert not result.success and text in result.message, result.message
 
 
 def test_a_cancelled_goal_stops_the_arm_and_keeps_the_object_for_the_next_goal(stack):

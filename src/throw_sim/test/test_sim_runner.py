@@ -282,3 +282,26 @@ def test_any_trajectory_the_controller_accepts_keeps_the_ur5e_limits(cfg):
     check()
     print(f"\ntrajectories tried: {sum(counts.values())} ({counts['accepted']} accepted, {counts['refused']} refused)")
     assert counts["accepted"] > 20 and counts["refused"] > 20
+
+
+def test_a_triggered_basket_passes_its_start_after_the_lead_in_even_when_it_must_wait_far_out(cfg):
+    """Baskets heading away from the robot would wait on the arm's side: they wait beyond its
+    reach and set off later, and still pass their sampled start basket_lead_in after the trigger."""
+    plain, triggered = SimRunner(cfg), SimRunner(cfg)
+    try:
+        delayed = 0
+        for seed in range(40):
+            reference = plain.start_episode(task=2, seed=seed)["spec"]
+            spec = triggered.start_episode(task=2, seed=seed, basket_motion="on_trigger", basket_lead_in=5.0)["spec"]
+            velocity = np.asarray(spec.basket_velocity)
+            start = np.asarray(reference.basket_xy) - velocity * cfg["throw"]["goal_region"]["reference_time"]
+            assert np.linalg.norm(spec.basket_xy) >= cfg["throw"]["sim"]["basket_wait_min_radius"] - 1e-9
+            t0 = triggered.world.time
+            assert triggered.move_basket()
+            delayed += triggered.basket_delay > 0
+            at = triggered.world.basket_centre(t0 + 5.0)[:2]
+            assert at == pytest.approx(start, abs=1e-6), seed
+        assert delayed > 0
+    finally:
+        plain.close()
+        triggered.close()

@@ -164,6 +164,7 @@ class SimRunner:
         # Domain randomisation (config/randomization.yaml): drawn per episode from its seed.
         self.randomization = load_randomization(randomization)
         self.draws: dict[str, float] = {}
+        self.basket_delay = 0.0   # s from /sim/move_basket to a waiting basket setting off
         self.pending_gripper: deque = deque()
         self.finger_target = self.world.finger_open
         self.held = False
@@ -219,13 +220,15 @@ class SimRunner:
         spec.basket_path_half_length = half
         if any(spec.basket_velocity) and basket_motion == "on_trigger":
             spec.basket_motion_start = math.inf
-            # It waits out of the arm's reach (it must not stand on the pick area or the robot):
-            # a basket heading away from the robot gets a shorter lead-in.
+            # It waits out of the arm's reach (it must not stand on the pick area or the robot): a
+            # basket heading away from the robot waits nearer its start and sets off that much
+            # later after the trigger, so that it still passes its start basket_lead_in after it.
             start, velocity = np.asarray(spec.basket_xy), np.asarray(spec.basket_velocity)
-            lead_in = basket_lead_in
-            while lead_in > 0.05 and np.linalg.norm(start - velocity * lead_in) < self.cfg["throw"]["sim"]["basket_wait_min_radius"]:
-                lead_in *= 0.8
-            spec.basket_xy = tuple(float(c) for c in start - velocity * lead_in)
+            travel = basket_lead_in
+            while travel > 0.05 and np.linalg.norm(start - velocity * travel) < self.cfg["throw"]["sim"]["basket_wait_min_radius"]:
+                travel *= 0.9
+            spec.basket_xy = tuple(float(c) for c in start - velocity * travel)
+            self.basket_delay = basket_lead_in - travel
         if basket_position is not None:
             spec.basket_xy = (float(basket_position[0]), float(basket_position[1]))
             spec.basket_velocity = tuple(float(v) for v in (basket_velocity if basket_velocity is not None else (0, 0))[:2])
@@ -263,12 +266,12 @@ class SimRunner:
             raise CommandError(f"basket speed {math.hypot(*values[2:]):.2f} m/s is over 1 m/s")
 
     def move_basket(self) -> bool:
-        """Start a waiting basket (on_trigger) at its constant velocity now. False when no basket
-        waits (a static one, or one already moving)."""
+        """Start a waiting basket (on_trigger) at its constant velocity (now, or after the delay its
+        waiting place needs). False when no basket waits (a static one, or one already moving)."""
         spec = self.world.episode
         if not math.isinf(spec.basket_motion_start) or not any(spec.basket_velocity):
             return False
-        spec.basket_motion_start = self.world.time
+        spec.basket_motion_start = self.world.time + self.basket_delay
         return True
 
     def _path_half_length(self, centre, velocity) -> float:
