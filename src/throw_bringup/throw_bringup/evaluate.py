@@ -13,12 +13,13 @@ throw; `python -m throw_policy.results` puts it on docs/results.md.
 
 Failure classes (the paper's failure analysis):
   tracking        perception did not give a fresh basket/object when asked (stale, not seen)
-  grasp           nothing picked (fingers closed on nothing, no graspable object, pick refused)
+  grasp           nothing picked (fingers closed on nothing, no graspable object)
   release_timing  thrown, missed, and the fingers opened more than --timing-tolerance from the
                   time the policy planned for (the trained gripper latency)
   parameters      thrown, missed, released on time: the throw parameters were wrong for this
                   object/scene (incl. obstacle hits)
-  refused         the policy or the executor refused the throw (envelope, limits)
+  refused         the policy or the executor refused a move or the throw (a pick too near the
+                  obstacle, limits, the basket outside the envelope)
   no_outcome      thrown but the sim reported no outcome in time
   basket_turned   a miss (or refusal) while the moving basket turned back at the end of its path
                   between the decision and the landing: the constant-velocity prediction of the
@@ -73,6 +74,8 @@ def classify(record: dict, tolerance: float) -> str:
     if record["status"] == "not_seen" or any(s in message for s in TRACKING_SIGNS):
         return "tracking"
     if record["status"] == "not_thrown":
+        if "refused (" in message or "policy refused" in message:
+            return "refused"   # a planned move or throw refused by a check (obstacle, limits, envelope)
         if any(s in message for s in GRASP_SIGNS):
             return "grasp"
         return "refused" if any(s in message for s in REFUSAL_SIGNS) else "other"
@@ -97,6 +100,9 @@ def process_figures(stack: Stack) -> dict:
 
 
 def summarise(records: list[dict], args) -> dict:
+    """Figures per task. Classes are derived again from each record's fields (a record's own
+    "class" is the classification of the version that wrote it)."""
+    records = [dict(r, **{"class": classify(r, args.timing_tolerance)}) for r in records]
     by_task = {}
     for task in sorted({r["task"] for r in records}):
         rows = [r for r in records if r["task"] == task]

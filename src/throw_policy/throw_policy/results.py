@@ -231,7 +231,8 @@ def full_stack_section(summary_path: Path) -> list[str]:
             f"release_timing = a miss whose fingers opened more than {1000 * proto['timing_tolerance_s']:.0f} ms "
             "from the time the policy planned for (the randomised gripper latency vs the 20 ms it was trained "
             "with); parameters = a miss released on time; basket_turned = a miss while the basket changed "
-            "direction; refused = the policy or executor refused (envelope, limits)."]
+            "direction; refused = a check refused a move or the throw (a pick too near the obstacle, limits, the "
+            "basket outside the envelope)."]
     return out
 
 
