@@ -121,7 +121,10 @@ def summarise(records: list[dict], args) -> dict:
             "decision_latency_ms": _quantiles([1000 * d for d in latencies]),
             "cycle_sim_s": _quantiles(cycles),
         }
-    figures = [r["processes"] for r in records if r.get("processes")]
+    # Soak figures over the longest run of throws in one start of the node suite.
+    runs = collections.Counter(r.get("stack_run") for r in records)
+    longest = max(runs, key=runs.get) if runs else None
+    figures = [r["processes"] for r in records if r.get("processes") and r.get("stack_run") == longest]
     soak = {}
     if figures:
         for name in figures[0]:
@@ -133,7 +136,7 @@ def summarise(records: list[dict], args) -> dict:
                          "randomization": args.randomization, "image": [args.image_width, args.image_height],
                          "real_time_factor": args.rtf, "timing_tolerance_s": args.timing_tolerance},
             "tasks": by_task, "throws": len(records), "soak": soak,
-            "node_restarts": sum(r.get("restarted", False) for r in records)}
+            "soak_throws": runs[longest] if runs else 0, "node_suite_starts": len(runs)}
 
 
 def _quantiles(values):
@@ -192,6 +195,7 @@ def main(argv=None) -> int:
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     started = time.monotonic()
+    run = 1 + max((r.get("stack_run", 0) for r in records), default=0)
     try:
         stack.start()
         commander = ThrowCommander(node, executor)
@@ -208,7 +212,7 @@ def main(argv=None) -> int:
                     raise RuntimeError(f"policy_node did not load {args.algo} for task {task}: {refused}")
                 task_loaded = task
             wall = time.monotonic()
-            record = {"task": task, "object": name, "seed": seed}
+            record = {"task": task, "object": name, "seed": seed, "stack_run": run}
             episode = commander.start_episode(task, args.objects, seed, object_name=name)
             if not episode.success:
                 raise RuntimeError(f"episode refused: {episode.message}")

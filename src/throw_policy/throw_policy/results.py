@@ -220,8 +220,10 @@ def full_stack_section(summary_path: Path) -> list[str]:
                    + (f"{cyc['median']:.1f}" if cyc else "—") + " |")
     soak = summary.get("soak") or {}
     if soak:
-        out += ["", f"Soak: the {summary['throws']} throws ran consecutively in one start of the node suite "
-                f"({summary.get('node_restarts', 0)} restarts). Per node, first / last / max sample:", "",
+        out += ["", f"Soak: the longest run of throws in one start of the node suite was {summary['soak_throws']} "
+                f"consecutive throws ({summary['node_suite_starts']} starts for the {summary['throws']} throws: the "
+                "evaluation was stopped and resumed). Per node over that run, first / last / max sample "
+                "(every 10th throw):", "",
                 "| node | RSS MB | threads | file descriptors |", "|---|---|---|---|"]
         for name, f in soak.items():
             out.append(f"| {name} | {f['rss_kb']['first'] / 1024:.0f} / {f['rss_kb']['last'] / 1024:.0f} / "
