@@ -100,7 +100,9 @@ def test_moving_basket_velocity_converges(stack):
     truth = sim.runner.ground_truth()
     velocity = np.array([basket[0].velocity.x, basket[0].velocity.y])
     assert np.linalg.norm(velocity - np.array(truth["basket_velocity"][:2])) < 0.03
-    predicted = xyz(basket[0].pose.position)[:2]
+    # the pose is predicted to the world model's stamp (the latest frame): extrapolate from there
+    stamp = response.header.stamp.sec + response.header.stamp.nanosec * 1e-9
+    predicted = xyz(basket[0].pose.position)[:2] + velocity * (truth["time"] - stamp)
     assert np.linalg.norm(predicted - np.array(truth["basket"][:2])) < 0.03
 
 
