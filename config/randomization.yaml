@@ -9,6 +9,15 @@ profiles:
     mass_scale: [0.8, 1.2]
     friction_scale: [0.7, 1.3]
     restitution_add: [-0.05, 0.15]
+  # Training for the full stack (sac_dr Task 2: issue 5's "train with randomisation"): the object
+  # physics, the gripper latency and the basket speed the full-stack evaluation varies (the env has
+  # no camera: no image noise).
+  stack:
+    mass_scale: [0.8, 1.2]
+    friction_scale: [0.7, 1.3]
+    restitution_add: [-0.05, 0.2]
+    open_latency: [0.0, 0.06]
+    basket_speed_scale: [0.8, 1.2]
   # The full-stack evaluation (issue 5; `make results-stack`): what the sim node varies per episode
   # and the policies never saw in training -- object physics, the gripper's open latency (trained
   # with 20 ms), the basket's speed (Task 2-3) and per-pixel camera noise.

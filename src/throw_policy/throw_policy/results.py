@@ -178,6 +178,9 @@ def write_markdown(cells: dict, curves: dict, episodes: int, docs: Path):
         lines.append(f"| {name} | {rows[-1]['throws']} | {'—' if at90 is None else at90} | "
                      f"{'—' if at95 is None else at95} | {100 * float(rows[-1]['eval_success']):.0f}% |")
     lines += ["", *full_stack_section(workspace() / "results" / "stack" / "summary.json")]
+    followups = full_stack_followups(workspace() / "results")
+    if followups:
+        lines += ["", *followups]
     lines += ["", *goals_and_verdict(cells, curves)]
     (docs / "results.md").write_text("\n".join(lines) + "\n")
 
@@ -186,6 +189,22 @@ PAPER_REAL_ROBOT = {1: 90, 2: 85, 3: 80}     # the paper's U-R column, %
 STACK_GOALS = {1: 92, 2: 90, 3: 88}          # issue 5's goals, %
 STACK_FAILURES = ("tracking", "grasp", "release_timing", "parameters", "basket_turned", "refused", "no_outcome",
                   "other")
+
+
+def full_stack_followups(results: Path) -> list[str]:
+    """Further full-stack runs (results/stack_<name>/summary.json): what each step bought."""
+    out = []
+    for path in sorted(results.glob("stack_*/summary.json")):
+        summary = json.loads(path.read_text())
+        proto = summary["protocol"]
+        if not out:
+            out = ["### Further full-stack runs (same protocol, same seeds)", "",
+                   "| run | policy | task | throws | success % | misses |", "|---|---|---|---|---|---|"]
+        for task, row in sorted(summary["tasks"].items()):
+            out.append(f"| {path.parent.name} | {proto['algo']} | {task} | {row['throws']} | "
+                       f"{100 * row['success_rate']:.1f} | "
+                       + ", ".join(f"{k} {v}" for k, v in row["failures"].items()) + " |")
+    return out
 
 
 def full_stack_section(summary_path: Path) -> list[str]:
