@@ -23,7 +23,7 @@ from .agents import default_model_dir
 from .evaluate import FAILURES, evaluate
 
 ROWS = ("sac", "sac_dr", "ddpg", "bc", "residual", "multitask", "analytic")
-ROW_NAMES = {"sac": "SAC", "sac_dr": "SAC + object randomisation", "ddpg": "DDPG", "bc": "BC", "residual": "Residual physics (SAC + ballistic prior)",
+ROW_NAMES = {"sac": "SAC", "sac_dr": "SAC + randomisation (T2: physics, latency, basket speed; T3: physics)", "ddpg": "DDPG", "bc": "BC", "residual": "Residual physics (SAC + ballistic prior)",
              "multitask": "SAC, one policy for all tasks", "analytic": "Analytic (ballistic)"}
 PAPER = {"sac": [94, 91, 91, 86, 86, 83], "ddpg": [92, 81, 89, 86, 85, 77], "bc": [86, 81, 79, 73, 72, 67]}
 SETS = (("seen", "S-S"), ("unseen", "U-S"))
