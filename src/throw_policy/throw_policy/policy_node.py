@@ -106,12 +106,14 @@ class PolicyNode(Node):
             response.success, response.message = False, "model_not_loaded: no policy model is loaded"
             return response
         world = self.latest
-        if world is None:
-            world = await self._ask_world_model()
+        now = self.get_clock().now().nanoseconds * 1e-9
+        if world is None or now - seconds(world.header.stamp) > self.planner.max_age:
+            # None yet, or this node has not taken the newest one in time: ask perception itself.
+            world = await self._ask_world_model() or world
             if world is None:
                 response.success, response.message = False, "stale_world_model: no world model from perception"
                 return response
-        now = self.get_clock().now().nanoseconds * 1e-9
+            now = self.get_clock().now().nanoseconds * 1e-9
         try:
             plan = self.planner.plan(world_view(world), now, int(request.target_id))
         except Refusal as exc:
