@@ -47,7 +47,7 @@ from .bringup import Stack
 from .commander import ThrowCommander
 
 TRACKING_SIGNS = ("stale", "not seen", "not_tracked", "old (limit", "perception did not")
-GRASP_SIGNS = ("closed on nothing", "no graspable", "cannot be picked", "pick of the", "grasp")
+GRASP_SIGNS = ("closed on nothing", "no graspable", "cannot be picked", "grasp")
 REFUSAL_SIGNS = ("outside_envelope", "refused", "limits", "too_fast")
 
 

@@ -141,6 +141,29 @@ def send_goal(stack, feedback, **fields):
     return handle
 
 
+def result_of(handle, timeout):
+    future = handle.get_result_async()
+    assert wait_for(future.done, timeout)
+    return future.result().result
+
+
+def goal_until_aiming(stack, seed, basket_position):
+    """A coke can on the table and a goal, returned once the arm heads for the ready pose."""
+    start_episode(stack, task=1, object_name="coke_can", seed=seed, basket_position=basket_position)
+    assert wait_for(lambda: scene_seen(stack), 30.0)
+    phases = []
+    handle = send_goal(stack, phases, object_id=0, target_id=0)
+    assert wait_for(lambda: "aiming" in phases, WALL_TIMEOUT), phases
+    return handle
+
+
+def assert_arm_still_and_object_held(sim):
+    at_stop = sim.runner.arm_positions()
+    t0 = sim.runner.time
+    assert wait_for(lambda: sim.runner.time > t0 + 0.5, 20.0)
+    assert abs(sim.runner.arm_positions() - at_stop).max() < 0.05 and sim.runner.held
+
+
 def test_one_throw_lands_in_a_static_basket(stack):
     sim, node = stack["sim"], stack["executor"]
     start_episode(stack, task=1, object_name="coke_can", seed=2, basket_position=(1.2, 0.1))
@@ -215,23 +238,14 @@ def test_a_goal_without_anything_to_pick_is_refused_with_the_reason(stack):
 
 
 def test_a_cancelled_goal_stops_the_arm_and_keeps_the_object_for_the_next_goal(stack):
-    sim, node = stack["sim"], stack["executor"]
-    start_episode(stack, task=1, object_name="coke_can", seed=4, basket_position=(1.2, 0.0))
-    assert wait_for(lambda: scene_seen(stack), 30.0)
-    phases = []
-    handle = send_goal(stack, phases, object_id=0, target_id=0)
-    assert wait_for(lambda: "aiming" in phases, WALL_TIMEOUT), phases
+    sim = stack["sim"]
+    handle = goal_until_aiming(stack, seed=4, basket_position=(1.2, 0.0))
     cancel = handle.cancel_goal_async()
     assert wait_for(cancel.done, 10.0)
-    result_future = handle.get_result_async()
-    assert wait_for(result_future.done, 20.0)
-    result = result_future.result().result
+    result = result_of(handle, 20.0)
     assert not result.success and "cancelled" in result.message and "kept in the hand" in result.message
     assert sim.runner.held
-    at_stop = sim.runner.arm_positions()
-    t0 = sim.runner.time
-    assert wait_for(lambda: sim.runner.time > t0 + 0.5, 20.0)
-    assert abs(sim.runner.arm_positions() - at_stop).max() < 0.05 and sim.runner.held
+    assert_arm_still_and_object_held(sim)
     # the next goal throws the object in the hand: no pick
     stack["outcomes"].clear()
     phases = []
@@ -248,26 +262,15 @@ def test_a_cancelled_goal_stops_the_arm_and_keeps_the_object_for_the_next_goal(s
 def test_a_protective_stop_ends_the_goal_holds_the_arm_and_keeps_the_object(stack):
     from std_srvs.srv import Trigger
     sim, probe = stack["sim"], stack["probe"]
-    start_episode(stack, task=1, object_name="coke_can", seed=5, basket_position=(1.2, 0.1))
-    assert wait_for(lambda: scene_seen(stack), 30.0)
-    phases = []
-    handle = send_goal(stack, phases, object_id=0, target_id=0)
-    assert wait_for(lambda: "aiming" in phases, WALL_TIMEOUT), phases
+    handle = goal_until_aiming(stack, seed=5, basket_position=(1.2, 0.1))
     client = probe.create_client(Trigger, "/protective_stop")
     assert client.wait_for_service(timeout_sec=10.0)
     answer = client.call_async(Trigger.Request())
     assert wait_for(answer.done, 10.0) and answer.result().success
-    result_future = handle.get_result_async()
-    assert wait_for(result_future.done, 20.0)
-    result = result_future.result().result
+    result = result_of(handle, 20.0)
     assert not result.success and "protective stop" in result.message and "kept in the hand" in result.message
-    at_stop = sim.runner.arm_positions()
-    t0 = sim.runner.time
-    assert wait_for(lambda: sim.runner.time > t0 + 0.5, 20.0)
-    assert abs(sim.runner.arm_positions() - at_stop).max() < 0.05 and sim.runner.held
+    assert_arm_still_and_object_held(sim)
     # the node keeps serving: the next goal throws the object in the hand
-    handle = send_goal(stack, [], object_id=0, target_id=0)
-    result_future = handle.get_result_async()
-    assert wait_for(result_future.done, WALL_TIMEOUT)
-    assert result_future.result().result.success, result_future.result().result.message
+    result = result_of(send_goal(stack, [], object_id=0, target_id=0), WALL_TIMEOUT)
+    assert result.success, result.message
     probe.destroy_client(client)
