@@ -136,6 +136,10 @@ def test_the_latest_world_model_is_used_without_asking_the_service(ros):
     fake, nodes, client_node, executor = ros
     node = nodes["analytic"]
     env = ThrowEnv(task=1, cfg=load_config())
+    # A loaded machine can take longer than 0.25 s from publish to request (CI did); within the limit
+    # the latest is used, so the limit is widened here and the service's empty world shows any fallback.
+    limit = node.get_parameter("max_world_model_age").value
+    node.set_parameters([Parameter("max_world_model_age", value=30.0)])
     try:
         obs, _ = env.reset(seed=5)
         w = env.world
@@ -151,4 +155,5 @@ def test_the_latest_world_model_is_used_without_asking_the_service(ros):
         assert np.allclose(response.state, obs, atol=1e-5)
     finally:
         node.latest = None                       # the other tests go through the service
+        node.set_parameters([Parameter("max_world_model_age", value=limit)])
         env.close()
