@@ -13,6 +13,7 @@
 
   <exec_depend>rclpy</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>throw_interfaces</exec_depend>
   <exec_depend>throw_sim</exec_depend>
   <exec_depend>throw_perception</exec_depend>

@@ -7,8 +7,9 @@ randomization, config/randomization.yaml: full_stack).
 
 Every throw is one JSON line in <out>/throws.jsonl, written when it ends; a run that is stopped
 resumes where it was (same seeds). Each line has the outcome (sim ground truth, read here only),
-the failure class, the decision latency, the release timing and the node processes' memory,
-threads and file descriptors (the soak figures). <out>/summary.json is rewritten after every
+the failure class, the decision latency, the release timing, sim_node's counts of commands it
+played and refused (its /diagnostics) and the node processes' memory, threads and file
+descriptors (the soak figures). <out>/summary.json is rewritten after every
 throw; `python -m throw_policy.results` puts it on docs/results.md.
 
 Failure classes (the paper's failure analysis):
@@ -37,6 +38,7 @@ import time
 from pathlib import Path
 
 import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.executors import SingleThreadedExecutor
 
 from throw_sim.config import load_config, select_objects
@@ -124,6 +126,14 @@ def summarise(records: list[dict], args) -> dict:
     # Soak figures over the longest run of throws in one start of the node suite.
     runs = collections.Counter(r.get("stack_run") for r in records)
     longest = max(runs, key=runs.get) if runs else None
+    # sim_node's controller counts since its start: the last record of each start holds that start's total
+    last_counts = {}
+    for r in records:
+        if r.get("sim_counts"):
+            last_counts[r.get("stack_run")] = r["sim_counts"]
+    controller = {k: sum(c.get(k, 0) for c in last_counts.values())
+                  for k in ("trajectories_played", "trajectories_refused", "gripper_commands_refused")}
+    controller["throws_counted"] = sum(runs[run] for run in last_counts)
     figures = [r["processes"] for r in records if r.get("processes") and r.get("stack_run") == longest]
     soak = {}
     if figures:
@@ -136,7 +146,8 @@ def summarise(records: list[dict], args) -> dict:
                          "randomization": args.randomization, "image": [args.image_width, args.image_height],
                          "real_time_factor": args.rtf, "timing_tolerance_s": args.timing_tolerance},
             "tasks": by_task, "throws": len(records), "soak": soak,
-            "soak_throws": runs[longest] if runs else 0, "node_suite_starts": len(runs)}
+            "soak_throws": runs[longest] if runs else 0, "node_suite_starts": len(runs),
+            "sim_controller": controller}
 
 
 def _quantiles(values):
@@ -192,6 +203,13 @@ def main(argv=None) -> int:
                   log_dir=out / "logs", domain_id=domain)
     rclpy.init()
     node = rclpy.create_node("throw_evaluate")
+    sim_counts = {}
+    def on_diagnostics(msg):
+        for status in msg.status:
+            if status.name == "sim_node: controller":
+                sim_counts.clear()
+                sim_counts.update((kv.key, int(kv.value)) for kv in status.values)
+    node.create_subscription(DiagnosticArray, "/diagnostics", on_diagnostics, 10)
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     started = time.monotonic()
@@ -258,6 +276,7 @@ def main(argv=None) -> int:
                     record["basket_turned"] = basket_turned(truth["basket"], decided, window_end)
             record["class"] = classify(record, args.timing_tolerance)
             record["wall_s"] = time.monotonic() - wall
+            record["sim_counts"] = dict(sim_counts)
             if n % 10 == 0 or n == len(todo) - 1:
                 record["processes"] = process_figures(stack)
             records.append(record)

@@ -12,6 +12,7 @@ import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
+from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import CameraInfo, Image, JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
@@ -34,11 +35,12 @@ def ros():
     executor = SingleThreadedExecutor(context=context)
     executor.add_node(sim)
     executor.add_node(probe)
-    inbox = {"rgb": [], "depth": [], "info": [], "joints": []}
+    inbox = {"rgb": [], "depth": [], "info": [], "joints": [], "diagnostics": []}
     probe.create_subscription(Image, "/camera/color/image_raw", inbox["rgb"].append, qos_profile_sensor_data)
     probe.create_subscription(Image, "/camera/depth/image_raw", inbox["depth"].append, qos_profile_sensor_data)
     probe.create_subscription(CameraInfo, "/camera/color/camera_info", inbox["info"].append, qos_profile_sensor_data)
     probe.create_subscription(JointState, "/joint_states", inbox["joints"].append, 10)
+    probe.create_subscription(DiagnosticArray, "/diagnostics", inbox["diagnostics"].append, 10)
     trajectory_pub = probe.create_publisher(JointTrajectory, "/arm/joint_trajectory", 10)
     yield sim, probe, executor, inbox, trajectory_pub
     executor.shutdown()
@@ -84,10 +86,16 @@ def _send(pub, names, q, seconds):
     pub.publish(msg)
 
 
+def _counts(msg: DiagnosticArray) -> dict:
+    (status,) = msg.status
+    return {kv.key: int(kv.value) for kv in status.values}
+
+
 def test_over_limit_trajectory_is_refused_and_a_valid_one_executed(ros):
     sim, probe, executor, inbox, pub = ros
     names = sim.runner.joint_names
-    assert spin_until(executor, lambda: len(inbox["joints"]) > 3)
+    assert spin_until(executor, lambda: len(inbox["joints"]) > 3 and inbox["diagnostics"])
+    before = _counts(inbox["diagnostics"][-1])
     q0 = _arm(inbox["joints"][-1], names)
     too_fast = q0 + np.r_[0.0, 1.5, 0, 0, 0, 0]            # 1.5 rad in 0.2 s: 7.5 rad/s
     _send(pub, names, too_fast, 0.2)
@@ -99,6 +107,12 @@ def test_over_limit_trajectory_is_refused_and_a_valid_one_executed(ros):
     t_sent = sim.runner.time
     assert spin_until(executor, lambda: sim.runner.time > t_sent + 1.5)
     assert np.allclose(_arm(inbox["joints"][-1], names), goal, atol=0.01)
+    # /diagnostics counts both, once a sim second
+    assert spin_until(executor, lambda: inbox["diagnostics"][-1].header.stamp.sec > t_sent + 2)
+    after, status = _counts(inbox["diagnostics"][-1]), inbox["diagnostics"][-1].status[0]
+    assert after["trajectories_refused"] - before["trajectories_refused"] == 1
+    assert after["trajectories_played"] - before["trajectories_played"] == 1
+    assert status.level == status.WARN and "refused" in status.message
 
 
 def custom(position, velocity):

@@ -5,15 +5,18 @@ images with CameraInfo, /joint_states, and each throw's ground-truth outcome on
 /sim/throw_outcome (for evaluation only). Follows trajectory_msgs/JointTrajectory on
 /arm/joint_trajectory (refusing, with a logged error and no motion, anything beyond the UR5e's
 limits), takes gripper commands on /gripper/command, and starts episodes on /sim/start_episode.
+Counts what it took and refused since it started on /diagnostics (diagnostic_msgs, once a sim second).
 """
 from __future__ import annotations
 
 import array
+import collections
 import json
 import math
 import time
 
 import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile, QoSReliabilityPolicy, qos_profile_sensor_data
@@ -79,6 +82,12 @@ class SimNode(Node):
         self.depth_info_pub = self.create_publisher(CameraInfo, "/camera/depth/camera_info", qos_profile_sensor_data)
         self.joint_pub = self.create_publisher(JointState, "/joint_states", 10)
         self.outcome_pub = self.create_publisher(ThrowOutcome, "/sim/throw_outcome", latched)
+        self.diagnostics_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        # since this start: a soak reads the controller's refusals here instead of grepping logs
+        self.counts = collections.Counter({k: 0 for k in (
+            "trajectories_played", "trajectories_refused", "gripper_commands", "gripper_commands_refused",
+            "episodes", "episodes_refused", "outcomes")})
+        self.next_diagnostics = 0.0
         self.create_subscription(JointTrajectory, "/arm/joint_trajectory", self._on_trajectory, 10)
         self.create_subscription(GripperCommand, "/gripper/command", self._on_gripper, 10)
         self.create_service(StartEpisode, "/sim/start_episode", self._on_start_episode)
@@ -136,14 +145,20 @@ class SimNode(Node):
         try:
             self.runner.command_trajectory(list(msg.joint_names), points, start_time=start if start > 0 else None)
         except CommandError as exc:
+            self.counts["trajectories_refused"] += 1
             self.get_logger().error(f"trajectory refused, the arm does not move: {exc}")
+            return
+        self.counts["trajectories_played"] += 1
 
     def _on_gripper(self, msg: GripperCommand):
         try:
             at = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
             self.runner.command_gripper(msg.position, msg.max_effort, at=at if at > 0 else None)
         except CommandError as exc:
+            self.counts["gripper_commands_refused"] += 1
             self.get_logger().error(f"gripper command refused: {exc}")
+            return
+        self.counts["gripper_commands"] += 1
 
     def _on_start_episode(self, request, response):
         try:
@@ -155,8 +170,10 @@ class SimNode(Node):
                 basket_motion=self._param("basket_motion"), basket_lead_in=self._param("basket_lead_in"))
         except (CommandError, ConfigError, ValueError) as exc:
             response.success, response.message = False, str(exc)
+            self.counts["episodes_refused"] += 1
             self.get_logger().error(f"start_episode refused: {exc}")
             return response
+        self.counts["episodes"] += 1
         self.episode, self.object_name = info["episode"], info["object_name"]
         response.success, response.episode, response.object_name = True, info["episode"], info["object_name"]
         spec = info["spec"]
@@ -198,6 +215,9 @@ class SimNode(Node):
             outcome = self.runner.poll_outcome()
             if outcome is not None:
                 self._publish_outcome(outcome, now)
+            if now + 1e-9 >= self.next_diagnostics:
+                self._publish_diagnostics(now)
+                self.next_diagnostics += 1.0
         if rtf > 0 and target - self.runner.time > 0.5:
             # Rendering cannot keep up: do not race to catch up, let sim time run slower.
             self.wall_origin, self.sim_origin = time.monotonic(), self.runner.time
@@ -253,6 +273,16 @@ class SimNode(Node):
             depth = depth.astype(np.float32) + noise
         return rgb, depth
 
+    def _publish_diagnostics(self, now: float):
+        refused = self.counts["trajectories_refused"] + self.counts["gripper_commands_refused"]
+        status = DiagnosticStatus(
+            level=DiagnosticStatus.WARN if refused else DiagnosticStatus.OK, name="sim_node: controller",
+            hardware_id="ur5e_sim", message=f"{refused} commands refused since start" if refused else "ok",
+            values=[KeyValue(key=k, value=str(v)) for k, v in sorted(self.counts.items())])
+        msg = DiagnosticArray(status=[status])
+        msg.header.stamp = stamp(now)
+        self.diagnostics_pub.publish(msg)
+
     def _publish_outcome(self, outcome, now: float):
         msg = ThrowOutcome(episode=self.episode, object_name=self.object_name, success=outcome.success,
                            obstacle_contact=outcome.obstacle_contact, category=outcome.category)
@@ -268,6 +298,7 @@ class SimNode(Node):
         if outcome.release_velocity is not None:
             msg.release_velocity.x, msg.release_velocity.y, msg.release_velocity.z = map(float, outcome.release_velocity)
         self.outcome_pub.publish(msg)
+        self.counts["outcomes"] += 1
         self.get_logger().info(f"throw outcome: {outcome.category}")
 
     def destroy_node(self):
