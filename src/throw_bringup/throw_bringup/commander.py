@@ -3,6 +3,7 @@ its users verbs (start an episode, throw, wait for the outcome), after nav2's si
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 
 from rcl_interfaces.srv import SetParameters
 from rclpy.action import ActionClient
@@ -16,6 +17,31 @@ from std_srvs.srv import Trigger
 from throw_interfaces.action import ThrowObject
 from throw_interfaces.msg import ThrowOutcome
 from throw_interfaces.srv import GetWorldModel, StartEpisode
+
+
+@dataclass
+class Attempt:
+    """One throw through the node suite as the commander saw it; the outcome is the sim's ground truth."""
+    episode: object = None                # StartEpisode response
+    status: str = ""                      # no_episode, not_seen, not_thrown, no_outcome, success or missed
+    result: object = None                 # ThrowObject result (None: no goal sent, or rejected)
+    outcome: ThrowOutcome | None = None
+    goal_time: float = 0.0                # sim time the goal was sent
+    done_time: float = 0.0                # sim time its result came
+    aiming_time: float | None = None      # sim time of its first "aiming" feedback
+
+    @property
+    def category(self) -> str:
+        """The sim's outcome category when thrown, else the status."""
+        return self.outcome.category if self.outcome is not None else self.status
+
+    @property
+    def message(self) -> str:
+        if self.status == "no_episode":
+            return self.episode.message
+        if self.status == "not_seen":
+            return "perception did not find the basket and the object"
+        return self.result.message if self.result is not None else "goal rejected"
 
 
 class ThrowCommander:
@@ -130,6 +156,28 @@ class ThrowCommander:
         if not self.spin_until(result_future.done, timeout):
             raise TimeoutError("the throw did not finish in time")
         return result_future.result().result
+
+    def throw_and_wait(self, episode, object_id: int = 0) -> Attempt:
+        """Throw in the running episode and wait for the sim's outcome of it."""
+        attempt = Attempt(episode=episode, goal_time=self.sim_time)
+        attempt.result = self.throw(object_id)
+        attempt.done_time, attempt.aiming_time = self.sim_time, self.aiming_time
+        if attempt.result is None or not attempt.result.success:
+            attempt.status = "not_thrown"
+            return attempt
+        attempt.outcome = self.wait_outcome(episode.episode)
+        attempt.status = "no_outcome" if attempt.outcome is None else \
+            "success" if attempt.outcome.success else "missed"
+        return attempt
+
+    def attempt(self, task: int, object_set: str = "unseen", seed: int = 0, object_name: str = "") -> Attempt:
+        """Start an episode, wait until perception sees its scene, throw, and wait for the outcome."""
+        episode = self.start_episode(task, object_set, seed, object_name)
+        if not episode.success:
+            return Attempt(episode=episode, status="no_episode")
+        if not self.wait_for_scene(basket=task != 2):   # a moving basket may wait out of view
+            return Attempt(episode=episode, status="not_seen")
+        return self.throw_and_wait(episode)
 
     def wait_outcome(self, episode: int, timeout: float = 60.0) -> ThrowOutcome | None:
         found = lambda: next((o for o in self.outcomes if o.episode == episode), None)  # noqa: E731

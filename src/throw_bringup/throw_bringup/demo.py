@@ -65,27 +65,18 @@ def main(argv=None) -> int:
         for i in range(args.throws):
             if stack:
                 stack.check()
-            episode = commander.start_episode(args.task, args.objects, args.seed + i)
-            if not episode.success:
-                print(f"{i:>3} episode refused: {episode.message}")
-                counts["no_episode"] += 1
-                continue
-            if not commander.wait_for_scene(basket=args.task != 2):
-                print(f"{i:>3} {episode.object_name:<15} perception did not find the basket and the object")
-                counts["not_seen"] += 1
-                continue
             record = not video_written
-            commander.frames = [] if record else None
-            result = commander.throw()
-            if result is None or not result.success:
-                counts["not_thrown"] += 1
+            commander.frames = [] if record else None   # from the episode's start: the scene, pick and throw
+            attempt = commander.attempt(args.task, args.objects, args.seed + i)
+            name = attempt.episode.object_name
+            if attempt.status in ("no_episode", "not_seen", "not_thrown"):
+                counts[attempt.status] += 1
                 commander.frames = None
-                print(f"{i:>3} {episode.object_name:<15} not thrown: {result.message if result else 'goal rejected'}")
+                print(f"{i:>3} {name:<15} {attempt.status.replace('_', ' ')}: {attempt.message}")
                 continue
-            outcome = commander.wait_outcome(episode.episode)
-            category = outcome.category if outcome else "no_outcome"
-            counts[category] += 1
-            print(f"{i:>3} {episode.object_name:<15} {category:<12} j_i {np.degrees(result.j_i):6.1f} "
+            result = attempt.result
+            counts[attempt.category] += 1
+            print(f"{i:>3} {name:<15} {attempt.category:<12} j_i {np.degrees(result.j_i):6.1f} "
                   f"j_f {np.degrees(result.j_f):6.1f} tau {result.tau:4.2f} t_r {result.t_r:4.2f} "
                   f"decision {1000 * result.decision_latency:5.1f} ms", flush=True)
             if record and commander.frames is not None:

@@ -46,7 +46,7 @@ from throw_sim.ros_time import to_seconds
 from throw_sim.world import basket_travel
 
 from .bringup import Stack
-from .commander import ThrowCommander
+from .commander import Attempt, ThrowCommander
 
 TRACKING_SIGNS = ("stale", "not seen", "not_tracked", "old (limit", "perception did not")
 GRASP_SIGNS = ("closed on nothing", "no graspable", "cannot be picked", "grasp")
@@ -85,6 +85,40 @@ def classify(record: dict, tolerance: float) -> str:
     if deviation is not None and abs(deviation) > tolerance:
         return "release_timing"
     return "parameters"
+
+
+def describe(attempt: Attempt, truth: dict, trained_latency: float, lead_time: float) -> dict:
+    """The record of one attempt: status, message, parameters, timing (the sim's outcome against
+    the commanded release), and whether the basket turned back while the throw was on its way."""
+    draws = truth.get("randomization", {})
+    record = {"randomization": draws, "status": attempt.status, "message": attempt.message}
+    if attempt.status == "not_seen":
+        return record
+    result = attempt.result
+    # the window the policy predicted over: from the decision (or the refusals, late in the goal)
+    # to the landing (or the goal's end)
+    thrown = result is not None and result.success
+    decided = to_seconds(result.release_commanded) - result.t_r - lead_time if thrown else attempt.done_time - 3.5
+    window_end = attempt.done_time
+    if result is not None and result.decision_latency > 0:
+        record["decision_latency"] = result.decision_latency
+    if thrown:
+        record.update(params=[result.j_i, result.j_f, result.tau, result.t_r, result.pan],
+                      cycle_sim=attempt.done_time - attempt.goal_time)
+        if attempt.aiming_time is not None:   # the basket's trigger -> the kernel's start
+            record["aiming_to_kernel"] = decided + lead_time - attempt.aiming_time
+        outcome = attempt.outcome
+        if outcome is not None:
+            window_end = outcome.release_time + max(0.0, outcome.flight_time)   # the landing
+            record["category"] = outcome.category
+            commanded = to_seconds(result.release_commanded)
+            # the sim's own timing: fingers vs commanded time + this episode's latency
+            record["release_error"] = outcome.release_time - commanded - draws.get("open_latency", trained_latency)
+            # what the policy met: fingers vs the time it planned for (trained latency)
+            record["release_deviation"] = outcome.release_time - commanded - trained_latency
+    if truth.get("basket"):
+        record["basket_turned"] = basket_turned(truth["basket"], decided, window_end)
+    return record
 
 
 def process_figures(stack: Stack) -> dict:
@@ -231,49 +265,10 @@ def main(argv=None) -> int:
                 task_loaded = task
             wall = time.monotonic()
             record = {"task": task, "object": name, "seed": seed, "stack_run": run}
-            episode = commander.start_episode(task, args.objects, seed, object_name=name)
-            if not episode.success:
-                raise RuntimeError(f"episode refused: {episode.message}")
-            truth = json.loads(episode.truth or "{}")
-            draws = truth.get("randomization", {})
-            record["randomization"] = draws
-            t_goal = commander.sim_time
-            if not commander.wait_for_scene(basket=task != 2):
-                record.update(status="not_seen", message="perception did not find the basket and the object")
-            else:
-                t_goal = commander.sim_time
-                result = commander.throw()
-                t_done = commander.sim_time
-                record["message"] = result.message if result else "goal rejected"
-                # the window the policy predicted over: from the decision (or the refusals, late in
-                # the goal) to the landing (or the goal's end)
-                decided = to_seconds(result.release_commanded) - result.t_r - lead_time \
-                    if result is not None and result.success else t_done - 3.5
-                window_end = t_done
-                if result is not None and result.decision_latency > 0:
-                    record["decision_latency"] = result.decision_latency
-                if result is None or not result.success:
-                    record["status"] = "not_thrown"
-                else:
-                    record.update(params=[result.j_i, result.j_f, result.tau, result.t_r, result.pan],
-                                  cycle_sim=t_done - t_goal)
-                    if commander.aiming_time is not None:   # the basket's trigger -> the kernel's start
-                        record["aiming_to_kernel"] = decided + lead_time - commander.aiming_time
-                    outcome = commander.wait_outcome(episode.episode)
-                    if outcome is None:
-                        record["status"] = "no_outcome"
-                    else:
-                        window_end = outcome.release_time + max(0.0, outcome.flight_time)   # the landing
-                        record.update(status="success" if outcome.success else "missed", category=outcome.category)
-                        latency = draws.get("open_latency", trained_latency)
-                        opened = outcome.release_time
-                        commanded = to_seconds(result.release_commanded)
-                        # the sim's own timing: fingers vs commanded time + this episode's latency
-                        record["release_error"] = opened - commanded - latency
-                        # what the policy met: fingers vs the time it planned for (trained latency)
-                        record["release_deviation"] = opened - commanded - trained_latency
-                if truth.get("basket"):
-                    record["basket_turned"] = basket_turned(truth["basket"], decided, window_end)
+            attempt = commander.attempt(task, args.objects, seed, object_name=name)
+            if attempt.status == "no_episode":
+                raise RuntimeError(f"episode refused: {attempt.message}")
+            record.update(describe(attempt, json.loads(attempt.episode.truth or "{}"), trained_latency, lead_time))
             record["class"] = classify(record, args.timing_tolerance)
             record["wall_s"] = time.monotonic() - wall
             record["sim_counts"] = dict(sim_counts)

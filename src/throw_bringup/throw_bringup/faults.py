@@ -42,20 +42,16 @@ class Faults:
     def _on_joints(self, msg: JointState):
         self.joint_speed = float(np.max(np.abs(msg.velocity[:6]))) if len(msg.velocity) >= 6 else None
 
-    def episode(self, task: int, seed: int, objects: str = "unseen") -> tuple[object, bool]:
-        episode = self.c.start_episode(task, objects, seed)
-        return episode, episode.success and self.c.wait_for_scene(basket=task != 2)
-
-    def throw_and_judge(self, episode) -> str:
-        result = self.c.throw()
-        if result is None or not result.success:
-            return f"not thrown: {result.message if result else 'goal rejected'}"
-        outcome = self.c.wait_outcome(episode.episode)
-        return outcome.category if outcome else "no_outcome"
+    @staticmethod
+    def judged(attempt) -> str:
+        """The outcome category, or what kept the throw from happening."""
+        if attempt.status == "not_thrown":
+            return f"not thrown: {attempt.message}"
+        return attempt.category
 
     def perception_restart(self, seed: int) -> dict:
-        episode, seen = self.episode(1, seed)
-        if not seen:
+        episode = self.c.start_episode(1, "unseen", seed)
+        if not (episode.success and self.c.wait_for_scene()):
             return {"survived": False, "why": "scene not seen before the fault"}
         stopped = []
 
@@ -75,7 +71,7 @@ class Faults:
                           and ("stale" in message or "world_model" in message or "/world_model" in message))
         self.stack.start_node("perception_node")
         recovered = self.c.wait_for_scene(timeout=60.0)
-        after = self.throw_and_judge(episode) if recovered else "perception did not come back"
+        after = self.judged(self.c.throw_and_wait(episode)) if recovered else "perception did not come back"
         return {"survived": bool(refused_safely and arm_still and after == "success"), "during": message,
                 "arm_still_after_abort": arm_still, "perception_back": recovered, "next_throw": after}
 
@@ -84,8 +80,7 @@ class Faults:
         self.stack.start_node("sim_node")
         up = self.c.spin_until(lambda: self.c.episode_client.service_is_ready(), 60.0)
         self.c.spin_until(lambda: False, 2.0)
-        episode, seen = self.episode(1, seed) if up else (None, False)
-        after = self.throw_and_judge(episode) if seen else "scene not seen after the restart"
+        after = self.judged(self.c.attempt(1, "unseen", seed)) if up else "sim_node did not come back"
         return {"survived": after == "success", "sim_back": up, "next_throw": after}
 
     def throws(self, name: str, n: int, seed: int, params: dict) -> dict:
@@ -94,10 +89,10 @@ class Faults:
             raise RuntimeError(f"sim_node refused {params}: {refused}")
         categories = []
         for i in range(n):
-            episode, seen = self.episode(2, seed + i)
-            category = self.throw_and_judge(episode) if seen else "not_seen"
+            attempt = self.c.attempt(2, "unseen", seed + i)
+            category = self.judged(attempt)
             categories.append(category)
-            print(f"  {name} {i + 1}/{n}: {episode.object_name:<15} {category}", flush=True)
+            print(f"  {name} {i + 1}/{n}: {attempt.episode.object_name:<15} {category}", flush=True)
         return {"params": params, "throws": n, "success": categories.count("success"),
                 "success_rate": categories.count("success") / n, "categories": categories}
 
