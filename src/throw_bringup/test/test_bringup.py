@@ -57,3 +57,38 @@ def test_stack_starts_answers_and_stops(tmp_path):
 def test_launch_file_is_valid_python():
     source = Path(__file__).resolve().parents[1] / "launch" / "throw_stack.launch.py"
     compile(source.read_text(), str(source), "exec")
+
+
+def test_perception_and_sim_restarts_are_survived(tmp_path):
+    """The quick two of `ros2 run throw_bringup faults`: perception ended while the arm aims (the
+    policy refuses, the arm stops holding the object, the next goal throws it once perception is
+    back), then sim_node ended and started again (the others go on; the next throw lands)."""
+    from throw_bringup.commander import ThrowCommander
+    from throw_bringup.faults import Faults
+
+    stack = Stack({"sim_node": ["image_width:=320", "image_height:=240"], "policy_node": ["task:=1"]},
+                  log_dir=tmp_path, domain_id=DOMAIN_ID + 1)
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=DOMAIN_ID + 1)
+    node = rclpy.create_node("faults_probe", context=context)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    try:
+        stack.start()
+        commander = ThrowCommander(node, executor)
+        assert commander.wait_for_servers(), "the node suite did not come up"
+        faults = Faults(stack, commander)
+        # Thrown after each fault is asserted, not landed: whether it lands is physics, measured
+        # over many throws by the faults run.
+        unthrown = ("not thrown", "not_seen", "no_outcome", "no_episode")
+        perception = faults.perception_restart(seed=9000)
+        assert "stale" in perception["during"] and "kept in the hand" in perception["during"], perception
+        assert perception["arm_still_after_abort"] and perception["perception_back"], perception
+        assert not perception["next_throw"].startswith(unthrown), perception
+        sim = faults.sim_restart(seed=9001)
+        assert sim["sim_back"] and not sim["next_throw"].startswith(unthrown), sim
+        stack.check()
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown(context=context)
+        stack.stop()

@@ -178,7 +178,8 @@ def summarise(records: list[dict], args) -> dict:
                               for k in ("rss_kb", "threads", "fds")}
     return {"protocol": {"objects": args.objects, "per_object": args.per_object, "algo": args.algo,
                          "randomization": args.randomization, "image": [args.image_width, args.image_height],
-                         "real_time_factor": args.rtf, "timing_tolerance_s": args.timing_tolerance},
+                         "real_time_factor": args.rtf, "timing_tolerance_s": args.timing_tolerance,
+                         "seed": args.seed},
             "tasks": by_task, "throws": len(records), "soak": soak,
             "soak_throws": runs[longest] if runs else 0, "node_suite_starts": len(runs),
             "sim_controller": controller}

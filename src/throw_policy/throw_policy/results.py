@@ -181,6 +181,7 @@ def write_markdown(cells: dict, curves: dict, episodes: int, docs: Path):
     followups = full_stack_followups(workspace() / "results")
     if followups:
         lines += ["", *followups]
+    lines += ["", *soak_section(workspace() / "results" / "soak", docs)]
     lines += ["", *goals_and_verdict(cells, curves)]
     (docs / "results.md").write_text("\n".join(lines) + "\n")
 
@@ -204,6 +205,61 @@ def full_stack_followups(results: Path) -> list[str]:
             out.append(f"| {path.parent.name} | {proto['algo']} | {task} | {row['throws']} | "
                        f"{100 * row['success_rate']:.1f} | "
                        + ", ".join(f"{k} {v}" for k, v in row["failures"].items()) + " |")
+    return out
+
+
+def _process_table(soak: dict) -> list[str]:
+    out = ["| node | RSS MB | threads | file descriptors |", "|---|---|---|---|"]
+    for name, f in soak.items():
+        out.append(f"| {name} | {f['rss_kb']['first'] / 1024:.0f} / {f['rss_kb']['last'] / 1024:.0f} / "
+                   f"{f['rss_kb']['max'] / 1024:.0f} | {f['threads']['first']} / {f['threads']['last']} / "
+                   f"{f['threads']['max']} | {f['fds']['first']} / {f['fds']['last']} / {f['fds']['max']} |")
+    return out
+
+
+def soak_section(soak_dir: Path, docs: Path) -> list[str]:
+    """The soak (results/soak/: one start of the node suite, every throw in a row) with a plot of
+    each node's memory over the throws."""
+    summary_path, throws_path = soak_dir / "summary.json", soak_dir / "throws.jsonl"
+    out = ["## Soak — consecutive throws in one start of the node suite", ""]
+    if not summary_path.is_file():
+        return out + ["Not run yet: `ros2 run throw_bringup evaluate --seed 7000 --out results/soak` (about 50 min)."]
+    summary = json.loads(summary_path.read_text())
+    records = [json.loads(line) for line in throws_path.read_text().splitlines() if line.strip()]
+    starts = summary["node_suite_starts"]
+    controller = summary.get("sim_controller", {})
+    planned = 5 * summary["protocol"]["per_object"] * len(summary["tasks"])
+    ended = ("No node process ended (the evaluation checks every node before every throw and stops when one has)."
+             if starts == 1 and summary["throws"] >= planned else
+             f"**Incomplete or interrupted**: {summary['throws']} of {planned} throws, {starts} starts.")
+    out += [f"`results/soak/`: {summary['throws']} throws in {starts} start{'s' if starts != 1 else ''} of the four "
+            f"nodes (longest run {summary['soak_throws']} in a row), the full-stack protocol above with other seeds "
+            f"(`--seed {summary['protocol'].get('seed', '?')}`), so it is also a second sample of the U-R column: "
+            + ", ".join(f"Task {t} {row['success']}/{row['throws']}" for t, row in sorted(summary["tasks"].items()))
+            + f". {ended} sim_node's controller "
+            f"(its `/diagnostics`): {controller.get('trajectories_played', 0)} trajectories played, "
+            f"{controller.get('trajectories_refused', 0)} refused for the UR5e's limits, "
+            f"{controller.get('gripper_commands_refused', 0)} gripper commands refused, over "
+            f"{controller.get('throws_counted', 0)} throws.", "",
+            "Per node, first / last / max sample (every 10th throw):", "", *_process_table(summary.get("soak", {}))]
+    samples = [(i, r["processes"]) for i, r in enumerate(records) if r.get("processes")]
+    if len(samples) >= 2:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(8, 4))
+        for name in samples[0][1]:
+            points = [(i, p[name]["rss_kb"] / 1024) for i, p in samples if p.get(name)]
+            ax.plot([i + 1 for i, _ in points], [m for _, m in points], marker=".", label=name)
+        ax.set_xlabel("throw")
+        ax.set_ylabel("resident memory, MB")
+        ax.set_ylim(bottom=0)
+        ax.legend(fontsize=8)
+        ax.set_title("Soak: node memory over consecutive throws")
+        fig.tight_layout()
+        fig.savefig(docs / "soak_memory.png", dpi=110)
+        plt.close(fig)
+        out += ["", "![node memory over the soak](soak_memory.png)"]
     return out
 
 
@@ -237,17 +293,11 @@ def full_stack_section(summary_path: Path) -> list[str]:
                    + (f"{rel['median']:.1f} / {rel['p95']:.1f} / {rel['max']:.1f}" if rel else "—") + " | "
                    + (f"{dec['median']:.0f} / {dec['p95']:.0f}" if dec else "—") + " | "
                    + (f"{cyc['median']:.1f}" if cyc else "—") + " |")
-    soak = summary.get("soak") or {}
-    if soak:
+    if summary.get("soak"):
         out += ["", f"Soak: the longest run of throws in one start of the node suite was {summary['soak_throws']} "
                 f"consecutive throws ({summary['node_suite_starts']} starts for the {summary['throws']} throws: the "
                 "evaluation was stopped and resumed). Per node over that run, first / last / max sample "
-                "(every 10th throw):", "",
-                "| node | RSS MB | threads | file descriptors |", "|---|---|---|---|"]
-        for name, f in soak.items():
-            out.append(f"| {name} | {f['rss_kb']['first'] / 1024:.0f} / {f['rss_kb']['last'] / 1024:.0f} / "
-                       f"{f['rss_kb']['max'] / 1024:.0f} | {f['threads']['first']} / {f['threads']['last']} / "
-                       f"{f['threads']['max']} | {f['fds']['first']} / {f['fds']['last']} / {f['fds']['max']} |")
+                "(every 10th throw):", "", *_process_table(summary["soak"])]
     out += ["", "Failure classes: tracking = no fresh basket/object when asked; grasp = nothing picked; "
             f"release_timing = a miss whose fingers opened more than {1000 * proto['timing_tolerance_s']:.0f} ms "
             "from the time the policy planned for (the randomised gripper latency vs the 20 ms it was trained "
