@@ -92,3 +92,5 @@ def test_perception_and_sim_restarts_are_survived(tmp_path):
         node.destroy_node()
         rclpy.try_shutdown(context=context)
         stack.stop()
+    for name in ("perception_node", "sim_node"):   # each log kept both starts
+        assert (tmp_path / f"{name}.log").read_text().count(" started: ") == 2

@@ -69,15 +69,20 @@ class Stack:
         self.log_dir.mkdir(parents=True, exist_ok=True)
         self.ros2 = ros2
         for package, executable, params in self.nodes:
-            self.processes.append((executable, self._spawn(package, executable, params, "w")))
+            self.processes.append((executable, self._spawn(package, executable, params)))
         return self
 
-    def _spawn(self, package, executable, params, mode):
+    def _spawn(self, package, executable, params):
         cmd = [self.ros2, "run", package, executable, "--ros-args", "--params-file", str(config_dir() / params)]
         for assignment in self.overrides.get(executable, []):
             cmd += ["-p", assignment]
-        log = open(self.log_dir / f"{executable}.log", mode)
-        return subprocess.Popen(cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT, preexec_fn=_default_signals)
+        # appended, never rewritten: a resumed evaluation keeps the logs of its earlier starts
+        with open(self.log_dir / f"{executable}.log", "a") as log:
+            log.write(f"=== {time.strftime('%Y-%m-%dT%H:%M:%SZ', time.gmtime())} started: {' '.join(cmd)}\n")
+            log.flush()
+            # the child has its own copy of the file; this process closes its own
+            return subprocess.Popen(cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT,
+                                    preexec_fn=_default_signals)
 
     def stop_node(self, name: str):
         """End one node (SIGINT, then SIGKILL after 10 s); fault injection."""
@@ -89,9 +94,9 @@ class Stack:
         raise KeyError(f"{name} is not running")
 
     def start_node(self, name: str):
-        """Start one node again (its log is appended to)."""
+        """Start one node again."""
         package, executable, params = next(n for n in self.nodes if n[1] == name)
-        self.processes.append((executable, self._spawn(package, executable, params, "a")))
+        self.processes.append((executable, self._spawn(package, executable, params)))
 
     def check(self):
         """Raise if a node has died (its log says why)."""
