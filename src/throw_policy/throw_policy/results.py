@@ -251,6 +251,10 @@ def soak_section(soak_dir: Path, docs: Path) -> list[str]:
         for name in samples[0][1]:
             points = [(i, p[name]["rss_kb"] / 1024) for i, p in samples if p.get(name)]
             ax.plot([i + 1 for i, _ in points], [m for _, m in points], marker=".", label=name)
+        for i in range(1, len(records)):   # policy_node loads that task's model here
+            if records[i]["task"] != records[i - 1]["task"]:
+                ax.axvline(i + 1, color="grey", lw=0.8, ls="--")
+                ax.text(i + 2, 20, f"Task {records[i]['task']}", fontsize=8, color="grey")
         ax.set_xlabel("throw")
         ax.set_ylabel("resident memory, MB")
         ax.set_ylim(bottom=0)
