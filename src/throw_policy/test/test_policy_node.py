@@ -139,7 +139,7 @@ def test_the_latest_world_model_is_used_without_asking_the_service(ros):
     # A loaded machine can take longer than 0.25 s from publish to request (CI did); within the limit
     # the latest is used, so the limit is widened here and the service's empty world shows any fallback.
     limit = node.get_parameter("max_world_model_age").value
-    node.set_parameters([Parameter("max_world_model_age", value=30.0)])
+    assert node.set_parameters([Parameter("max_world_model_age", value=10.0)])[0].successful
     try:
         obs, _ = env.reset(seed=5)
         w = env.world
