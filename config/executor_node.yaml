@@ -46,3 +46,9 @@ executor_node:
     # A moving basket predicted outside the throwing envelope (near the end of its path, before it
     # turns back) is asked about again, every decision_retry_wait, for this long.
     envelope_wait: 3.0            # s of sim time
+    # The release is stamped by the gripper latency measured at the grasp (the fingers' motion after
+    # the close, stamped gripper_command_lead ahead), so the fingers open when the policy planned for
+    # whatever this gripper's latency; off: by the latency the policy was trained with (20 ms).
+    gripper_latency_calibration: true
+    gripper_command_lead: 0.2     # s: more than this node's clock may lag the sim's (62 ms seen under load)
+    max_gripper_latency: 0.2      # s: a measurement above this is not trusted

@@ -35,6 +35,17 @@ def test_release_error_is_the_fingers_against_commanded_time_plus_the_episodes_l
     assert classify(record, TOLERANCE) == "release_timing"
 
 
+def test_with_a_measured_latency_the_deviation_is_against_the_planned_release():
+    attempt = thrown(100.0 - 0.03, 100.0 + 0.02 + 0.001, False)     # stamped 30 ms early for a 50 ms gripper
+    attempt.result.release_planned = to_time(100.02)                 # kernel start + t_r + trained 20 ms
+    attempt.result.gripper_latency_measured = 0.051
+    record = describe(attempt, {"randomization": {"open_latency": 0.05}}, TRAINED_LATENCY, LEAD_TIME)
+    assert record["release_deviation"] == pytest.approx(0.001)
+    assert record["release_error"] == pytest.approx(0.001)
+    assert record["gripper_latency_error"] == pytest.approx(0.001)
+    assert classify(record, TOLERANCE) == "parameters"
+
+
 def test_a_miss_released_on_time_is_a_parameters_failure_and_a_landing_a_success():
     truth = {"randomization": {"open_latency": 0.02}}
     assert classify(describe(thrown(100.0, 100.025, False), truth, TRAINED_LATENCY, LEAD_TIME), TOLERANCE) == "parameters"

@@ -95,10 +95,17 @@ def describe(attempt: Attempt, truth: dict, trained_latency: float, lead_time: f
     if attempt.status == "not_seen":
         return record
     result = attempt.result
+    thrown = result is not None and result.success
+    if thrown:
+        commanded = to_seconds(result.release_commanded)
+        # when the policy planned the fingers to open: kernel start + t_r + the trained latency
+        planned_stamp = getattr(result, "release_planned", None)
+        planned = to_seconds(planned_stamp) if planned_stamp is not None else 0.0
+        if planned <= 0.0:                        # an executor before release_planned: commanded + trained
+            planned = commanded + trained_latency
     # the window the policy predicted over: from the decision (or the refusals, late in the goal)
     # to the landing (or the goal's end)
-    thrown = result is not None and result.success
-    decided = to_seconds(result.release_commanded) - result.t_r - lead_time if thrown else attempt.done_time - 3.5
+    decided = planned - trained_latency - result.t_r - lead_time if thrown else attempt.done_time - 3.5
     window_end = attempt.done_time
     if result is not None and result.decision_latency > 0:
         record["decision_latency"] = result.decision_latency
@@ -107,15 +114,18 @@ def describe(attempt: Attempt, truth: dict, trained_latency: float, lead_time: f
                       cycle_sim=attempt.done_time - attempt.goal_time)
         if attempt.aiming_time is not None:   # the basket's trigger -> the kernel's start
             record["aiming_to_kernel"] = decided + lead_time - attempt.aiming_time
+        measured = getattr(result, "gripper_latency_measured", -1.0)
+        latency = draws.get("open_latency", trained_latency)
+        if measured >= 0.0:                       # the executor's measurement at the grasp vs the sim's draw
+            record.update(gripper_latency_measured=measured, gripper_latency_error=measured - latency)
         outcome = attempt.outcome
         if outcome is not None:
             window_end = outcome.release_time + max(0.0, outcome.flight_time)   # the landing
             record["category"] = outcome.category
-            commanded = to_seconds(result.release_commanded)
             # the sim's own timing: fingers vs commanded time + this episode's latency
-            record["release_error"] = outcome.release_time - commanded - draws.get("open_latency", trained_latency)
-            # what the policy met: fingers vs the time it planned for (trained latency)
-            record["release_deviation"] = outcome.release_time - commanded - trained_latency
+            record["release_error"] = outcome.release_time - commanded - latency
+            # what the policy met: fingers vs the time it planned for
+            record["release_deviation"] = outcome.release_time - planned
     if truth.get("basket"):
         record["basket_turned"] = basket_turned(truth["basket"], decided, window_end)
     return record
@@ -154,6 +164,11 @@ def summarise(records: list[dict], args) -> dict:
             "per_object": {o: sum(r["class"] == "success" for r in rows if r["object"] == o)
                            for o in sorted({r["object"] for r in rows})},
             "release_error_ms": _quantiles([1000 * d for d in deviations]),
+            # the fingers against the release the policy planned for (what gripper latency costs it)
+            "release_deviation_ms": _quantiles([1000 * abs(r["release_deviation"]) for r in thrown
+                                                if r.get("release_deviation") is not None]),
+            "gripper_latency_error_ms": _quantiles([1000 * abs(r["gripper_latency_error"]) for r in rows
+                                                    if r.get("gripper_latency_error") is not None]),
             "decision_latency_ms": _quantiles([1000 * d for d in latencies]),
             "cycle_sim_s": _quantiles(cycles),
         }
@@ -179,7 +194,9 @@ def summarise(records: list[dict], args) -> dict:
     return {"protocol": {"objects": args.objects, "per_object": args.per_object, "algo": args.algo,
                          "randomization": args.randomization, "image": [args.image_width, args.image_height],
                          "real_time_factor": args.rtf, "timing_tolerance_s": args.timing_tolerance,
-                         "seed": args.seed},
+                         "seed": args.seed,
+                         # per record: runs before the executor measured its gripper had none
+                         "latency_calibration": sorted({r.get("latency_calibration", False) for r in records})},
             "tasks": by_task, "throws": len(records), "soak": soak,
             "soak_throws": runs[longest] if runs else 0, "node_suite_starts": len(runs),
             "sim_controller": controller}
@@ -207,6 +224,8 @@ def main(argv=None) -> int:
                         help="s: a miss released further than this from the planned time is a timing failure")
     parser.add_argument("--out", default="results/stack")
     parser.add_argument("--seed", type=int, default=5000)
+    parser.add_argument("--no-latency-calibration", action="store_true",
+                        help="the executor stamps the release by the trained gripper latency, not the measured one")
     args = parser.parse_args(argv)
     if args.per_object < 1:
         parser.error("--per-object must be at least 1")
@@ -234,7 +253,8 @@ def main(argv=None) -> int:
     stack = Stack({"sim_node": [f"randomization:={args.randomization}", f"real_time_factor:={args.rtf}",
                                 f"image_width:={args.image_width}", f"image_height:={args.image_height}",
                                 f"object_set:={args.objects}", "basket_motion:=on_trigger"],
-                   "policy_node": [f"algo:={args.algo}", f"task:={todo[0][0]}"]},
+                   "policy_node": [f"algo:={args.algo}", f"task:={todo[0][0]}"],
+                   "executor_node": [f"gripper_latency_calibration:={str(not args.no_latency_calibration).lower()}"]},
                   log_dir=out / "logs", domain_id=domain)
     rclpy.init()
     node = rclpy.create_node("throw_evaluate")
@@ -265,7 +285,8 @@ def main(argv=None) -> int:
                     raise RuntimeError(f"policy_node did not load {args.algo} for task {task}: {refused}")
                 task_loaded = task
             wall = time.monotonic()
-            record = {"task": task, "object": name, "seed": seed, "stack_run": run}
+            record = {"task": task, "object": name, "seed": seed, "stack_run": run,
+                      "latency_calibration": not args.no_latency_calibration}
             attempt = commander.attempt(task, args.objects, seed, object_name=name)
             if attempt.status == "no_episode":
                 raise RuntimeError(f"episode refused: {attempt.message}")

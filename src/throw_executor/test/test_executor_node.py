@@ -48,7 +48,9 @@ def stack():
         Parameter("camera_rate", value=15.0), Parameter("real_time_factor", value=REAL_TIME_FACTOR)])
     perception = PerceptionNode(context=context, parameter_overrides=sim_time)
     policy = PolicyNode(context=context, parameter_overrides=sim_time + [Parameter("algo", value="analytic")])
-    executor_node = ExecutorNode(context=context, parameter_overrides=sim_time)
+    # Four nodes share this process's GIL: the executor's clock lags the sim's by up to 150 ms here
+    # (measured, see the print below), so the throw is stamped further ahead than the 0.1 s default.
+    executor_node = ExecutorNode(context=context, parameter_overrides=sim_time + [Parameter("start_margin", value=0.2)])
     probe = rclpy.create_node("probe", context=context)
     outcomes = []
     latched = QoSProfile(depth=100, reliability=QoSReliabilityPolicy.RELIABLE,
@@ -166,6 +168,17 @@ def assert_arm_still_and_object_held(sim):
 
 def test_one_throw_lands_in_a_static_basket(stack):
     sim, node = stack["sim"], stack["executor"]
+    # A slower gripper than the policy was trained with (20 ms): measured at the grasp, the release
+    # is stamped by it, so the fingers still open when the policy planned.
+    trained = sim.runner.nominal_gripper_latency
+    assert sim.set_parameters([Parameter("gripper_latency", value=0.045)])[0].successful
+    try:
+        _throw_into_a_static_basket(stack, sim, node)
+    finally:
+        sim.set_parameters([Parameter("gripper_latency", value=trained)])
+
+
+def _throw_into_a_static_basket(stack, sim, node):
     start_episode(stack, task=1, object_name="coke_can", seed=2, basket_position=(1.2, 0.1))
     assert wait_for(lambda: scene_seen(stack), 30.0), "perception never saw the basket and the can"
     stack["outcomes"].clear()
@@ -199,19 +212,23 @@ def test_one_throw_lands_in_a_static_basket(stack):
     assert len(throw) == 1 and throw[0][0] <= throw[0][1] + 1e-9, (t, stack["received"])
     assert t["kernel_start"] == pytest.approx(t["decision"] + node.lead_time)
     assert to_seconds(result.release_commanded) == pytest.approx(t["release_sent"])
-    release_error = outcome.release_time - t["kernel_start"] - result.t_r
-    latency = sim.runner.gripper_latency
-    print(f"\nthrow: {outcome.category}, release at kernel + {outcome.release_time - t['kernel_start']:.4f} s for "
-          f"t_r {result.t_r:.4f} s: {release_error * 1000:.1f} ms late ({(release_error - latency) * 1000:+.1f} ms "
-          f"beyond the {latency * 1000:.0f} ms gripper latency); trajectory received {1000 * (throw[0][1] - throw[0][0]):.1f} ms before its start; "
+    latency, measured, step = sim.runner.gripper_latency, result.gripper_latency_measured, sim.runner.world.dt
+    planned = to_seconds(result.release_planned)
+    print(f"\nthrow: {outcome.category}, fingers opened {1000 * (outcome.release_time - planned):+.1f} ms from the "
+          f"planned kernel + t_r + {1000 * node.trained_latency:.0f} ms (gripper {1000 * latency:.0f} ms, measured "
+          f"{1000 * measured:.1f} ms); trajectory received {1000 * (throw[0][1] - throw[0][0]):.1f} ms before its start; "
           f"decision latency {1000 * result.decision_latency:.1f} ms (sim); cycle "
           f"{t['home'] - t['accepted']:.2f} s sim, {wall:.1f} s wall")
-    # The open command is stamped kernel_start + t_r and the sim's gripper acts on it then: the
-    # fingers let go the gripper latency later (as in training), to the physics step, however late
-    # the clock reaches this process.
-    assert t["release_sent"] == pytest.approx(t["release_planned"])
-    step = sim.runner.world.dt
-    assert -1e-9 <= release_error - latency <= step + 1e-9
+    assert planned == pytest.approx(t["kernel_start"] + result.t_r + node.trained_latency)
+    # measured at the grasp to the physics step the sim acted on (it acts at the first step at or
+    # after stamp + latency)
+    assert latency - 1e-9 <= measured <= latency + step + 0.001
+    # The open is stamped planned - measured and the sim's gripper acts on it then, however late the
+    # clock reaches this process: the fingers let go the gripper's latency later, i.e. at the
+    # planned time to the physics step (and the measurement's quantisation).
+    assert t["release_sent"] == pytest.approx(planned - measured)
+    assert -1e-9 <= outcome.release_time - t["release_sent"] - latency <= step + 1e-9
+    assert abs(outcome.release_time - planned) <= step + 0.001
     assert outcome.success, f"{outcome.category}: landed {outcome.landing_point}, rest {outcome.final_position}"
 
 

@@ -44,6 +44,7 @@ from throw_sim.config import load_config
 from throw_sim.kernel import KernelParams, ThrowKernel
 from throw_sim.ros_time import to_duration, to_seconds, to_time
 
+from .latency import GripperLatencyProbe
 from .planning import Box, Held, MotionPlanner, ObjectView, PlanError, Settings, Trajectory
 from throw_sim.ros_main import spin_node
 
@@ -77,6 +78,11 @@ PARAMETERS = {
     "decision_retries": (5, "times a transient refusal of the policy is asked again", None),
     "decision_retry_wait": (0.1, "s of sim time before asking again", (0.0, 2.0)),
     "envelope_wait": (3.0, "s of sim time a basket predicted outside the envelope is waited for", (0.0, 30.0)),
+    "gripper_latency_calibration": (True, "stamp the release by the gripper latency measured at the grasp "
+                                          "(else by the one the policy was trained with)", None),
+    "gripper_command_lead": (0.2, "s the grasp's close is stamped ahead, so it arrives before its stamp and "
+                                  "the fingers are seen standing until it acts (the latency measurement)", (0.0, 1.0)),
+    "max_gripper_latency": (0.2, "s: a measured latency above this is not used (the trained one is)", (0.0, 1.0)),
 }
 # Refusals of the policy node that the next camera frame may lift (throw_policy.planner.Refusal reasons).
 TRANSIENT_REFUSALS = ("basket_not_tracked", "stale_world_model")
@@ -116,6 +122,11 @@ class ExecutorNode(Node):
         self.joint_names = list(self.cfg["robot"]["ur5e"]["joint_names"])
         # From the decision to the kernel's start: shared with the policy node (config/throw.yaml).
         self.lead_time = float(self.cfg["throw"]["stack"]["wind_up_time"])
+        # The open latency the policies were trained with: the release they planned is t_r after the
+        # kernel's start plus this (config/throw.yaml gripper.open_latency).
+        self.trained_latency = float(self.cfg["throw"]["gripper"]["open_latency"])
+        self.latency_probe: GripperLatencyProbe | None = None   # watching the fingers after a close
+        self.gripper_latency: float | None = None               # measured at the last grasp (s)
         self.group = ReentrantCallbackGroup()
         self.lock = threading.Lock()
         self.waits: list[_Wait] = []
@@ -193,6 +204,8 @@ class ExecutorNode(Node):
 
     def _on_joint_state(self, msg: JointState):
         self.joint_state, self.joint_state_time = msg, to_seconds(msg.header.stamp)
+        if self.latency_probe is not None:
+            self.latency_probe.add(self.joint_state_time, self._finger_opening())
         self._check_waits()
 
     def _on_watchdog(self):
@@ -380,8 +393,11 @@ class ExecutorNode(Node):
 
         # throwing: ONE trajectory, wind-up then kernel; the release from the clock callback
         self._feedback(goal_handle, phase, "throwing", 0.65)
-        timing.update(trajectory_start=start, kernel_start=kernel_start, release_planned=kernel_start + params.t_r)
-        sent = kernel_start + params.t_r   # the gripper's own latency, trained with, follows
+        # The policy planned the fingers to open t_r into the kernel plus the latency it was trained
+        # with; the open is stamped so that this gripper's measured latency ends there.
+        planned = kernel_start + params.t_r + self.trained_latency
+        sent = planned - self._release_latency()
+        timing.update(trajectory_start=start, kernel_start=kernel_start, release_planned=planned)
         self.clock_stats[:2] = [0, 0.0]
         wall = time.monotonic()
         await self._run(goal_handle, throw, stamp=start, message=message, release_at=sent)
@@ -392,7 +408,8 @@ class ExecutorNode(Node):
             self.holding = False
         self.release_scheduled = False
         timing["release_sent"] = sent
-        result.release_commanded = to_time(sent)
+        result.release_commanded, result.release_planned = to_time(sent), to_time(planned)
+        result.gripper_latency_measured = -1.0 if self.gripper_latency is None else float(self.gripper_latency)
 
         # returning
         self._feedback(goal_handle, phase, "returning", 0.9)
@@ -413,8 +430,19 @@ class ExecutorNode(Node):
         for leg in pick.approach:
             await self._move(goal_handle, planner, leg.name, leg.end, obstacle=obstacle)
         await self._move(goal_handle, planner, "descend", pick.grasp, obstacle=obstacle, low_tcp=True)
-        self._gripper(0.0)
-        await self._sleep(goal_handle, self._p("grasp_settle"))
+        # stamped a little ahead: the probe sees the fingers stand, then move when the command acts
+        lead = self._p("gripper_command_lead")
+        acts_at = max(self._now(), self.joint_state_time) + lead   # the newest sim time this node has seen
+        self.latency_probe = GripperLatencyProbe(acts_at)
+        self._gripper(0.0, at=acts_at)
+        try:
+            await self._sleep(goal_handle, lead + self._p("grasp_settle"))
+        finally:
+            probe, self.latency_probe = self.latency_probe, None
+        self.gripper_latency = probe.estimate
+        if probe.estimate is None:
+            self.get_logger().warning(f"the gripper latency was not measured at this grasp (no finger motion seen "
+                                      f"after {acts_at:.3f} s; last samples {probe.samples})")
         opening = self._finger_opening()
         if opening is None or opening < self._p("min_grasp_opening"):
             self._gripper(self._p("gripper_open"))
@@ -424,6 +452,17 @@ class ExecutorNode(Node):
         self._feedback(goal_handle, phase, "lifting", 0.35)
         await self._move(goal_handle, planner, "lift", pick.pre_grasp, held=pick.held, obstacle=obstacle,
                          low_tcp=True)
+
+    def _release_latency(self) -> float:
+        """The latency the release is stamped by: measured at the grasp when calibration is on."""
+        measured = self.gripper_latency
+        if not self._p("gripper_latency_calibration") or measured is None:
+            return self.trained_latency
+        if measured > self._p("max_gripper_latency"):
+            self.get_logger().warning(f"measured gripper latency {measured:.3f} s is above max_gripper_latency: "
+                                      f"the trained {self.trained_latency:.3f} s is used")
+            return self.trained_latency
+        return measured
 
     @staticmethod
     def _checked(function, what: str, *args, **kwargs):
