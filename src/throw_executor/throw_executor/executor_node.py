@@ -6,8 +6,9 @@ goes to the ready pose aimed at the target and asks the policy for the throw (/p
 kernel starts exactly the lead time (config/throw.yaml stack.wind_up_time, the policy's too) after
 that request, when the policy predicted the basket to be where it aimed: the wind-up and the kernel
 go out as ONE JointTrajectory stamped to start ``start_margin`` after the answer, and with it the
-gripper open command, stamped kernel_start + t_r: the sim's gripper acts on it then (to the physics
-step), however late this process gets the CPU. Then the arm goes home. Feedback names the
+gripper open command, stamped so that the fingers open at kernel_start + t_r + the trained latency
+(what the policy planned) given the latency measured at the grasp (latency.py): the sim's gripper
+acts on it then (to the physics step), however late this process gets the CPU. Then the arm goes home. Feedback names the
 phase: planning | grasping | lifting | aiming | throwing | returning. Publishes
 trajectory_msgs/JointTrajectory on /arm/joint_trajectory and GripperCommand on /gripper/command;
 reads /joint_states and /clock. A cancelled goal brings the arm to rest where it is (a trajectory
