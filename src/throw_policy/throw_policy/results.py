@@ -200,10 +200,17 @@ def full_stack_followups(results: Path) -> list[str]:
         proto = summary["protocol"]
         if not out:
             out = ["### Further full-stack runs (same protocol, same seeds)", "",
-                   "| run | policy | task | throws | success % | misses |", "|---|---|---|---|---|---|"]
+                   "Gripper latency calibration: the executor stamps the release by the latency it measured at "
+                   "the grasp instead of the trained 20 ms (README, executor_node). Release deviation: the fingers "
+                   "against the release the policy planned (kernel start + t_r + 20 ms).", "",
+                   "| run | policy | latency calibration | task | throws | success % | release deviation ms "
+                   "(median / p95) | misses |", "|---|---|---|---|---|---|---|---|"]
+        calibrated = "yes" if proto.get("latency_calibration") == [True] else "no"
         for task, row in sorted(summary["tasks"].items()):
-            out.append(f"| {path.parent.name} | {proto['algo']} | {task} | {row['throws']} | "
+            dev = row.get("release_deviation_ms")
+            out.append(f"| {path.parent.name} | {proto['algo']} | {calibrated} | {task} | {row['throws']} | "
                        f"{100 * row['success_rate']:.1f} | "
+                       + (f"{dev['median']:.1f} / {dev['p95']:.1f}" if dev else "—") + " | "
                        + ", ".join(f"{k} {v}" for k, v in row["failures"].items()) + " |")
     return out
 
@@ -289,12 +296,15 @@ def full_stack_section(summary_path: Path) -> list[str]:
         out.append(f"| {t} | {row['throws']} | {rate:.1f} | {PAPER_REAL_ROBOT[t]} | {STACK_GOALS[t]} | **{verdict}** | "
                    + " | ".join(str(row["failures"].get(f, 0)) for f in STACK_FAILURES) + " |")
     out += ["", "| task | per object (successes) | release error vs command + latency, ms (median / p95 / max) | "
+            "release deviation vs the policy's plan, ms (median / p95) | "
             "decision latency, ms of sim time (median / p95) | cycle per throw, s of sim time (median) |",
-            "|---|---|---|---|---|"]
+            "|---|---|---|---|---|---|"]
     for task, row in sorted(summary["tasks"].items()):
         rel, dec, cyc = row["release_error_ms"], row["decision_latency_ms"], row["cycle_sim_s"]
+        dev = row.get("release_deviation_ms")
         out.append(f"| {task} | " + ", ".join(f"{o} {n}" for o, n in row["per_object"].items()) + " | "
                    + (f"{rel['median']:.1f} / {rel['p95']:.1f} / {rel['max']:.1f}" if rel else "—") + " | "
+                   + (f"{dev['median']:.1f} / {dev['p95']:.1f}" if dev else "—") + " | "
                    + (f"{dec['median']:.0f} / {dec['p95']:.0f}" if dec else "—") + " | "
                    + (f"{cyc['median']:.1f}" if cyc else "—") + " |")
     if summary.get("soak"):
