@@ -241,7 +241,9 @@ def soak_section(soak_dir: Path, docs: Path) -> list[str]:
              f"**Incomplete or interrupted**: {summary['throws']} of {planned} throws, {starts} starts.")
     out += [f"`results/soak/`: {summary['throws']} throws in {starts} start{'s' if starts != 1 else ''} of the four "
             f"nodes (longest run {summary['soak_throws']} in a row), the full-stack protocol above with other seeds "
-            f"(`--seed {summary['protocol'].get('seed', '?')}`), so it is also a second sample of the U-R column: "
+            f"(`--seed {summary['protocol'].get('seed', '?')}`) and the executor's gripper latency calibration "
+            + ("on" if summary["protocol"].get("latency_calibration") == [True] else "off (it came later)")
+            + ", so it is also a second sample of that column: "
             + ", ".join(f"Task {t} {row['success']}/{row['throws']}" for t, row in sorted(summary["tasks"].items()))
             + f". {ended} sim_node's controller "
             f"(its `/diagnostics`): {controller.get('trajectories_played', 0)} trajectories played, "
@@ -285,7 +287,9 @@ def full_stack_section(summary_path: Path) -> list[str]:
             f"executor's own IK, grasp and release timing, the {proto['algo'].upper()} policy trained on clean sim "
             f"with seen objects. {proto['objects'].capitalize()} objects, {proto['per_object']} throws per object per "
             f"task, domain randomisation `{proto['randomization']}` (config/randomization.yaml) that training never "
-            "saw. A moving basket (Task 2) sets off as the arm aims and moves straight on.", "",
+            "saw. A moving basket (Task 2) sets off as the arm aims and moves straight on. The executor's gripper "
+            "latency calibration: " + ("on (the release stamped by the latency measured at the grasp)"
+                                       if proto.get("latency_calibration") == [True] else "off") + ".", "",
             "| task | throws | success % | paper real robot % | goal % | goal | "
             + " | ".join(STACK_FAILURES) + " |", "|---|---|---|---|---|---|" + "---|" * len(STACK_FAILURES)]
     for task, row in sorted(summary["tasks"].items()):
@@ -308,10 +312,12 @@ def full_stack_section(summary_path: Path) -> list[str]:
                    + (f"{dec['median']:.0f} / {dec['p95']:.0f}" if dec else "—") + " | "
                    + (f"{cyc['median']:.1f}" if cyc else "—") + " |")
     if summary.get("soak"):
+        starts = summary["node_suite_starts"]
         out += ["", f"Soak: the longest run of throws in one start of the node suite was {summary['soak_throws']} "
-                f"consecutive throws ({summary['node_suite_starts']} starts for the {summary['throws']} throws: the "
-                "evaluation was stopped and resumed). Per node over that run, first / last / max sample "
-                "(every 10th throw):", "", *_process_table(summary["soak"])]
+                "consecutive throws" + (f" ({starts} starts for the {summary['throws']} throws: the evaluation was "
+                                        "stopped and resumed)" if starts > 1 else "")
+                + ". Per node over that run, first / last / max sample (every 10th throw):", "",
+                *_process_table(summary["soak"])]
     out += ["", "Failure classes: tracking = no fresh basket/object when asked; grasp = nothing picked; "
             f"release_timing = a miss whose fingers opened more than {1000 * proto['timing_tolerance_s']:.0f} ms "
             "from the time the policy planned for (the randomised gripper latency vs the 20 ms it was trained "
