@@ -41,7 +41,9 @@ executor_node:
     service_timeout: 10.0         # s of wall time for /world_model and /plan_throw
     # A refusal the next camera frame may lift (basket_not_tracked: the basket missed in one frame;
     # stale_world_model) is asked again; each retry is a new decision, with its own lead time.
-    decision_retries: 5           # (also when a slow answer left too little of the lead time for the wind-up)
+    # A restarted perception_node takes DDS discovery (over 1.3 s seen in CI) to reach the policy.
+    transient_wait: 3.0           # s of sim time
+    decision_retries: 5           # times an answer that left too little of the lead time for the wind-up is asked again
     decision_retry_wait: 0.1      # s of sim time between the tries
     # A moving basket predicted outside the throwing envelope (near the end of its path, before it
     # turns back) is asked about again, every decision_retry_wait, for this long.

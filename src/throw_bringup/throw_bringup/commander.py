@@ -16,7 +16,7 @@ from std_srvs.srv import Trigger
 
 from throw_interfaces.action import ThrowObject
 from throw_interfaces.msg import ThrowOutcome
-from throw_interfaces.srv import GetWorldModel, StartEpisode
+from throw_interfaces.srv import GetWorldModel, PlanThrow, StartEpisode
 
 
 @dataclass
@@ -50,6 +50,7 @@ class ThrowCommander:
         self.executor = executor
         self.episode_client = node.create_client(StartEpisode, "/sim/start_episode")
         self.world_client = node.create_client(GetWorldModel, "/world_model")
+        self.plan_client = node.create_client(PlanThrow, "/plan_throw")
         self.throw_client = ActionClient(node, ThrowObject, "/throw_object")
         latched = QoSProfile(depth=100, reliability=QoSReliabilityPolicy.RELIABLE,
                              durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
@@ -130,6 +131,18 @@ class ThrowCommander:
                     return True
             self.spin_until(lambda: False, 0.2)
         return False
+
+    def wait_for_policy(self, timeout: float = 30.0) -> float | None:
+        """Until /plan_throw answers with a plan (the policy has a fresh world model): the wall
+        seconds that took, or None. Planning moves nothing."""
+        start, end = time.monotonic(), time.monotonic() + timeout
+        while time.monotonic() < end:
+            if self.plan_client.service_is_ready():
+                future = self.plan_client.call_async(PlanThrow.Request())
+                if self.spin_until(future.done, 5.0) and future.result().success:
+                    return time.monotonic() - start
+            self.spin_until(lambda: False, 0.1)
+        return None
 
     def throw(self, object_id: int = 0, target_id: int = 0, timeout: float = 120.0):
         """Send a ThrowObject goal and wait for its result (None if it was rejected)."""

@@ -71,9 +71,12 @@ class Faults:
                           and ("stale" in message or "world_model" in message or "/world_model" in message))
         self.stack.start_node("perception_node")
         recovered = self.c.wait_for_scene(timeout=60.0)
+        # how long until the policy has the restarted perception's world model (DDS discovery)
+        policy_back = self.c.wait_for_policy() if recovered else None
         after = self.judged(self.c.throw_and_wait(episode)) if recovered else "perception did not come back"
         return {"survived": bool(refused_safely and arm_still and after == "success"), "during": message,
-                "arm_still_after_abort": arm_still, "perception_back": recovered, "next_throw": after}
+                "arm_still_after_abort": arm_still, "perception_back": recovered,
+                "policy_back_after_s": policy_back, "next_throw": after}
 
     def sim_restart(self, seed: int) -> dict:
         self.stack.stop_node("sim_node")

@@ -76,7 +76,9 @@ PARAMETERS = {
     "motion_timeout": (2.0, "s of sim time after a move's planned end before it has failed", (0.1, 30.0)),
     "stop_time": (0.2, "s in which a cancelled goal brings the arm to rest", (0.05, 2.0)),
     "service_timeout": (10.0, "s of wall time for /world_model and /plan_throw", (0.1, 120.0)),
-    "decision_retries": (5, "times a transient refusal of the policy is asked again", None),
+"decision_retries": (5, "times an answer too late for the wind-up is asked again", None),
+    "transient_wait": (3.0, "s of sim time a transient refusal of the policy (basket missed, world model late) is "
+                            "asked again for", (0.0, 30.0)),
     "decision_retry_wait": (0.1, "s of sim time before asking again", (0.0, 2.0)),
     "envelope_wait": (3.0, "s of sim time a basket predicted outside the envelope is waited for", (0.0, 30.0)),
     "gripper_latency_calibration": (True, "stamp the release by the gripper latency measured at the grasp "
@@ -562,20 +564,21 @@ class ExecutorNode(Node):
         return msg
 
     async def _decide(self, goal_handle, request):
-        """Ask the policy; a transient refusal (basket missed in a frame, world model late) is asked
-        again, up to ``decision_retries`` times; a basket predicted outside the throwing envelope
+        """Ask the policy; a transient refusal (basket missed in a frame, world model late: also while
+        a restarted perception_node is being discovered) is asked again for up to ``transient_wait``
+        s; a basket predicted outside the throwing envelope
         (a moving one turns back at the end of its path) is asked about again for up to
         ``envelope_wait`` s. Returns (plan, request time, answer time)."""
         plan_request = PlanThrow.Request(object_id=int(request.object_id), target_id=int(request.target_id))
-        transient, first = 0, self._now()
+        first = self._now()
         while True:
             t_request = self._now()
             plan = await self._call(goal_handle, self.plan_client, plan_request, "/plan_throw")
             t_answer = self._now()
             if plan.success:
                 return plan, t_request, t_answer
-            if plan.message.startswith(TRANSIENT_REFUSALS) and transient < self._p("decision_retries"):
-                transient += 1
+            if plan.message.startswith(TRANSIENT_REFUSALS) and t_answer - first < self._p("transient_wait"):
+                pass
             elif not (plan.message.startswith("outside_envelope") and t_answer - first < self._p("envelope_wait")):
                 break
             self.get_logger().info(f"policy refused ({plan.message}): asking again")
