@@ -12,7 +12,9 @@ TRAINED_LATENCY, LEAD_TIME, TOLERANCE = 0.02, 1.5, 0.02
 
 
 def thrown(release_commanded: float, opened: float, success: bool, t_r: float = 0.4):
+    """A throw by an executor without latency calibration: planned = commanded + the trained latency."""
     result = SimpleNamespace(success=True, message="thrown", release_commanded=to_time(release_commanded),
+                             release_planned=to_time(release_commanded + TRAINED_LATENCY), gripper_latency_measured=-1.0,
                              t_r=t_r, j_i=0.1, j_f=-0.2, tau=0.6, pan=0.0, decision_latency=0.002)
     outcome = SimpleNamespace(success=success, category="success" if success else "short",
                               release_time=opened, flight_time=0.5)

@@ -95,26 +95,20 @@ def describe(attempt: Attempt, truth: dict, trained_latency: float, lead_time: f
     if attempt.status == "not_seen":
         return record
     result = attempt.result
-    thrown = result is not None and result.success
-    if thrown:
-        commanded = to_seconds(result.release_commanded)
-        # when the policy planned the fingers to open: kernel start + t_r + the trained latency
-        planned_stamp = getattr(result, "release_planned", None)
-        planned = to_seconds(planned_stamp) if planned_stamp is not None else 0.0
-        if planned <= 0.0:                        # an executor before release_planned: commanded + trained
-            planned = commanded + trained_latency
     # the window the policy predicted over: from the decision (or the refusals, late in the goal)
     # to the landing (or the goal's end)
-    decided = planned - trained_latency - result.t_r - lead_time if thrown else attempt.done_time - 3.5
-    window_end = attempt.done_time
+    decided, window_end = attempt.done_time - 3.5, attempt.done_time
     if result is not None and result.decision_latency > 0:
         record["decision_latency"] = result.decision_latency
-    if thrown:
+    if result is not None and result.success:
+        commanded = to_seconds(result.release_commanded)
+        planned = to_seconds(result.release_planned)   # kernel start + t_r + the trained latency
+        decided = planned - trained_latency - result.t_r - lead_time
         record.update(params=[result.j_i, result.j_f, result.tau, result.t_r, result.pan],
                       cycle_sim=attempt.done_time - attempt.goal_time)
         if attempt.aiming_time is not None:   # the basket's trigger -> the kernel's start
             record["aiming_to_kernel"] = decided + lead_time - attempt.aiming_time
-        measured = getattr(result, "gripper_latency_measured", -1.0)
+        measured = result.gripper_latency_measured
         latency = draws.get("open_latency", trained_latency)
         if measured >= 0.0:                       # the executor's measurement at the grasp vs the sim's draw
             record.update(gripper_latency_measured=measured, gripper_latency_error=measured - latency)
