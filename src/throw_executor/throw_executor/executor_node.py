@@ -76,7 +76,7 @@ PARAMETERS = {
     "motion_timeout": (2.0, "s of sim time after a move's planned end before it has failed", (0.1, 30.0)),
     "stop_time": (0.2, "s in which a cancelled goal brings the arm to rest", (0.05, 2.0)),
     "service_timeout": (10.0, "s of wall time for /world_model and /plan_throw", (0.1, 120.0)),
-"decision_retries": (5, "times an answer too late for the wind-up is asked again", None),
+    "decision_retries": (5, "times an answer too late for the wind-up is asked again", None),
     "transient_wait": (3.0, "s of sim time a transient refusal of the policy (basket missed, world model late) is "
                             "asked again for", (0.0, 30.0)),
     "decision_retry_wait": (0.1, "s of sim time before asking again", (0.0, 2.0)),
@@ -87,8 +87,11 @@ PARAMETERS = {
                                   "the fingers are seen standing until it acts (the latency measurement)", (0.0, 1.0)),
     "max_gripper_latency": (0.2, "s: a measured latency above this is not used (the trained one is)", (0.0, 1.0)),
 }
-# Refusals of the policy node that the next camera frame may lift (throw_policy.planner.Refusal reasons).
-TRANSIENT_REFUSALS = ("basket_not_tracked", "stale_world_model")
+# Refusals of the policy node (throw_policy.planner.Refusal reasons) that time may lift, and the
+# parameter saying for how long they are asked again: the next camera frames (a basket missed, a
+# world model late or a restarted perception being discovered), a moving basket coming back.
+RETRIED_REFUSALS = {"basket_not_tracked": "transient_wait", "stale_world_model": "transient_wait",
+                    "outside_envelope": "envelope_wait"}
 
 
 class Stop(Exception):
@@ -577,9 +580,8 @@ class ExecutorNode(Node):
             t_answer = self._now()
             if plan.success:
                 return plan, t_request, t_answer
-            if plan.message.startswith(TRANSIENT_REFUSALS) and t_answer - first < self._p("transient_wait"):
-                pass
-            elif not (plan.message.startswith("outside_envelope") and t_answer - first < self._p("envelope_wait")):
+            wait = next((w for reason, w in RETRIED_REFUSALS.items() if plan.message.startswith(reason)), None)
+            if wait is None or t_answer - first >= self._p(wait):
                 break
             self.get_logger().info(f"policy refused ({plan.message}): asking again")
             await self._sleep(goal_handle, self._p("decision_retry_wait"))
