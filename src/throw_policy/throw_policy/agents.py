@@ -15,7 +15,17 @@ from throw_core.state import OBJECT_AWARE_STATE_SIZE, STATE_SIZE
 
 from .residual import ResidualPhysics
 
-LEARNED = ("sac", "sac_dr", "ddpg", "bc", "residual", "multitask", "sac_objects", "sac_motion")
+LEARNED = (
+    "sac",
+    "sac_dr",
+    "ddpg",
+    "bc",
+    "residual",
+    "multitask",
+    "sac_objects",
+    "sac_objects_distilled",
+    "sac_motion",
+)
 ALGOS = LEARNED + ("analytic",)
 SB3_CLASS = {
     "sac": SAC,
@@ -25,13 +35,16 @@ SB3_CLASS = {
     "residual": SAC,
     "multitask": SAC,
     "sac_objects": SAC,
+    "sac_objects_distilled": SAC,
     "sac_motion": SAC,
 }
 # sac_dr: SAC trained with the "objects" domain randomisation (config/randomization.yaml);
 # sac_objects: SAC on the object-aware state, trained with what the full stack varies ("stack").
 DEFAULT_RANDOMIZATION = {"sac_dr": "objects", "sac_objects": "stack"}
+# sac_objects_distilled: sac_objects' actor regressed on the throws a search found where it
+# missed (throw_policy.distill); made by distill, not train.
 # the object-aware state (throw_core.state.OBJECT_AWARE_STATE_SIZE); the others read the paper's
-OBJECT_AWARE = ("sac_objects",)
+OBJECT_AWARE = ("sac_objects", "sac_objects_distilled")
 # what an algorithm trains on when no --objects is given
 DEFAULT_OBJECTS = {"sac_objects": "procedural+seen"}
 # sac_motion: SAC on the paper's state, its Task 2 basket moving as the motion models say (each

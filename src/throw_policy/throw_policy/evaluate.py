@@ -1,6 +1,6 @@
 """Evaluate a controller: success rate per object, failure breakdown, JSON.
 
-    python -m throw_policy.evaluate --algo {sac,ddpg,bc,residual,multitask,sac_objects,analytic}
+    python -m throw_policy.evaluate --algo ALGO (one of throw_policy.agents.ALGOS)
         --task {1,2,3} [--objects seen|unseen|procedural_test|PATH] [--episodes-per-object 100]
         [--seed 0] [--json OUT] [--model DIR] [--basket-motion straight|back_and_forth|hand]
 
@@ -9,8 +9,9 @@ config/basket_motion.yaml): straight (the default, as in training), back_and_for
 person pushing it: stops, turns, speed changes). Each seed gives the same start and velocity
 whatever the motion.
 
-``sac_objects`` reads the object-aware state (the env measures the held object's features);
-objects with a ``shape_class`` (the procedural sets) are also summarised per class.
+``sac_objects`` and ``sac_objects_distilled`` read the object-aware state (the env measures the
+held object's features); objects with a ``shape_class`` (the procedural sets) are also
+summarised per class.
 
 Every object gets the same seeds whatever the algorithm, so rows of the results table are
 paired comparisons. Ground truth (the sim's outcome) is read here and only here.
