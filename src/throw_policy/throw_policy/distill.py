@@ -12,8 +12,8 @@ apart from the evaluation's) with the policy's action on ``--copies`` copies of 
 true one and others whose friction, restitution and rolling friction are drawn anew
 (``oracle.hidden_physics``), because no sensor gives those before the throw. Where the policy
 does not land every copy, actions about its own (then across the whole box) are tried until one
-does; the label is the best found (the policy's own when nothing beats it). Labels are written
-every ``--checkpoint`` scenes and a run resumes from them.
+does, the nearest first; the label is the best found (the policy's own when nothing beats it).
+Labels are written every 250 scenes and a run resumes from them.
 
 ``fit`` regresses the actor's deterministic action on the labels (every scene: the ones the
 policy already lands keep it where it is) and writes a model the policy node and
@@ -83,9 +83,10 @@ def label_scene(env, controller, seed, rng, copies_n, local, random, std):
     best, best_score = first, first_score
     if first_score < copies_n:
         low, high = env.action_space.low, env.action_space.high
-        tried = [
-            np.clip(first + rng.normal(0.0, std, first.shape), low, high) for _ in range(local)
-        ]
+        # nearest first (rings of growing spread up to ``std``), so that the label is the
+        # smallest change that lands: nearby scenes then get consistent labels to regress on
+        spreads = np.linspace(std / local, std, local) if local else []
+        tried = [np.clip(first + rng.normal(0.0, s, first.shape), low, high) for s in spreads]
         tried += [rng.uniform(low, high) for _ in range(random)]
         for action in tried:
             score = _score(env, seed, name, copies, action)
@@ -105,7 +106,7 @@ def label(
     copies: int = 3,
     local: int = 24,
     random: int = 16,
-    std: float = 0.15,
+    std: float = 0.3,
     checkpoint: int = 250,
     seed_base: int = LABEL_SEED_BASE,
     progress: bool = True,
@@ -247,6 +248,7 @@ def main(argv=None) -> int:
     lab.add_argument("--copies", type=int, default=3)
     lab.add_argument("--local", type=int, default=24)
     lab.add_argument("--random", type=int, default=16)
+    lab.add_argument("--std", type=float, default=0.3, help="the widest ring about the policy's")
     lab.add_argument("--seed-base", type=int, default=LABEL_SEED_BASE)
     fit_cmd = sub.add_parser("fit", help="regress the actor on the labels")
     fit_cmd.add_argument("--task", type=int, required=True, choices=(1, 2, 3))
@@ -267,6 +269,7 @@ def main(argv=None) -> int:
             args.copies,
             args.local,
             args.random,
+            args.std,
             seed_base=args.seed_base,
         )
     else:

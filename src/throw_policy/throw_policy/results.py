@@ -21,12 +21,13 @@ from pathlib import Path
 
 from throw_core.config import source_workspace
 
-from .agents import default_model_dir
+from .agents import OBJECT_AWARE, default_model_dir
 from .evaluate import FAILURES, evaluate
 
 ROWS = (
     "sac",
     "sac_objects",
+    "sac_objects_distilled",
     "sac_dr",
     "sac_motion",
     "ddpg",
@@ -38,6 +39,7 @@ ROWS = (
 ROW_NAMES = {
     "sac": "SAC",
     "sac_objects": "SAC, object-aware (+ size, grasp width, mass; procedural objects)",
+    "sac_objects_distilled": "SAC, object-aware, search-distilled (throw_policy.distill)",
     "sac_dr": "SAC + randomisation (T2: physics, latency, basket speed; T3: physics)",
     "sac_motion": "SAC + basket motion models (T2: straight, back-and-forth, hand baskets)",
     "ddpg": "DDPG",
@@ -54,7 +56,7 @@ PAPER = {
 SETS = (("seen", "S-S"), ("unseen", "U-S"))
 # The held-out procedural objects (config/objects_procedural_test.yaml, 200 objects): these rows,
 # this many throws per object (2000 per task).
-PROCEDURAL_ROWS = ("sac", "sac_objects", "residual", "analytic")
+PROCEDURAL_ROWS = ("sac", "sac_objects", "sac_objects_distilled", "residual", "analytic")
 PROCEDURAL_EPISODES = 10
 
 
@@ -572,23 +574,24 @@ def goals_and_verdict(cells: dict, curves: dict) -> list[str]:
             f"**{'met' if first is not None and first <= 10000 else 'not met'}** (the learning "
             f"curve first reached 90% at {first} throws; the paper trained 50k)."
         )
-    aware = [cells.get(("sac_objects", t, s)) for t in (1, 2, 3) for s, _ in SETS]
-    if all(aware):
-        unseen = min(cells[("sac_objects", t, "unseen")]["success_rate"] for t in (1, 2, 3))
-        seen = min(cells[("sac_objects", t, "seen")]["success_rate"] for t in (1, 2, 3))
-        out.append(
-            f"- Object-aware SAC >= 97% on every unseen cell: "
-            f"**{'met' if unseen >= 0.97 else 'not met'}** (lowest {100 * unseen:.1f}%); no seen "
-            f"cell below 99%: **{'met' if seen >= 0.99 else 'not met'}** (lowest "
-            f"{100 * seen:.1f}%)."
-        )
-    proc = [cells.get(("sac_objects", t, "procedural_test")) for t in (1, 2, 3)]
-    if all(proc):
-        low = min(r["success_rate"] for r in proc)
-        out.append(
-            f"- Object-aware SAC >= 95% per task on the held-out procedural set: "
-            f"**{'met' if low >= 0.95 else 'not met'}** (lowest {100 * low:.1f}%)."
-        )
+    for algo in OBJECT_AWARE:
+        name = ROW_NAMES[algo].split(" (")[0]
+        if all((algo, t, s) in cells for t in (1, 2, 3) for s, _ in SETS):
+            unseen = min(cells[(algo, t, "unseen")]["success_rate"] for t in (1, 2, 3))
+            seen = min(cells[(algo, t, "seen")]["success_rate"] for t in (1, 2, 3))
+            out.append(
+                f"- {name} >= 97% on every unseen cell: "
+                f"**{'met' if unseen >= 0.97 else 'not met'}** (lowest {100 * unseen:.1f}%); no "
+                f"seen cell below 99%: **{'met' if seen >= 0.99 else 'not met'}** (lowest "
+                f"{100 * seen:.1f}%)."
+            )
+        proc = [cells.get((algo, t, "procedural_test")) for t in (1, 2, 3)]
+        if all(proc):
+            low = min(r["success_rate"] for r in proc)
+            out.append(
+                f"- {name} >= 95% per task on the held-out procedural set: "
+                f"**{'met' if low >= 0.95 else 'not met'}** (lowest {100 * low:.1f}%)."
+            )
     out += ["", "## Which is best", ""]
     means = {}
     for algo in ROWS:
