@@ -71,8 +71,15 @@ def _score(env, seed, name, copies, action, need_first: bool = True) -> int:
     return landed
 
 
-def label_scene(env, controller, seed, rng, copies_n, local, random, std):
-    """One scene's (state, policy action, label, policy's score, label's score, throws)."""
+def label_scene(env, controller, seed, rng, copies_n, local, random, std, rule="nearest"):
+    """One scene's (state, policy action, label, policy's score, label's score, throws).
+
+    ``rule`` nearest: the first candidate, nearest first, that lands every copy (else the best).
+    elite: ``local`` candidates about the policy's (spread ``std``) each scored on every copy;
+    the label is the policy's action moved to the mean of those that beat it, weighted by how
+    many copies more they land -- a smoothed step up the landing rate, consistent between nearby
+    scenes where a lucky single candidate is not (then the best candidate if that step is no
+    better)."""
     obs, info = env.reset(seed=seed)
     name = info["episode"]["object_name"]
     spec = env.objects[name]
@@ -81,20 +88,37 @@ def label_scene(env, controller, seed, rng, copies_n, local, random, std):
     first_score = _score(env, seed, name, copies, first, need_first=False)
     throws = copies_n
     best, best_score = first, first_score
-    if first_score < copies_n:
-        low, high = env.action_space.low, env.action_space.high
-        # nearest first (rings of growing spread up to ``std``), so that the label is the
-        # smallest change that lands: nearby scenes then get consistent labels to regress on
-        spreads = np.linspace(std / local, std, local) if local else []
-        tried = [np.clip(first + rng.normal(0.0, s, first.shape), low, high) for s in spreads]
-        tried += [rng.uniform(low, high) for _ in range(random)]
-        for action in tried:
-            score = _score(env, seed, name, copies, action)
-            throws += 1 if score == 0 else copies_n
-            if score > best_score:
-                best, best_score = action, score
-            if best_score == copies_n:
-                break
+    if first_score == copies_n:
+        return obs, first, best, first_score, best_score, throws
+    low, high = env.action_space.low, env.action_space.high
+    if rule == "elite":
+        tried = [
+            np.clip(first + rng.normal(0.0, std, first.shape), low, high) for _ in range(local)
+        ]
+        scores = np.array([_score(env, seed, name, copies, a, need_first=False) for a in tried])
+        throws += len(tried) * copies_n
+        gain = np.maximum(0.0, scores - first_score)
+        if gain.sum() > 0:
+            step = first + (gain[:, None] * (np.asarray(tried) - first)).sum(0) / gain.sum()
+            step_score = _score(env, seed, name, copies, step, need_first=False)
+            throws += copies_n
+            top = int(np.argmax(scores))
+            best, best_score = (
+                (step, step_score) if step_score >= scores[top] else (tried[top], scores[top])
+            )
+        return obs, first, best, first_score, best_score, throws
+    # nearest first (rings of growing spread up to ``std``), so that the label is the
+    # smallest change that lands
+    spreads = np.linspace(std / local, std, local) if local else []
+    tried = [np.clip(first + rng.normal(0.0, s, first.shape), low, high) for s in spreads]
+    tried += [rng.uniform(low, high) for _ in range(random)]
+    for action in tried:
+        score = _score(env, seed, name, copies, action)
+        throws += 1 if score == 0 else copies_n
+        if score > best_score:
+            best, best_score = action, score
+        if best_score == copies_n:
+            break
     return obs, first, best, first_score, best_score, throws
 
 
@@ -110,6 +134,7 @@ def label(
     checkpoint: int = 250,
     seed_base: int = LABEL_SEED_BASE,
     progress: bool = True,
+    rule: str = "nearest",
 ) -> dict:
     """Label ``scenes`` training scenes of ``task`` into ``out``/labels.npz (resuming)."""
     cfg = load_config()
@@ -138,7 +163,7 @@ def label(
     )
     started = time.time()
     for i in range(done, scenes):
-        found = label_scene(env, controller, seed_base + i, rng, copies, local, random, std)
+        found = label_scene(env, controller, seed_base + i, rng, copies, local, random, std, rule)
         for key, value in zip(rows, found):
             rows[key].append(value)
         bar.update()
@@ -154,7 +179,7 @@ def label(
         "task": task,
         "scenes": scenes,
         "copies": copies,
-        "search": {"local": local, "random": random, "std": std},
+        "search": {"rule": rule, "local": local, "random": random, "std": std},
         "source_model": str(model_dir or default_model_dir(SOURCE_ALGO, task)),
         "policy_lands_all_copies": float(np.mean(first_score == copies)),
         "label_lands_all_copies": float(np.mean(label_score == copies)),
@@ -250,6 +275,7 @@ def main(argv=None) -> int:
     lab.add_argument("--random", type=int, default=16)
     lab.add_argument("--std", type=float, default=0.3, help="the widest ring about the policy's")
     lab.add_argument("--seed-base", type=int, default=LABEL_SEED_BASE)
+    lab.add_argument("--rule", choices=("nearest", "elite"), default="nearest")
     fit_cmd = sub.add_parser("fit", help="regress the actor on the labels")
     fit_cmd.add_argument("--task", type=int, required=True, choices=(1, 2, 3))
     fit_cmd.add_argument("--data", type=Path, nargs="+", required=True)
@@ -271,6 +297,7 @@ def main(argv=None) -> int:
             args.random,
             args.std,
             seed_base=args.seed_base,
+            rule=args.rule,
         )
     else:
         result = fit(
