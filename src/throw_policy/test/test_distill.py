@@ -120,3 +120,25 @@ def test_the_fit_moves_the_actor_to_the_labels_and_writes_a_loadable_model(tmp_p
     assert card["algorithm"] == "sac_objects_distilled" and card["relabelled_scenes"] == 64
     assert card["distilled_from"] == default_model_dir("sac_objects", 1).name
     env.close()
+
+
+def test_the_elite_rule_steps_toward_the_candidates_that_land_more(env):
+    from throw_policy.oracle import search
+
+    seed = distill.LABEL_SEED_BASE + 11
+    name = env.reset(seed=seed)[1]["episode"]["object_name"]
+    _, landing = search(env, seed, np.zeros(4), np.random.default_rng(0), 60, 0, 0.1)
+    assert landing is not None
+    # a policy that throws a little off a landing throw: the search about it finds better
+    rng = np.random.default_rng(1)
+    for shift in rng.normal(0.0, 0.12, (20, 4)):
+        off = np.clip(landing + shift, -1, 1)
+        if not distill._throw(env, seed, name, env.objects[name], off):
+            break
+    else:
+        pytest.fail("no nearby action misses: pick another scene")
+    obs, first, label, first_score, label_score, throws = distill.label_scene(
+        env, Constant(off), seed, rng, copies_n=2, local=16, random=0, std=0.15, rule="elite"
+    )
+    assert throws == 2 + 16 * 2 + 2  # the policy's, every candidate and the step, on both copies
+    assert label_score > first_score and np.all(np.abs(label) <= 1.0)
