@@ -123,3 +123,12 @@ def test_entries_without_the_optional_keys_stay_as_they_were(tmp_path):
     # the catalog's entries (and so the env hash on the shipped model cards) do not change
     entry = load_objects(config_dir() / "objects.yaml")["peach"]
     assert "rolling_friction" not in entry and "shape_class" not in entry
+
+
+def test_the_full_stack_procedural_objects_are_the_first_of_the_held_out_set():
+    from throw_core.config import config_dir
+
+    stack = load_objects(config_dir() / "objects_procedural_stack.yaml")
+    test = select_objects({}, "procedural_test")
+    assert len(stack) == 20 and list(stack) == list(test)[:20]
+    assert all(stack[name] == test[name] for name in stack)
