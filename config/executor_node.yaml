@@ -144,3 +144,7 @@ executor_node:
     # ends it slowed to fit: min_wrench_samples at sim_node's 120 Hz take 0.83 s; 1.0 s gives 120
     # (the fast moves alone would leave a kept object's move to the ready pose at ~0.7 s).
     min_weighing_time: 1.0
+    # s: when the window's samples were still too few (a busy host lost them: 3 of 100 throws
+    # of a loaded run), the object is weighed again standing at the ready pose this long (120
+    # samples at sim_node's 120 Hz, 500 at a UR's), not sent unmeasured; 0: not weighed again.
+    rest_weighing_time: 1.0

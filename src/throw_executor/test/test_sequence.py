@@ -739,6 +739,35 @@ def test_without_a_wrench_the_held_mass_is_sent_as_not_measured():
     assert outcome.success and robot.plan_measured[0].held_mass is None
 
 
+@pytest.mark.parametrize("rest", [1.0, 0.0])
+def test_a_move_whose_samples_were_too_few_is_weighed_again_at_rest(rest):
+    """3 of 100 throws of a loaded full-stack run lost so many samples that the mass went
+    unmeasured and the object-aware policy refused: the object is weighed again standing."""
+    mass = 0.35
+    robot = WeighingRobot(mass, seed=3)
+    robot.decisions = [decision()]
+    # the sensor silent for the first 0.7 s of the move to the ready pose
+    robot.events.append(
+        (
+            lambda r: r.motion is not None and r.motion[2] in TO_READY,
+            lambda r: setattr(r, "silent", (r.t, r.t + 0.7)),
+        )
+    )
+    outcome, seq, _ = run(robot, min_wrench_samples=60, rest_weighing_time=rest)
+    assert outcome.success, outcome.message
+    (measured,) = robot.plan_measured
+    if rest == 0.0:  # not weighed again: sent as not measured, as before
+        assert measured.held_mass is None and "rest_weighing" not in seq.timing
+        return
+    assert seq.timing["rest_weighing"] == pytest.approx(rest, abs=2 * DT)
+    samples = seq.timing["wrench_samples"]
+    assert samples == pytest.approx(rest / DT, abs=2)  # the rest's, not the move's
+    assert measured.held_mass == pytest.approx(mass, abs=4 * _mass_sigma(samples))
+    # the decision waited for it: asked for after the rest at the ready pose
+    assert robot.plan_requests[0] - seq.timing["ready"] >= -1e-9
+    assert seq.timing["ready"] - seq.timing["grasped"] >= rest
+
+
 @pytest.mark.parametrize("silent_after", [0.05, 0.4])
 def test_wrench_samples_lost_while_the_arm_accelerates_cost_samples_not_accuracy(silent_after):
     """A busy subscriber loses samples (CI saw 0.35 s): the holes are bridged with the tool's

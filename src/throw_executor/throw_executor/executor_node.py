@@ -244,6 +244,12 @@ SPECS: dict[str, Spec] = {
         100000,
         integer=True,
     ),
+    "rest_weighing_time": Spec(
+        "s of sim time the held object is weighed again standing at the ready pose when the "
+        "move's window had fewer than min_wrench_samples (0: not weighed again)",
+        0.0,
+        5.0,
+    ),
 }
 WATCHDOG_PERIOD = {True: 0.05, False: 0.005}  # s of wall time, on sim time / off it
 

@@ -485,7 +485,7 @@ class ThrowSequence:
                 minimum=self.param("min_weighing_time") if last else None,
             )
         if self._weighing is not None:
-            self._finish_weighing()  # arrived at the ready pose, at rest
+            await self._finish_weighing()  # arrived at the ready pose
         timing["ready"] = self.robot.now()
         self._log_measured()
         retries = int(self.param("decision_retries"))
@@ -646,12 +646,35 @@ class ThrowSequence:
         self.robot.start_wrench_record()
         self._weighing = self.robot.now()
 
-    def _finish_weighing(self) -> None:
+    async def _finish_weighing(self) -> None:
         """End the window at the arrival at the ready pose: the held mass, or a warning why it
-        was not measured (the request then says so)."""
+        was not measured (the request then says so). A window whose samples were too few (lost
+        by a busy host) is weighed again at rest there, for ``rest_weighing_time``."""
         record = self.robot.stop_wrench_record()
         start, self._weighing = self._weighing, None
-        estimate = estimate_held_mass(
+        estimate = self._estimate_mass(record, start)
+        rest = float(self.param("rest_weighing_time"))
+        if estimate.mass is None and record.forces and rest > 0:
+            self.log(
+                "warning",
+                f"held mass not measured over the move ({estimate.why}): "
+                f"weighing it {rest:.1f} s at rest",
+            )
+            self.robot.start_wrench_record()
+            begin = self.robot.now()
+            await self._wait(lambda: False, begin + rest, self._wall_timeout(rest))
+            estimate = self._estimate_mass(self.robot.stop_wrench_record(), begin)
+            self.timing["rest_weighing"] = self.robot.now() - begin
+        if estimate.mass is None:
+            self.log("warning", f"held mass not measured: {estimate.why}")
+            return
+        self.measured.held_mass = estimate.mass
+        self.timing["wrench_samples"] = estimate.samples
+        # s of the move its holes left without a sample (bridged: lost samples, not accuracy)
+        self.timing["wrench_uncovered"] = estimate.uncovered
+
+    def _estimate_mass(self, record, start: float):
+        return estimate_held_mass(
             record,
             self.kernel.dh,
             self.gravity,
@@ -660,13 +683,6 @@ class ThrowSequence:
             int(self.param("min_wrench_samples")),
             self.kernel.tcp_offset,
         )
-        if estimate.mass is None:
-            self.log("warning", f"held mass not measured: {estimate.why}")
-            return
-        self.measured.held_mass = estimate.mass
-        self.timing["wrench_samples"] = estimate.samples
-        # s of the move its holes left without a sample (bridged: lost samples, not accuracy)
-        self.timing["wrench_uncovered"] = estimate.uncovered
 
     def _log_measured(self) -> None:
         m = self.measured

@@ -322,16 +322,18 @@ def full_stack_followups(results: Path) -> list[str]:
                 "Release deviation: the fingers against the release the policy planned (kernel "
                 "start + t_r + 20 ms).",
                 "",
-                "| run | policy | hardware profile | real-time factor | latency calibration | "
-                "task | throws | success % | release deviation ms (median / p95) | misses |",
-                "|---|---|---|---|---|---|---|---|---|---|",
+                "| run | policy | objects | hardware profile | real-time factor | latency "
+                "calibration | task | throws | success % | release deviation ms (median / p95) | "
+                "misses |",
+                "|---|---|---|---|---|---|---|---|---|---|---|",
             ]
         calibrated = "yes" if proto.get("latency_calibration") == [True] else "no"
         hardware = ", ".join(proto.get("hardware", ["sim"]))
         for task, row in sorted(summary["tasks"].items()):
             dev = row.get("release_deviation_ms")
             out.append(
-                f"| {path.parent.name} | {proto['algo']} | {hardware} | "
+                f"| {path.parent.name} | {proto['algo']} | {proto.get('objects', 'unseen')} | "
+                f"{hardware} | "
                 f"{proto.get('real_time_factor', '—')} | {calibrated} | {task} | "
                 f"{row['throws']} | {100 * row['success_rate']:.1f} | "
                 + (f"{dev['median']:.1f} / {dev['p95']:.1f}" if dev else "—")
