@@ -28,15 +28,16 @@ def in_tool0(q, mass):
 
 
 def test_each_force_is_turned_with_the_joint_state_nearest_in_time():
+    down, tilted = in_tool0(DOWN, 0.5), in_tool0(TILTED, 0.5)
     record = WrenchRecord(
-        forces=[(0.004, in_tool0(DOWN, 0.5)), (0.006, in_tool0(TILTED, 0.5))],
+        forces=[(0.002, down), (0.004, down), (0.006, tilted), (0.008, tilted)],
         joints=[(0.01, TILTED, STILL), (0.0, DOWN, STILL)],  # out of order: sorted by stamp
     )
-    estimate = estimate_held_mass(record, DH, G, 0.0, 0.01, min_samples=2)
-    assert estimate.mass == pytest.approx(0.5, abs=1e-9) and estimate.samples == 2
+    estimate = estimate_held_mass(record, DH, G, 0.0, 0.01, min_samples=4)
+    assert estimate.mass == pytest.approx(0.5, abs=1e-9) and estimate.samples == 4
     # the same forces paired the other way round would not add up to the weight
     swapped = WrenchRecord(record.forces, [(0.0, TILTED, STILL), (0.01, DOWN, STILL)])
-    assert estimate_held_mass(swapped, DH, G, 0.0, 0.01, 2).mass == pytest.approx(0.25)
+    assert abs(estimate_held_mass(swapped, DH, G, 0.0, 0.01, 4).mass - 0.5) > 0.1
 
 
 def test_only_the_windows_finite_samples_with_a_near_joint_state_count():
@@ -137,3 +138,19 @@ def test_a_window_that_starts_or_ends_in_motion_still_weighs_right(window):
         [forward_kinematics(DH, joints[round(ti * 120)][1])[-1][:3, :3] @ f for ti, f in inside], G
     )
     assert abs(naive - mass) > 2 * abs(estimate.mass - mass)
+
+
+def test_a_light_objects_noisy_estimate_is_the_envs_statistic_never_negative():
+    """The env's state holds |mean force| / g (throw_core.state.held_mass): for a 10 g object
+    under the sensor's noise that is a small positive mass, and so is the executor's, for the
+    same samples at rest (each sample integrated over the step before it: all but the first)."""
+    rng = np.random.default_rng(4)
+    stamps = np.arange(0.0, 1.0 + 1e-9, 1 / 120.0)
+    for mass in (0.0, 0.01, 0.03):
+        forces = [(t, in_tool0(DOWN, mass) + rng.normal(0.0, 3.5, 3)) for t in stamps]
+        joints = [(t, DOWN, STILL) for t in stamps]
+        estimate = estimate_held_mass(WrenchRecord(forces, joints), DH, G, 0.0, 1.0, 10)
+        assert estimate.mass >= 0.0
+        to_base = forward_kinematics(DH, DOWN)[-1][:3, :3]
+        env_statistic = held_mass([to_base @ f for _, f in forces[1:]], G)
+        assert estimate.mass == pytest.approx(env_statistic, rel=1e-9)

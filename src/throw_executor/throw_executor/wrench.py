@@ -148,5 +148,7 @@ def estimate_held_mass(
         return MassEstimate(
             None, used, f"the {used} wrench samples cover no time of the window (all holes)"
         )
-    mass = float(np.dot(integral, expected) / np.dot(expected, expected))
+    # the norms' ratio, as the env's held_mass (|mean force| / g): never negative, so that a light
+    # object's noisy estimate is a small mass as in training, not a sign of "not measured"
+    mass = float(np.linalg.norm(integral) / np.linalg.norm(expected))
     return MassEstimate(mass, used, uncovered=float(end - start - covered))
