@@ -15,6 +15,15 @@ sim_node:
     joint_state_rate: 120.0    # Hz of sim time (every second 240 Hz physics step)
     gripper_latency: 0.02      # s from a gripper command to the fingers acting on it
     camera_drop: 0.0           # share of camera frames lost at random (fault injection)
+    # The camera renders in a worker process of its own, a mirror of the scene posed from a
+    # snapshot at each camera moment; the frame is published when it is back (~15-35 ms later
+    # under load), stamped with its capture time. A frame whose moment comes while the worker
+    # still renders the last one is dropped and counted (/diagnostics "sim_node: camera").
+    # false: render in the node's thread, as before: pybullet holds the GIL through a render
+    # (~20 ms for 320 x 240), so the physics and every callback wait, a gripper goal up to ~35 ms.
+    camera_worker: true
+    # wall s of stepping per timer tick before the other callbacks (goals, services) are served
+    max_wall_per_tick: 0.02
     randomization: none        # profile of config/randomization.yaml drawn per episode; none = off
     # objects an episode draws from: seen, unseen, all, procedural, procedural_test, names, or the
     # path of any objects file (e.g. config/objects_ur.yaml); its names are the episodes' object

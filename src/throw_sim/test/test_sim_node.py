@@ -119,7 +119,7 @@ def _send(pub, names, q, seconds):
 
 
 def _counts(msg: DiagnosticArray) -> dict:
-    (status,) = msg.status
+    (status,) = [s for s in msg.status if s.name == "sim_node: controller"]
     return {kv.key: int(kv.value) for kv in status.values}
 
 
@@ -394,3 +394,96 @@ def test_the_executable_started_on_a_bad_objects_file_exits_with_the_reason(tmp_
     assert done.returncode == 1
     assert f"sim_node: sim_node parameter object_set: {bad}: {WHY_BAD}" in done.stderr
     assert "Traceback" not in done.stderr
+
+
+def _alive(pid: int) -> bool:
+    """The process exists and is not a zombie."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().split(")")[-1].split()[0] != "Z"
+    except FileNotFoundError:
+        return False
+
+
+def _descendants(pid: int) -> list[int]:
+    """Every process below ``pid`` (Linux /proc)."""
+    out, todo = [], [pid]
+    while todo:
+        p = todo.pop()
+        try:
+            tasks = os.listdir(f"/proc/{p}/task")
+        except FileNotFoundError:
+            continue
+        for task in tasks:
+            try:
+                with open(f"/proc/{p}/task/{task}/children") as f:
+                    children = [int(c) for c in f.read().split()]
+            except FileNotFoundError:
+                continue
+            out += children
+            todo += children
+    return out
+
+
+def test_the_camera_renders_in_a_worker_and_frames_carry_their_capture_time(ros):
+    sim, probe, executor, inbox, _ = ros
+    assert sim.camera is not None and _alive(sim.camera.pid)  # camera_worker: true (the YAML)
+    inbox["rgb"].clear()
+    assert spin_until(executor, lambda: len(inbox["rgb"]) >= 5)
+    period = 1.0 / sim._param("camera_rate")
+    dt = sim.runner.world.dt
+    for msg in inbox["rgb"]:
+        t = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        # a camera moment: the first physics step at or after a multiple of the period
+        assert (t % period) < dt + 1e-6 or period - (t % period) < 1e-6
+    # at real_time_factor 0 the node waits for the worker: no frame is dropped
+    assert sim.camera_counts["frames_dropped_busy"] == 0
+    assert sim.camera_counts["frames_published"] >= 5
+
+
+def _sim_node_process(domain: int):
+    from ament_index_python.packages import get_package_prefix
+
+    exe = os.path.join(get_package_prefix("throw_sim"), "lib", "throw_sim", "sim_node")
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    args = ["--ros-args", "-p", "image_width:=64", "-p", "image_height:=48"]
+    return subprocess.Popen(
+        [exe, *args], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+    )
+
+
+@pytest.mark.parametrize("how", ["SIGINT", "SIGKILL"])
+def test_the_render_worker_ends_with_the_sim_node_process(how):
+    import signal
+
+    proc = _sim_node_process(DOMAIN_ID + 2)
+    try:
+        deadline = time.monotonic() + 60
+        children = []
+        while time.monotonic() < deadline and proc.poll() is None:
+            children = _descendants(proc.pid)
+            if any(
+                "multiprocessing" in _cmdline(c) and "spawn_main" in _cmdline(c) for c in children
+            ):
+                break
+            time.sleep(0.2)
+        assert any("spawn_main" in _cmdline(c) for c in children), "no render worker started"
+        time.sleep(1.0)  # the node up and spinning
+        proc.send_signal(getattr(signal, how))
+        proc.wait(timeout=20)
+        deadline = time.monotonic() + 10
+        while any(_alive(c) for c in children) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not [c for c in children if _alive(c)], f"left behind after {how}: {children}"
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+
+
+def _cmdline(pid: int) -> str:
+    try:
+        with open(f"/proc/{pid}/cmdline", "rb") as f:
+            return f.read().replace(b"\0", b" ").decode(errors="replace")
+    except FileNotFoundError:
+        return ""

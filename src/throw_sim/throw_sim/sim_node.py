@@ -10,6 +10,13 @@ second). It also presents itself as a real cell does (throw_sim/ur_driver.py, al
 scaled_joint_trajectory_controller's FollowJointTrajectory action and controller state, speed
 scaling, the flange F/T sensor's wrench, the Robotiq gripper's GripperCommand action, and /tf,
 /tf_static and /robot_description from the committed URDF (docs/interfaces.md).
+The camera renders in a worker process of its own (throw_sim/render_worker.py, ``camera_worker``):
+at each camera moment the node hands it a snapshot of the scene and steps on, and publishes the
+frame when it is back, stamped with its capture time, as a real camera delivers a frame some ms
+after its exposure; a frame whose moment comes while the worker still renders the last one is
+dropped and counted (/diagnostics, "sim_node: camera"). In sim_node's own thread a render held the
+physics and every callback (a gripper goal, the UR driver's) for ~15-35 ms: pybullet holds the GIL
+through it. At real_time_factor 0 the node waits for the worker instead of dropping.
 Parameters: SPECS below says what each is; their defaults are config/sim_node.yaml, read also
 when the node starts without --params-file.
 """
@@ -46,11 +53,11 @@ from throw_interfaces.srv import StartEpisode
 from throw_core.config import ConfigError, load_config, load_randomization, resolve_object_set
 from throw_core.parameters import Spec, declare_all
 from throw_core.ros_time import to_time as stamp
+from .render_worker import CameraWorker, WorkerGone, add_image_noise, no_return, snapshot
 from .sim_runner import SIM_BASKET_MOTIONS, CommandError, SimRunner
 from .ur_driver import URDriver
 
 OPTICAL_FRAME = "camera_color_optical_frame"  # depth is registered to colour: one frame
-MAX_WALL_PER_TICK = 0.02  # s of stepping per timer callback, so commands get served
 # wall s the last step may lag the pace line and the sim still count as keeping pace: a chunk,
 # a camera render and a late timer tick
 PACE_SLACK = 0.1
@@ -69,6 +76,18 @@ SPECS = {
     ),
     "camera_drop": Spec(
         "share of camera frames not published, at random (fault injection)", 0.0, 1.0
+    ),
+    "camera_worker": Spec(
+        "render the camera in a worker process of its own (a mirror of the scene; the frame is "
+        "published when it is back, stamped with its capture time); false: in the node's "
+        "thread, which holds the physics and every callback for the render",
+        read_only=True,
+    ),
+    "max_wall_per_tick": Spec(
+        "wall s of physics stepping per timer callback before the node serves its other "
+        "callbacks (a gripper or trajectory goal waits up to this long)",
+        0.001,
+        1.0,
     ),
     "joint_state_rate": Spec("joint state messages per second of sim time", 1.0, 240.0),
     "gripper_latency": Spec("s from a gripper command to the fingers acting on it", 0.0, 1.0),
@@ -160,6 +179,21 @@ class SimNode(Node):
         )
         self.width, self.height = self._param("image_width"), self._param("image_height")
         self.intrinsics = self.runner.world.camera_intrinsics(self.width, self.height)
+        self.far = float(self.runner.cfg["scene"]["camera"]["far"])
+        # the camera's own counts and, since the last diagnostics, its frames' render times and
+        # delays (wall s from the snapshot to the frame back)
+        self.camera_counts = collections.Counter(
+            {k: 0 for k in ("frames_published", "frames_dropped_busy", "frames_dropped_fault")}
+        )
+        self.frame_times: list[tuple[float, float]] = []
+        self.camera = None
+        if self._param("camera_worker"):
+            self.camera = CameraWorker(
+                self.runner.cfg,
+                self.width,
+                self.height,
+                seed=[int(self._param("start_seed")), 0xCA],
+            )
         latched = QoSProfile(
             depth=100,
             reliability=QoSReliabilityPolicy.RELIABLE,
@@ -387,7 +421,8 @@ class SimNode(Node):
 
     def _tick(self):
         rtf = self._param("real_time_factor")
-        deadline = time.monotonic() + MAX_WALL_PER_TICK
+        self._collect_frame()
+        deadline = time.monotonic() + self._param("max_wall_per_tick")
         target = (
             math.inf if rtf == 0 else self.sim_origin + (time.monotonic() - self.wall_origin) * rtf
         )
@@ -404,8 +439,9 @@ class SimNode(Node):
             if now + 1e-9 >= self.next_joint_state:
                 self._publish_joint_state(now)
                 self.next_joint_state += 1.0 / self._param("joint_state_rate")
+            self._collect_frame()
             if now + 1e-9 >= self.next_camera:
-                self._publish_camera(now)
+                self._camera_moment(now, rtf)
                 self.next_camera += 1.0 / self._param("camera_rate")
             outcome = self.runner.poll_outcome()
             if outcome is not None:
@@ -439,57 +475,121 @@ class SimNode(Node):
         info.header.frame_id = OPTICAL_FRAME
         return info
 
-    def _publish_camera(self, now: float):
+    # --- the camera -----------------------------------------------------------------------------
+    def _camera_moment(self, now: float, rtf: float):
+        """A camera moment at sim time ``now``: a frame rendered in the worker (its snapshot taken
+        now), or here when there is no worker; dropped at random (``camera_drop``) or while the
+        worker still renders the last one (at real_time_factor 0: waited for)."""
         if self._param("camera_drop") > 0 and self.noise_rng.random() < self._param("camera_drop"):
+            self.camera_counts["frames_dropped_fault"] += 1
             return  # a lost frame (not even rendered)
+        if self.camera is None:
+            self._render_here(now)
+            return
+        if self.camera.busy and rtf == 0:
+            self._collect_frame(wait=30.0)  # as fast as possible: as fast as the camera goes
+        if self.camera is None:  # it died meanwhile
+            self._render_here(now)
+            return
+        draws = self.runner.draws
+        noise = (draws.get("rgb_noise_std", 0.0), draws.get("depth_noise_std", 0.0))
+        try:
+            if not self.camera.submit(snapshot(self.runner.world, noise), now):
+                self.camera_counts["frames_dropped_busy"] += 1
+        except WorkerGone as exc:
+            self._worker_gone(exc)
+            self._render_here(now)
+
+    def _collect_frame(self, wait: float = 0.0):
+        """Publish the worker's frame if it is back (waiting up to ``wait`` wall s for it)."""
+        if self.camera is None or not self.camera.busy:
+            return
+        try:
+            frame = self.camera.poll(wait)
+        except WorkerGone as exc:
+            self._worker_gone(exc)
+            return
+        if frame is not None:
+            self.frame_times.append((frame.render_seconds, frame.delay_seconds))
+            self._publish_frame(frame.stamp, frame.rgb, frame.depth)
+
+    def _worker_gone(self, exc: Exception):
+        self.get_logger().error(f"camera: {exc}; rendering in the node's thread from now on")
+        self.camera_counts["worker_failures"] += 1
+        self.camera.close()
+        self.camera = None
+
+    def _render_here(self, now: float):
+        """Render in this thread (no worker), add the episode's noise and publish."""
         rgb, depth = self.runner.world.render(self.width, self.height)
         rgb, depth = self._noisy(rgb, depth)
-        header_stamp = stamp(now)
-        # array('B') goes into the message as it is; a bytes or list value is checked element
-        # by element.
-        colour = Image(
+        colour = array.array("B", np.ascontiguousarray(rgb).tobytes())
+        depth = array.array("B", no_return(depth, self.far).tobytes())
+        self._publish_frame(now, colour, depth)
+
+    def _publish_frame(self, captured: float, colour: array.array, depth: array.array):
+        """Colour (rgb8), depth (32FC1 m, NaN: no return) and camera info, stamped ``captured``.
+        ``colour`` and ``depth``: the pixels' bytes (array('B') goes into the message as it is;
+        a bytes or list value is checked element by element)."""
+        header_stamp = stamp(captured)
+        colour_msg = Image(
             height=self.height,
             width=self.width,
             encoding="rgb8",
             is_bigendian=0,
             step=3 * self.width,
-            data=array.array("B", np.ascontiguousarray(rgb).tobytes()),
+            data=colour,
         )
-        far = self.runner.cfg["scene"]["camera"]["far"]
-        # no return: NaN (REP 118)
-        depth = np.where(depth >= far * 0.999, np.nan, depth).astype(np.float32)
         depth_msg = Image(
             height=self.height,
             width=self.width,
             encoding="32FC1",
             is_bigendian=0,
             step=4 * self.width,
-            data=array.array("B", depth.tobytes()),
+            data=depth,
         )
-        for msg in (colour, depth_msg):
+        for msg in (colour_msg, depth_msg):
             msg.header.stamp = header_stamp
             msg.header.frame_id = OPTICAL_FRAME
-        info = self._camera_info(now)
-        self.rgb_pub.publish(colour)
+        info = self._camera_info(captured)
+        self.rgb_pub.publish(colour_msg)
         self.depth_pub.publish(depth_msg)
         self.info_pub.publish(info)
         self.depth_info_pub.publish(info)
+        self.camera_counts["frames_published"] += 1
 
     def _noisy(self, rgb, depth):
         """The episode's drawn image noise (randomisation), per pixel."""
         draws = self.runner.draws
-        rgb_std, depth_std = draws.get("rgb_noise_std", 0.0), draws.get("depth_noise_std", 0.0)
-        if rgb_std > 0:
-            noise = self.noise_rng.standard_normal(rgb.shape, dtype=np.float32) * np.float32(
-                rgb_std
-            )
-            rgb = np.clip(rgb.astype(np.float32) + noise, 0, 255).astype(np.uint8)
-        if depth_std > 0:
-            noise = self.noise_rng.standard_normal(depth.shape, dtype=np.float32) * np.float32(
-                depth_std
-            )
-            depth = depth.astype(np.float32) + noise
-        return rgb, depth
+        return add_image_noise(
+            rgb,
+            depth,
+            draws.get("rgb_noise_std", 0.0),
+            draws.get("depth_noise_std", 0.0),
+            self.noise_rng,
+        )
+
+    def _camera_status(self) -> DiagnosticStatus:
+        """The camera's counts since the start, and its frames' render times and delays since
+        the last diagnostics (ms, median and max)."""
+        values = [KeyValue(key=k, value=str(v)) for k, v in sorted(self.camera_counts.items())]
+        values.append(KeyValue(key="worker", value="on" if self.camera is not None else "off"))
+        if self.frame_times:
+            render, delay = (1e3 * np.asarray(v) for v in zip(*self.frame_times))
+            for name, v in (("render_ms", render), ("delay_ms", delay)):
+                values.append(KeyValue(key=f"{name}_median", value=f"{np.median(v):.1f}"))
+                values.append(KeyValue(key=f"{name}_max", value=f"{np.max(v):.1f}"))
+        self.frame_times = []
+        dropped = self.camera_counts["frames_dropped_busy"]
+        return DiagnosticStatus(
+            level=DiagnosticStatus.OK,
+            name="sim_node: camera",
+            hardware_id="camera_sim",
+            message=f"{dropped} frames dropped (render worker busy) since start"
+            if dropped
+            else "ok",
+            values=values,
+        )
 
     def _publish_diagnostics(self, now: float):
         refused = sum(
@@ -508,7 +608,7 @@ class SimNode(Node):
             message=f"{refused} commands refused since start" if refused else "ok",
             values=[KeyValue(key=k, value=str(v)) for k, v in sorted(self.counts.items())],
         )
-        msg = DiagnosticArray(status=[status])
+        msg = DiagnosticArray(status=[status, self._camera_status()])
         msg.header.stamp = stamp(now)
         self.diagnostics_pub.publish(msg)
 
@@ -543,10 +643,13 @@ class SimNode(Node):
         self.get_logger().info(f"throw outcome: {outcome.category}")
 
     def destroy_node(self):
-        """Take the UR driver's action servers down (if they were made), close the simulation,
-        then destroy the node."""
+        """Take the UR driver's action servers down (if they were made), end the camera's render
+        worker, close the simulation, then destroy the node."""
         if hasattr(self, "ur"):
             self.ur.destroy()
+        if getattr(self, "camera", None) is not None:
+            self.camera.close()
+            self.camera = None
         self.runner.close()
         super().destroy_node()
 
