@@ -22,8 +22,11 @@ sim_node:
     # false: render in the node's thread, as before: pybullet holds the GIL through a render
     # (~20 ms for 320 x 240), so the physics and every callback wait, a gripper goal up to ~35 ms.
     camera_worker: true
-    # wall s of stepping per timer tick before the other callbacks (goals, services) are served
-    max_wall_per_tick: 0.02
+    # wall s of stepping per timer tick before the other callbacks (goals, services) are served:
+    # a goal waits up to about this long behind the physics. Keeping pace a tick is one or two
+    # steps (~1-3 ms); the budget only bites when the sim catches up after a stall (it was
+    # 0.02 s, when a camera render also ran inside the tick).
+    max_wall_per_tick: 0.005
     randomization: none        # profile of config/randomization.yaml drawn per episode; none = off
     # objects an episode draws from: seen, unseen, all, procedural, procedural_test, names, or the
     # path of any objects file (e.g. config/objects_ur.yaml); its names are the episodes' object

@@ -487,3 +487,34 @@ def _cmdline(pid: int) -> str:
             return f.read().replace(b"\0", b" ").decode(errors="replace")
     except FileNotFoundError:
         return ""
+
+
+def test_without_the_worker_the_node_renders_in_its_own_thread():
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=DOMAIN_ID + 3)
+    sim = SimNode(
+        context=context,
+        parameter_overrides=[
+            Parameter("image_width", value=64),
+            Parameter("image_height", value=48),
+            Parameter("real_time_factor", value=0.0),
+            Parameter("camera_worker", value=False),
+        ],
+    )
+    try:
+        probe = rclpy.create_node("probe_no_worker", context=context)
+        got = []
+        probe.create_subscription(
+            Image, "/camera/color/image_raw", got.append, qos_profile_sensor_data
+        )
+        executor = SingleThreadedExecutor(context=context)
+        executor.add_node(sim)
+        executor.add_node(probe)
+        assert sim.camera is None
+        assert spin_until(executor, lambda: len(got) >= 2)
+        assert (got[-1].width, got[-1].height, len(got[-1].data)) == (64, 48, 64 * 48 * 3)
+        executor.shutdown()
+        probe.destroy_node()
+    finally:
+        sim.destroy_node()
+        rclpy.try_shutdown(context=context)
