@@ -1,6 +1,4 @@
-"""The scene camera in a worker process of its own: a frame does not hold up the physics.
-
-ROS-free.
+"""The scene camera rendered in a worker process of its own, off the physics' thread (ROS-free).
 
 A 320 x 240 TinyRenderer frame takes ~20 ms of CPU, and pybullet holds the GIL through it, so a
 render in sim_node's thread stops the physics, the controllers and every callback (a gripper goal
