@@ -162,3 +162,10 @@ def test_the_worker_ends_when_its_parent_dies(how):
         if parent.poll() is None:
             parent.kill()
             parent.wait()
+
+
+def test_a_worker_that_cannot_start_says_so():
+    from throw_sim.render_worker import WorkerGone
+
+    with pytest.raises(WorkerGone, match="ended as it started"):
+        CameraWorker({"scene": {}}, 32, 24, start_timeout=60.0)  # no world in this config

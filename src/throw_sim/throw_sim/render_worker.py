@@ -214,6 +214,9 @@ class CameraWorker:
             if not self.conn.poll(start_timeout):
                 raise WorkerGone(f"the render worker was not ready within {start_timeout} s")
             kind, self.pid = self.conn.recv()
+        except (EOFError, OSError) as exc:
+            self.close()
+            raise WorkerGone(f"the render worker ended as it started: {exc!r}") from None
         except BaseException:
             self.close()
             raise

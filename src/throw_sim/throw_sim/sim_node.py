@@ -188,12 +188,16 @@ class SimNode(Node):
         self.frame_times: list[tuple[float, float]] = []
         self.camera = None
         if self._param("camera_worker"):
-            self.camera = CameraWorker(
-                self.runner.cfg,
-                self.width,
-                self.height,
-                seed=[int(self._param("start_seed")), 0xCA],
-            )
+            try:
+                self.camera = CameraWorker(
+                    self.runner.cfg,
+                    self.width,
+                    self.height,
+                    seed=[int(self._param("start_seed")), 0xCA],
+                )
+            except (WorkerGone, OSError) as exc:  # the sim runs on, rendering in its thread
+                self.get_logger().error(f"camera: {exc}; rendering in the node's thread")
+                self.camera_counts["worker_failures"] += 1
         latched = QoSProfile(
             depth=100,
             reliability=QoSReliabilityPolicy.RELIABLE,
