@@ -130,18 +130,22 @@ def wait_for(condition, timeout):
 def in_sim(stack, function):
     """Run function() in the sim node's callback group (never during a physics tick), wait for
     it."""
-    sim, done = stack["sim"], threading.Event()
+    sim, done, timer = stack["sim"], threading.Event(), []
 
     def once():
-        timer.cancel()
+        # the spin thread may fire the timer before create_timer has returned here: the next
+        # firing runs it (a NameError here ended the spin thread and every test after it)
+        if not timer or done.is_set():
+            return
+        timer[0].cancel()
         try:
             function()
         finally:
             done.set()
 
-    timer = sim.create_timer(0.001, once)
+    timer.append(sim.create_timer(0.001, once))
     assert done.wait(10.0)
-    sim.destroy_timer(timer)
+    sim.destroy_timer(timer[0])
 
 
 def start_episode(stack, **kwargs):
