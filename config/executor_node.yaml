@@ -78,6 +78,12 @@ executor_node:
     # so the arm does not stop and settle at the pre-grasp. The weighing window still runs from the
     # grasp to the arrival at the ready pose.
     blend_lift: true
+    # The grasp also on the wrist-flipped branch (wrist 2 at +90 deg, as in the throwing posture):
+    # the fastest of both branches' solutions; false: only the elbow-up, wrist-down branch.
+    flipped_wrist_grasp: true
+    # The close stamped to act when the descent is planned to end (its lead runs during the
+    # descent); false: stamped once the descent has arrived.
+    close_during_descent: true
     pregrasp_height: 0.15         # m above the grasp pose: approach from there, lift to there
     # When the obstacle blocks the joint-space move to the pre-grasp or from it to the ready pose
     # (Task 3 with the basket near and on the pick side: 5% of layouts), the move goes through a

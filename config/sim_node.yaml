@@ -58,5 +58,8 @@ sim_node:
     gripper_goal_tolerance: 0.002   # m of pad opening
     gripper_stall_velocity: 0.001   # m/s
     gripper_stall_timeout: 1.0      # s
+    # Evaluation only: a file each release appends a JSON line to (the held object's pose in the
+    # TCP frame, the arm's joint states before the release, the release velocities); "" = off
+    held_object_log: ""
     start_task: 0              # 1-3: start an episode of this task at launch; 0: wait for /sim/start_episode
     start_seed: 0

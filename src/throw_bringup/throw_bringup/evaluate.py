@@ -467,6 +467,20 @@ def parse_args(argv=None, settings: dict | None = None):
     )
     parser.add_argument("--seed", type=int, default=settings["seed"])
     parser.add_argument(
+        "--only-seeds",
+        type=int,
+        nargs="+",
+        help="throw only the plan's throws of these seeds (a paired subset of a run: the seeds "
+        "of --seed, --tasks and --per-object, e.g. the throws another run lost)",
+    )
+    parser.add_argument(
+        "--held-object-log",
+        action="store_true",
+        help="evaluation only: sim_node appends the held object's ground truth of each throw "
+        "(its pose in the TCP frame from the grasp to the release, the release velocities) "
+        "to <out>/held_object.jsonl",
+    )
+    parser.add_argument(
         "--hardware",
         choices=("sim", "ur"),
         default="sim",
@@ -506,7 +520,12 @@ def stack_overrides(args, first_task: int) -> dict[str, list[str]]:
             # the straight basket waits for the trigger (it sets off as in training)
             "basket_motion:="
             + ("on_trigger" if args.basket_motion == "straight" else args.basket_motion),
-        ],
+        ]
+        + (
+            [f"held_object_log:={Path(args.out).resolve() / 'held_object.jsonl'}"]
+            if getattr(args, "held_object_log", False)
+            else []
+        ),
         "policy_node": [f"algo:={args.algo}", f"task:={first_task}"]
         + (
             []
@@ -528,12 +547,14 @@ def stack_overrides(args, first_task: int) -> dict[str, list[str]]:
 def throw_plan(args) -> list[tuple[int, str, int]]:
     """The evaluation's throws, in order, as (task, object, seed): --per-object throws of each
     object for each task; the seeds are fixed by the position, so that runs pair throw by throw."""
-    return [
+    plan = [
         (task, name, args.seed + 1000 * task + 100 * k + i)
         for task in args.tasks
         for k, name in enumerate(args.object_names)
         for i in range(args.per_object)
     ]
+    only = getattr(args, "only_seeds", None)
+    return plan if not only else [p for p in plan if p[2] in set(only)]
 
 
 class Suite:

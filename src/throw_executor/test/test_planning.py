@@ -335,3 +335,26 @@ def test_a_25_cm_long_flat_object_is_picked_and_kept_clear_of_the_table(yaw):
         points, _, tcp = chain_points(PLANNER.dh, PLANNER.tcp_offset, frames)
         lowest = held.lowest(points[:, tcp], frames[:, -1, :3, :3])
         assert lowest.min() >= clearance - 1e-9, leg.name
+
+
+def test_without_the_flipped_wrist_grasp_the_pick_stays_on_the_wrist_down_branch():
+    """flipped_wrist_grasp (config/executor_node.yaml, a switch to the slow cycle's grasp): on,
+    the pick from home takes the wrist-flipped branch (wrist 2 at +90 deg as in the throwing
+    posture: no wrist-2 turn to the ready pose); off, every candidate is on the wrist-down branch
+    (wrist 2 near -90 deg) and the pick still plans."""
+    import dataclasses
+
+    obj = object_on_table("coke_can", PICK["centre"])
+    home, target = PLANNER.home_pose(), basket_xy(1.2, 10.0)
+    flipped = PLANNER.plan_pick(home, obj, target)
+    assert abs(math.degrees(flipped.grasp[4]) - 90.0) < 30.0
+    assert abs(flipped.grasp[4] - flipped.ready[4]) < math.radians(30.0)
+    down = MotionPlanner(CFG, dataclasses.replace(SETTINGS, flipped_wrist_grasp=False))
+    via = (home, down.ready_pose(target))
+    candidates = down.grasp_candidates(obj.grasp_position, obj.grasp_orientation, via)
+
+    def wrist_down(q):  # wrist 2 at -90 deg, or a whole turn from it
+        return abs(math.remainder(q[4] + math.pi / 2, 2 * math.pi)) < math.radians(30.0)
+
+    assert candidates and all(wrist_down(q) for q in candidates)
+    assert wrist_down(down.plan_pick(home, obj, target).grasp)

@@ -159,6 +159,14 @@ SPECS: dict[str, Spec] = {
         "true: the lift and a direct move to the ready pose run as one trajectory (false: two, "
         "with a stop at the pre-grasp)"
     ),
+    "flipped_wrist_grasp": Spec(
+        "true: the grasp also on the wrist-flipped branch (no 180 deg wrist-2 turn), the "
+        "fastest solution taken; false: only the elbow-up, wrist-down branch"
+    ),
+    "close_during_descent": Spec(
+        "true: the close is stamped to act when the descent is planned to end; false: once "
+        "the descent has arrived"
+    ),
     "pregrasp_height": Spec("m above the grasp pose for the approach and the lift", 0.03, 0.5),
     "transit_height": Spec(
         "m, TCP height over the object on the way around the obstacle", 0.1, 1.2

@@ -80,6 +80,9 @@ class Settings:
     # the lift and the move to the ready pose as one trajectory (the second starts while the first
     # still runs, at the earliest of these shares of the lift that passes every check)
     blend_lift: bool = False
+    # the grasp also on the wrist-flipped branch (PICK_SEED_FLIPPED_DEG); False: only on
+    # PICK_SEED_DEG's (the slow cycle's grasp, with its 180 deg wrist-2 turn)
+    flipped_wrist_grasp: bool = True
     blend_shares: tuple[float, ...] = (0.5, 0.75, 1.0)
     first_point: float = 0.1  # s: the first sample of a move (the controller starts from the arm)
     pregrasp_height: float = 0.15  # m above the grasp pose: approach and lift
@@ -99,6 +102,7 @@ def settings_from(param, home_aim=(1.0, 0.0)) -> Settings:
         acceleration_limit=tuple(float(v) for v in param("acceleration_limit")),
         min_move_duration=param("min_move_duration"),
         blend_lift=bool(param("blend_lift")),
+        flipped_wrist_grasp=bool(param("flipped_wrist_grasp")),
         pregrasp_height=param("pregrasp_height"),
         transit_height=param("transit_height"),
         table_clearance=param("table_clearance"),
@@ -461,7 +465,8 @@ class MotionPlanner:
         position, rot = self._top_down(position, orientation)
         via = [np.asarray(q, dtype=float) for q in via]
         found, errors = [], []
-        for seed_deg in (PICK_SEED_DEG, PICK_SEED_FLIPPED_DEG):
+        branches = (PICK_SEED_DEG, PICK_SEED_FLIPPED_DEG)
+        for seed_deg in branches if self.settings.flipped_wrist_grasp else branches[:1]:
             seed = np.radians(seed_deg)
             seed[0] += math.atan2(position[1], position[0])
             try:

@@ -560,13 +560,16 @@ class ThrowSequence:
         descend = self._checked(
             planner.move, "descend", "descend", q_now, pick.grasp, obstacle=obstacle, low_tcp=True
         )
+        during = bool(self.param("close_during_descent"))
+        if not during:  # the close once the descent has arrived (the slow cycle's way)
+            await self._run(descend)
         # The close is stamped to act when the descent is planned to end (its lead, at least
         # gripper_command_lead from the newest sim time seen, runs during the descent): the probe
         # sees the fingers stand, then move when the command acts.
         lead = self.param("gripper_command_lead")
         state = self.robot.joint_state()
         newest = max(self.robot.now(), state.stamp if state is not None else -math.inf)
-        acts_at = max(self.robot.now() + descend.duration, newest + lead)
+        acts_at = max(self.robot.now() + (descend.duration if during else 0.0), newest + lead)
         probe = GripperLatencyProbe(acts_at)
         fingers = _FingerWatch(acts_at, self.param("grasp_still_time"))
 
@@ -576,7 +579,10 @@ class ThrowSequence:
 
         self.robot.watch_fingers(watch)
         try:
-            await self._run(descend, close_at=acts_at)
+            if during:
+                await self._run(descend, close_at=acts_at)
+            else:
+                self._gripper(0.0, at=acts_at, movable=True)
             # done when the fingers, having moved, stand still (closed on the object or on
             # nothing); grasp_settle after the close acts at the latest
             await self._wait(

@@ -169,6 +169,39 @@ def test_a_close_on_the_held_object_stalls_on_it_and_keeps_it(runner):
     assert runner.ground_truth()["object"]["position"][2] > 0.12  # still carried
 
 
+def test_the_held_objects_record_gives_its_pose_in_the_hand_and_the_release(cfg):
+    """Evaluation only: with record_held on, a release appends the object's centre of mass in the
+    TCP frame as the pads closed (picked at the centre of mass: at the TCP, within the pads'
+    give), its most movement in the hand and the release velocities; nothing without it."""
+    runner = SimRunner(cfg)  # its own: the module's runner's later throw depends on its history
+    try:
+        _held_record(runner)
+    finally:
+        runner.close()
+
+
+def _held_record(runner):
+    runner.start_episode(task=1, object_name="coke_can", seed=1)
+    pick(runner)
+    runner.command_gripper(0.14)
+    run_for(runner, 0.2)
+    assert not runner.held and not runner.held_records  # off by default
+    runner.record_held = True
+    runner.start_episode(task=1, object_name="coke_can", seed=1)
+    poses = pick(runner)
+    move(runner, poses[0], 1.0)
+    runner.command_gripper(0.14)
+    run_for(runner, 0.1)
+    (record,) = runner.held_records
+    assert record["seed"] == 1 and record["object"] == "coke_can"
+    assert np.linalg.norm(record["grasp"]["in_tcp"][:3]) < 0.01
+    assert record["grasp"]["tilt_deg"] < 5.0 and record["max_shift_m"] < 0.01
+    release = record["release"]
+    assert release["time"] > record["grasp"]["time"]
+    assert len(release["object_velocity"]) == 3 and len(release["q"]) == 6
+    assert record["history"] and len(record["history"][-1]) == 1 + 4 * 6 + 3 + 4
+
+
 def test_pick_and_kernel_throw_through_the_runner_lands_in_a_static_basket(runner, cfg):
     from throw_core.analytic import AnalyticThrower
 

@@ -130,6 +130,12 @@ SPECS = {
     ),
     "gripper_stall_velocity": Spec("m/s: fingers slower than this are not moving", 0.0, 1.0),
     "gripper_stall_timeout": Spec("s not moving short of the goal: stalled", 0.0, 10.0),
+    "held_object_log": Spec(
+        "evaluation only: a file each release appends one JSON line to (the held object's "
+        "pose in the TCP frame from the grasp to the release, the arm's joint states before "
+        "it, the release velocities: sim_runner.HeldRecord); empty = off",
+        read_only=True,
+    ),
 }
 
 
@@ -158,6 +164,8 @@ class SimNode(Node):
             randomization=self._param("randomization"),
             resolved_objects=objects,
         )
+        self.held_log = self._param("held_object_log")
+        self.runner.record_held = bool(self.held_log)
         self.width, self.height = self._param("image_width"), self._param("image_height")
         self.intrinsics = self.runner.world.camera_intrinsics(self.width, self.height)
         latched = QoSProfile(
@@ -410,6 +418,9 @@ class SimNode(Node):
             outcome = self.runner.poll_outcome()
             if outcome is not None:
                 self._publish_outcome(outcome, now)
+            while self.runner.held_records:
+                with open(self.held_log, "a") as f:
+                    f.write(json.dumps(self.runner.held_records.popleft()) + "\n")
             if now + 1e-9 >= self.next_diagnostics:
                 self._publish_diagnostics(now)
                 self.next_diagnostics += 1.0

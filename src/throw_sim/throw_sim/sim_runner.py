@@ -187,6 +187,116 @@ class TrajectoryFollower:
         return bool(self.segments)
 
 
+def _round(values, digits: int = 6) -> list[float]:
+    return [round(float(v), digits) for v in values]
+
+
+class HeldRecord:
+    """For evaluation only (ground truth): how the object sat in the hand from the grasp to the
+    release. The object's centre-of-mass pose in the TCP frame when the pads closed on it, the
+    most it moved in that frame while held (the fixed grasp constraint's give), the arm's joint
+    states and the pose in the hand over the last ``HISTORY`` s before the release (every
+    second physics step), and at the release the object's and the TCP's velocities."""
+
+    HISTORY = 2.5  # s of the held object's history kept before the release
+    EVERY = 2  # physics steps between history samples
+
+    def __init__(self, runner: "SimRunner"):
+        w = runner.world
+        self.grasp_time = runner.time
+        self.grasp_pos, self.grasp_orn = self.in_tcp(w)
+        placed = runner.placed_pose
+        pos, orn = w.pb.getBasePositionAndOrientation(w.object_id)
+        q, qd = runner.arm_state()
+        desired = runner.desired[0]
+        self.grasp = {
+            "time": self.grasp_time,
+            "in_tcp": _round(self.grasp_pos) + _round(self.grasp_orn),
+            # how far the pads pushed the object on the table before both touched it
+            "pushed_m": None
+            if placed is None
+            else float(np.linalg.norm(np.subtract(pos, placed[0]))),
+            "tilt_deg": _tilt_deg(orn),
+            "object_speed": float(np.linalg.norm(w.pb.getBaseVelocity(w.object_id)[0])),
+            # the arm behind its setpoint when the pads closed (rad, largest joint)
+            "tracking_error": None
+            if desired is None
+            else float(np.max(np.abs(np.asarray(q) - np.asarray(desired)))),
+            "joint_speed": float(np.max(np.abs(qd))),
+            "opening": runner._finger_opening() * 2,
+        }
+        self.max_shift, self.max_turn = 0.0, 0.0
+        self.history: deque = deque(maxlen=int(self.HISTORY / w.dt / self.EVERY) + 1)
+        self.steps = 0
+
+    @staticmethod
+    def in_tcp(w) -> tuple[np.ndarray, np.ndarray]:
+        """The object's centre-of-mass position and xyzw orientation in the TCP frame."""
+        tcp_pos, tcp_orn = w.pb.getLinkState(w.robot_id, w.tcp_link, computeForwardKinematics=1)[
+            4:6
+        ]
+        obj_pos, obj_orn = w.pb.getBasePositionAndOrientation(w.object_id)
+        inv_pos, inv_orn = w.pb.invertTransform(tcp_pos, tcp_orn)
+        pos, orn = w.pb.multiplyTransforms(inv_pos, inv_orn, obj_pos, obj_orn)
+        return np.asarray(pos), np.asarray(orn)
+
+    def observe(self, runner: "SimRunner") -> None:
+        """After a physics step with the object held."""
+        self.steps += 1
+        if self.steps % self.EVERY:
+            return
+        w = runner.world
+        pos, orn = self.in_tcp(w)
+        self.max_shift = max(self.max_shift, float(np.linalg.norm(pos - self.grasp_pos)))
+        dot = min(1.0, abs(float(np.dot(orn, self.grasp_orn))))
+        self.max_turn = max(self.max_turn, math.degrees(2 * math.acos(dot)))
+        q, qd = runner.arm_state()
+        desired_q, desired_qd = runner.desired
+        self.history.append(
+            [round(runner.time, 5)]
+            + _round(q)
+            + _round(qd)
+            + (_round(desired_q) + _round(desired_qd) if desired_q is not None else [None] * 12)
+            + _round(pos)
+            + _round(orn)
+        )
+
+    def released(self, runner: "SimRunner") -> dict:
+        """The record, as the object is let go (before the constraint goes)."""
+        w = runner.world
+        pos, orn = self.in_tcp(w)
+        lin, ang = w.pb.getBaseVelocity(w.object_id)
+        tcp = w.pb.getLinkState(w.robot_id, w.tcp_link, computeLinkVelocity=1)
+        q, qd = runner.arm_state()
+        return {
+            "episode": runner.episode_count,
+            "seed": runner.episode_seed,
+            "object": w.object_spec["name"] if w.object_spec else "",
+            "grasp": self.grasp,
+            "release": {
+                "time": runner.time,
+                "in_tcp": _round(pos) + _round(orn),
+                "object_velocity": _round(lin),
+                "object_angular_velocity": _round(ang),
+                "tcp_position": _round(tcp[4]),
+                "tcp_velocity": _round(tcp[6]),
+                "tcp_angular_velocity": _round(tcp[7]),
+                "q": _round(q),
+                "qd": _round(qd),
+            },
+            "max_shift_m": self.max_shift,
+            "max_turn_deg": self.max_turn,
+            # t, q (6), qd (6), setpoint q (6), setpoint qd (6), in_tcp position (3), xyzw (4)
+            "history": list(self.history),
+        }
+
+
+def _tilt_deg(orn) -> float:
+    """Angle (deg) between a body's z axis and the world's."""
+    x, y, _, _ = orn
+    return math.degrees(math.acos(max(-1.0, min(1.0, 1.0 - 2.0 * (x * x + y * y)))))
+
+
 class SimRunner:
     """The throwing world advanced one physics step at a time under commands (trajectories,
     gripper, episodes): what sim_node adapts to ROS."""
@@ -236,6 +346,13 @@ class SimRunner:
         # sensor's inertial term); None while nothing is held
         self._held_velocity: np.ndarray | None = None
         self.held_acceleration = np.zeros(3)
+        # Evaluation only (ground truth, never for perception, policy or executor): with
+        # ``record_held`` on, each release appends a HeldRecord's dict to ``held_records``
+        self.record_held = False
+        self.held_records: deque[dict] = deque()
+        self._held: HeldRecord | None = None
+        self.episode_seed: int | None = None
+        self.placed_pose = None
         home_aim = cfg["throw"]["stack"]["home_aim"]  # the executor's home pose reads it too
         self.home = self.kernel.joint_positions(
             self.kernel.pan_for_aim(home_aim),
@@ -353,6 +470,7 @@ class SimRunner:
                 )
         self.clear_object()
         self.clock_offset += self.world.time
+        self.episode_seed = int(seed)
         placed = (
             randomized_object(objects[spec.object_name], self.draws)
             if self.draws
@@ -361,6 +479,7 @@ class SimRunner:
         self.world.setup(spec, objects | {spec.object_name: placed})
         self._reset_arm(self.home)
         self.world.object_id = self._place_on_table(placed, rng)
+        self.placed_pose = self.world.pb.getBasePositionAndOrientation(self.world.object_id)
         self.episode_count += 1
         return {
             "episode": self.episode_count,
@@ -418,6 +537,7 @@ class SimRunner:
         """Remove the object from the world: nothing is held or watched after."""
         self.world.clear_object()
         self.held = False
+        self._held = None
         self.watch = None
 
     def _reset_arm(self, q):
@@ -494,6 +614,8 @@ class SimRunner:
             self._try_grasp()
         if self.held:
             self._track_held_object()
+            if self._held is not None:
+                self._held.observe(self)
         if self.watch is not None:
             self.watch.observe(released=True)
             if self.watch.finished:
@@ -528,9 +650,14 @@ class SimRunner:
         self.held = True
         self._held_velocity, self.held_acceleration = None, np.zeros(3)
         self.finger_target = self._finger_opening()  # the pads rest on the object
+        if self.record_held:
+            self._held = HeldRecord(self)
 
     def _release(self):
         w = self.world
+        if self._held is not None:
+            self.held_records.append(self._held.released(self))
+            self._held = None
         w.let_go()
         self.held = False
         self.watch = FlightWatch(w, record_every=0)
