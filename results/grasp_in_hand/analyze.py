@@ -42,7 +42,8 @@ def load(run: Path):
     if text:
         for line in text.splitlines():
             h = json.loads(line)
-            held[(h["object"], h["seed"])] = h
+            if "grasp" in h:  # (the log's contact lines are not held records)
+                held[(h["object"], h["seed"])] = h
     return throws, held
 
 

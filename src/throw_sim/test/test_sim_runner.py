@@ -192,7 +192,12 @@ def _held_record(runner):
     move(runner, poses[0], 1.0)
     runner.command_gripper(0.14)
     run_for(runner, 0.1)
-    (record,) = runner.held_records
+    (record,) = [r for r in runner.held_records if "grasp" in r]
+    # this test's pick goes down to the centre of mass, deeper than the executor's grasp: the
+    # palm touches the can's top (recorded once); nothing else is touched (the base stands on the
+    # table, the pads' grasp is not a touch)
+    touches = [(r["contact"], r["link"]) for r in runner.held_records if "contact" in r]
+    assert touches == [("object", "gripper_palm")]
     assert record["seed"] == 1 and record["object"] == "coke_can"
     assert np.linalg.norm(record["grasp"]["in_tcp"][:3]) < 0.01
     assert record["grasp"]["tilt_deg"] < 5.0 and record["max_shift_m"] < 0.01

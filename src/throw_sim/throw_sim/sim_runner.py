@@ -351,6 +351,10 @@ class SimRunner:
         self.record_held = False
         self.held_records: deque[dict] = deque()
         self._held: HeldRecord | None = None
+        # and the first touch of each (robot link, body) per episode: the arm or the hand on the
+        # table, the basket, the obstacle or the object (not the pads on the object, not the base
+        # on the table)
+        self._touched: set = set()
         self.episode_seed: int | None = None
         self.placed_pose = None
         home_aim = cfg["throw"]["stack"]["home_aim"]  # the executor's home pose reads it too
@@ -471,6 +475,7 @@ class SimRunner:
         self.clear_object()
         self.clock_offset += self.world.time
         self.episode_seed = int(seed)
+        self._touched = set()
         placed = (
             randomized_object(objects[spec.object_name], self.draws)
             if self.draws
@@ -616,6 +621,8 @@ class SimRunner:
             self._track_held_object()
             if self._held is not None:
                 self._held.observe(self)
+        if self.record_held:
+            self._record_touches()
         if self.watch is not None:
             self.watch.observe(released=True)
             if self.watch.finished:
@@ -652,6 +659,39 @@ class SimRunner:
         self.finger_target = self._finger_opening()  # the pads rest on the object
         if self.record_held:
             self._held = HeldRecord(self)
+
+    def _record_touches(self):
+        """Evaluation only: the first contact of each robot link with each body this episode."""
+        w = self.world
+        for c in w.pb.getContactPoints(bodyA=w.robot_id):
+            body, link = c[2], c[3]
+            if (body == w.table_id and link <= 0) or (
+                body == w.object_id and (link in w.finger_joints or self.held)
+            ):
+                continue  # the base (and the shoulder's shell) on the table; the pads' grasp
+            if (link, body) in self._touched:
+                continue
+            self._touched.add((link, body))
+            names = {w.table_id: "table", w.basket_id: "basket", w.obstacle_id: "obstacle"}
+            q, qd = self.arm_state()
+            self.held_records.append(
+                {
+                    "contact": names.get(body, "object" if body == w.object_id else str(body)),
+                    "link": w.pb.getJointInfo(w.robot_id, link)[12].decode()
+                    if link >= 0
+                    else "base",
+                    "episode": self.episode_count,
+                    "seed": self.episode_seed,
+                    "object": w.object_spec["name"] if w.object_spec else "",
+                    "time": self.time,
+                    "depth": float(c[8]),
+                    "trajectory_time": self.follower.trajectory_time(self.time)
+                    if self.follower.active
+                    else None,
+                    "q": _round(q),
+                    "setpoint": None if self.desired[0] is None else _round(self.desired[0]),
+                }
+            )
 
     def _release(self):
         w = self.world
