@@ -16,3 +16,18 @@ def test_without_them_the_nodes_keep_their_configuration():
     overrides = evaluate.stack_overrides(evaluate.parse_args(["--tasks", "2"]), 2)
     assert "perception_node" not in overrides
     assert not any(p.startswith("predictable_sigma_max") for p in overrides["policy_node"])
+
+
+def test_only_seeds_keeps_those_throws_of_the_plan_in_its_order():
+    full = evaluate.throw_plan(evaluate.parse_args("--tasks 1 3 --per-object 20".split()))
+    args = evaluate.parse_args("--tasks 1 3 --per-object 20 --only-seeds 8215 6206 6206 1".split())
+    assert evaluate.throw_plan(args) == [p for p in full if p[2] in (6206, 8215)]
+    assert [p[2] for p in evaluate.throw_plan(args)] == [6206, 8215]
+
+
+def test_the_held_object_log_goes_to_sim_node_only_when_asked(tmp_path):
+    args = evaluate.parse_args(["--tasks", "1", "--out", str(tmp_path), "--held-object-log"])
+    sim = evaluate.stack_overrides(args, 1)["sim_node"]
+    assert f"held_object_log:={tmp_path.resolve() / 'held_object.jsonl'}" in sim
+    plain = evaluate.stack_overrides(evaluate.parse_args(["--tasks", "1"]), 1)["sim_node"]
+    assert not any(p.startswith("held_object_log") for p in plain)
