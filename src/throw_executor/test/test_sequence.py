@@ -356,6 +356,22 @@ def test_a_throw_picks_aims_throws_with_a_stamped_release_and_goes_home():
     assert not seq.holding
 
 
+def test_without_close_during_descent_the_close_is_stamped_once_the_descent_arrived():
+    """close_during_descent false (a switch to the slow cycle's grasp): the close goes out after
+    the descent has arrived, stamped gripper_command_lead ahead of the newest sim time, and the
+    throw goes on as before."""
+    robot = FakeRobot(gripper_latency=0.045)
+    robot.decisions = [decision()]
+    outcome, seq, _ = run(robot, close_during_descent=False)
+    assert outcome.success, outcome.message
+    sent_at, _, descend = robot.trajectories[1]
+    assert descend.name == "descend"
+    (close,) = [g for g in robot.gripper if g[1] == 0.0]
+    assert close[0] >= sent_at + descend.duration - 1e-9  # sent after the descent's end
+    assert close[2] == pytest.approx(close[0] + DEFAULTS["gripper_command_lead"], abs=DT)
+    assert outcome.gripper_latency_measured == pytest.approx(0.045, abs=1e-6)
+
+
 def test_the_cycle_is_recorded_phase_by_phase_in_order_and_the_phases_tile_it():
     robot = FakeRobot()
     robot.decision_time = 0.05
