@@ -198,6 +198,11 @@ def _held_record(runner):
     # table, the pads' grasp is not a touch)
     touches = [(r["contact"], r["link"]) for r in runner.held_records if "contact" in r]
     assert touches == [("object", "gripper_palm")]
+    # each trajectory's tracking: the most each joint fell behind its setpoint (the test's moves
+    # are slow: well under a degree)
+    tracking = [r for r in runner.held_records if "tracking" in r]
+    assert len(tracking) >= 2
+    assert all(max(abs(e) for e in r["max_error"]) < math.radians(2.0) for r in tracking)
     assert record["seed"] == 1 and record["object"] == "coke_can"
     assert np.linalg.norm(record["grasp"]["in_tcp"][:3]) < 0.01
     assert record["grasp"]["tilt_deg"] < 5.0 and record["max_shift_m"] < 0.01

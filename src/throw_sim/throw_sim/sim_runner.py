@@ -355,6 +355,7 @@ class SimRunner:
         # table, the basket, the obstacle or the object (not the pads on the object, not the base
         # on the table)
         self._touched: set = set()
+        self._tracking: dict | None = None
         self.episode_seed: int | None = None
         self.placed_pose = None
         home_aim = cfg["throw"]["stack"]["home_aim"]  # the executor's home pose reads it too
@@ -559,6 +560,7 @@ class SimRunner:
         one."""
         q_now = self.arm_positions()
         checked = self.follower.validate(joint_names, points, q_now)
+        self._flush_tracking()
         start = self.time if start_time is None or start_time < self.time else float(start_time)
         self.follower.start(checked, start, q_now)
 
@@ -567,6 +569,7 @@ class SimRunner:
         off (an object in the hand stays there)."""
         self.follower.stop(self.arm_positions())
         self.pending_gripper.clear()
+        self._flush_tracking()
 
     def command_gripper(
         self, position: float, max_effort: float | None = None, at: float | None = None
@@ -623,6 +626,7 @@ class SimRunner:
                 self._held.observe(self)
         if self.record_held:
             self._record_touches()
+            self._record_tracking()
         if self.watch is not None:
             self.watch.observe(released=True)
             if self.watch.finished:
@@ -659,6 +663,52 @@ class SimRunner:
         self.finger_target = self._finger_opening()  # the pads rest on the object
         if self.record_held:
             self._held = HeldRecord(self)
+
+    def _record_tracking(self):
+        """Evaluation only: the most each joint fell behind the active trajectory's setpoint (rad)
+        and where the arm was then; appended to ``held_records`` when the next trajectory
+        replaces it or a stop ends it (``_flush_tracking``)."""
+        if self.desired[0] is None or (not self.follower.active and self._tracking is None):
+            return  # (after its end the arm still settles onto the trajectory's last point)
+        q, qd = self.arm_state()
+        error = np.asarray(q) - np.asarray(self.desired[0])
+        t = self._tracking
+        if t is None:
+            t = self._tracking = {
+                "tracking": "trajectory",
+                "episode": self.episode_count,
+                "seed": self.episode_seed,
+                "object": self.world.object_spec["name"] if self.world.object_spec else "",
+                "start": self.time,
+                "max_error": [0.0] * len(q),
+                "worst": None,
+            }
+        big = np.abs(error) > np.abs(t["max_error"])
+        t["max_error"] = [
+            round(float(e), 5) if b else m for e, m, b in zip(error, t["max_error"], big)
+        ]
+        if big.any():
+            t["worst"] = {
+                "time": self.time,
+                "q": _round(q),
+                "qd": _round(qd),
+                "setpoint": _round(self.desired[0]),
+                "setpoint_qd": _round(self.desired[1]),
+                "efforts": _round(
+                    [
+                        s[3]
+                        for s in self.world.pb.getJointStates(
+                            self.world.robot_id, self.world.arm_joints
+                        )
+                    ]
+                ),
+            }
+        t["end"] = self.time
+
+    def _flush_tracking(self):
+        if self._tracking is not None:
+            self.held_records.append(self._tracking)
+            self._tracking = None
 
     def _record_touches(self):
         """Evaluation only: the first contact of each robot link with each body this episode."""
