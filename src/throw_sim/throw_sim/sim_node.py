@@ -293,6 +293,19 @@ class SimNode(Node):
             for p in msg.points
         ]
         start = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        if self.runner.record_held and points:  # evaluation only: what arrived, and when
+            self.runner.held_records.append(
+                {
+                    "received": "trajectory",
+                    "time": self.runner.time,
+                    "episode": self.runner.episode_count,
+                    "stamp": start,
+                    "points": len(points),
+                    "duration": points[-1][0],
+                    "end": [round(v, 5) for v in points[-1][1]],
+                    "q": [round(float(v), 5) for v in self.runner.arm_positions()],
+                }
+            )
         try:
             self.runner.command_trajectory(
                 list(msg.joint_names), points, start_time=start if start > 0 else None
