@@ -78,6 +78,12 @@ executor_node:
     # so the arm does not stop and settle at the pre-grasp. The weighing window still runs from the
     # grasp to the arrival at the ready pose.
     blend_lift: true
+    # wall s: a pick planned in longer than this (a scene near the obstacle, where the IK fails on
+    # several grasp candidates, took 2-6 s) waits for a clock tick from after it before its first
+    # move: this node's clock stood while it planned, and the approach went out with a start
+    # seconds old, its arrival deadline passing while the arm had hardly begun (motion_failed,
+    # results/grasp_in_hand/README.md). An ordinary pick plans in 0.01-0.3 s: no wait.
+    fresh_clock_after: 0.5
     # The grasp also on the wrist-flipped branch (wrist 2 at +90 deg, as in the throwing posture):
     # the fastest of both branches' solutions; false: only the elbow-up, wrist-down branch.
     flipped_wrist_grasp: true

@@ -372,6 +372,35 @@ def test_without_close_during_descent_the_close_is_stamped_once_the_descent_arri
     assert outcome.gripper_latency_measured == pytest.approx(0.045, abs=1e-6)
 
 
+def test_a_pick_planned_for_long_waits_for_a_fresh_clock_before_its_approach(monkeypatch):
+    """A plan_pick that takes seconds of wall time (the clock stood meanwhile): the approach goes
+    out after a clock tick from after the planning, not at the time the planning began; a quick
+    one goes out at once."""
+    from throw_executor import planning
+
+    def run_with(plan_wall: float):
+        robot = FakeRobot()
+        robot.decisions = [decision()]
+        original = planning.MotionPlanner.plan_pick
+        before = []
+
+        def slow_plan(self, *args, **kwargs):
+            before.append(robot.t)
+            robot.wall += plan_wall  # the wall clock runs, this node's sim clock does not
+            return original(self, *args, **kwargs)
+
+        monkeypatch.setattr(planning.MotionPlanner, "plan_pick", slow_plan)
+        outcome, _, _ = run(robot)
+        monkeypatch.setattr(planning.MotionPlanner, "plan_pick", original)
+        assert outcome.success, outcome.message
+        (sent_at, _, approach) = robot.trajectories[0]
+        assert approach.name == "approach"
+        return sent_at - before[0]
+
+    assert run_with(3.0) > 0.0  # a tick later
+    assert run_with(0.0) == 0.0  # at once
+
+
 def test_the_cycle_is_recorded_phase_by_phase_in_order_and_the_phases_tile_it():
     robot = FakeRobot()
     robot.decision_time = 0.05

@@ -159,6 +159,12 @@ SPECS: dict[str, Spec] = {
         "true: the lift and a direct move to the ready pose run as one trajectory (false: two, "
         "with a stop at the pre-grasp)"
     ),
+    "fresh_clock_after": Spec(
+        "wall s: a pick planned in longer than this waits for a clock tick from after it "
+        "before its first move (the clock stood while it planned)",
+        0.0,
+        10.0,
+    ),
     "flipped_wrist_grasp": Spec(
         "true: the grasp also on the wrist-flipped branch (no 180 deg wrist-2 turn), the "
         "fastest solution taken; false: only the elbow-up, wrist-down branch"

@@ -462,9 +462,18 @@ class ThrowSequence:
             self.measured = ObjectMeasurement(size=None if not np.any(size) else size.copy())
             # The ready pose faces the target where it is now: the pick takes ~8 s, longer than a
             # moving basket keeps one heading. The wind-up turns the base the rest of the way.
+            wall, stale = self.wall_clock(), self.robot.now()
             pick = self._checked(
                 planner.plan_pick, f"pick of the {label}", q_now, obj, target[:2], obstacle
             )
+            if self.wall_clock() - wall > self.param("fresh_clock_after"):
+                # A long plan (IK failing on several grasp candidates near the obstacle: seconds
+                # of wall time) keeps this node's clock where it was: the approach would go out
+                # with a start seconds old and its arrival deadline pass while the arm has hardly
+                # begun. A clock tick from after the planning first.
+                await self._wait(
+                    lambda: self.robot.now() > stale, math.inf, self._wall_timeout(1.0)
+                )
             timing["planned"] = self.robot.now()
             blended = await self._pick(planner, pick, label, obstacle)
             self.held = pick.held
