@@ -149,6 +149,12 @@ SPECS = {
     ),
     "gripper_stall_velocity": Spec("m/s: fingers slower than this are not moving", 0.0, 1.0),
     "gripper_stall_timeout": Spec("s not moving short of the goal: stalled", 0.0, 10.0),
+    "held_object_log": Spec(
+        "evaluation only: a file each release appends one JSON line to (the held object's "
+        "pose in the TCP frame from the grasp to the release, the arm's joint states before "
+        "it, the release velocities: sim_runner.HeldRecord); empty = off",
+        read_only=True,
+    ),
 }
 
 
@@ -177,6 +183,8 @@ class SimNode(Node):
             randomization=self._param("randomization"),
             resolved_objects=objects,
         )
+        self.held_log = self._param("held_object_log")
+        self.runner.record_held = bool(self.held_log)
         self.width, self.height = self._param("image_width"), self._param("image_height")
         self.intrinsics = self.runner.world.camera_intrinsics(self.width, self.height)
         self.far = float(self.runner.cfg["scene"]["camera"]["far"])
@@ -323,6 +331,19 @@ class SimNode(Node):
             for p in msg.points
         ]
         start = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        if self.runner.record_held and points:  # evaluation only: what arrived, and when
+            self.runner.held_records.append(
+                {
+                    "received": "trajectory",
+                    "time": self.runner.time,
+                    "episode": self.runner.episode_count,
+                    "stamp": start,
+                    "points": len(points),
+                    "duration": points[-1][0],
+                    "end": [round(v, 5) for v in points[-1][1]],
+                    "q": [round(float(v), 5) for v in self.runner.arm_positions()],
+                }
+            )
         try:
             self.runner.command_trajectory(
                 list(msg.joint_names), points, start_time=start if start > 0 else None
@@ -450,6 +471,9 @@ class SimNode(Node):
             outcome = self.runner.poll_outcome()
             if outcome is not None:
                 self._publish_outcome(outcome, now)
+            while self.runner.held_records:
+                with open(self.held_log, "a") as f:
+                    f.write(json.dumps(self.runner.held_records.popleft()) + "\n")
             if now + 1e-9 >= self.next_diagnostics:
                 self._publish_diagnostics(now)
                 self.next_diagnostics += 1.0

@@ -187,6 +187,116 @@ class TrajectoryFollower:
         return bool(self.segments)
 
 
+def _round(values, digits: int = 6) -> list[float]:
+    return [round(float(v), digits) for v in values]
+
+
+class HeldRecord:
+    """For evaluation only (ground truth): how the object sat in the hand from the grasp to the
+    release. The object's centre-of-mass pose in the TCP frame when the pads closed on it, the
+    most it moved in that frame while held (the fixed grasp constraint's give), the arm's joint
+    states and the pose in the hand over the last ``HISTORY`` s before the release (every
+    second physics step), and at the release the object's and the TCP's velocities."""
+
+    HISTORY = 2.5  # s of the held object's history kept before the release
+    EVERY = 2  # physics steps between history samples
+
+    def __init__(self, runner: "SimRunner"):
+        w = runner.world
+        self.grasp_time = runner.time
+        self.grasp_pos, self.grasp_orn = self.in_tcp(w)
+        placed = runner.placed_pose
+        pos, orn = w.pb.getBasePositionAndOrientation(w.object_id)
+        q, qd = runner.arm_state()
+        desired = runner.desired[0]
+        self.grasp = {
+            "time": self.grasp_time,
+            "in_tcp": _round(self.grasp_pos) + _round(self.grasp_orn),
+            # how far the pads pushed the object on the table before both touched it
+            "pushed_m": None
+            if placed is None
+            else float(np.linalg.norm(np.subtract(pos, placed[0]))),
+            "tilt_deg": _tilt_deg(orn),
+            "object_speed": float(np.linalg.norm(w.pb.getBaseVelocity(w.object_id)[0])),
+            # the arm behind its setpoint when the pads closed (rad, largest joint)
+            "tracking_error": None
+            if desired is None
+            else float(np.max(np.abs(np.asarray(q) - np.asarray(desired)))),
+            "joint_speed": float(np.max(np.abs(qd))),
+            "opening": runner._finger_opening() * 2,
+        }
+        self.max_shift, self.max_turn = 0.0, 0.0
+        self.history: deque = deque(maxlen=int(self.HISTORY / w.dt / self.EVERY) + 1)
+        self.steps = 0
+
+    @staticmethod
+    def in_tcp(w) -> tuple[np.ndarray, np.ndarray]:
+        """The object's centre-of-mass position and xyzw orientation in the TCP frame."""
+        tcp_pos, tcp_orn = w.pb.getLinkState(w.robot_id, w.tcp_link, computeForwardKinematics=1)[
+            4:6
+        ]
+        obj_pos, obj_orn = w.pb.getBasePositionAndOrientation(w.object_id)
+        inv_pos, inv_orn = w.pb.invertTransform(tcp_pos, tcp_orn)
+        pos, orn = w.pb.multiplyTransforms(inv_pos, inv_orn, obj_pos, obj_orn)
+        return np.asarray(pos), np.asarray(orn)
+
+    def observe(self, runner: "SimRunner") -> None:
+        """After a physics step with the object held."""
+        self.steps += 1
+        if self.steps % self.EVERY:
+            return
+        w = runner.world
+        pos, orn = self.in_tcp(w)
+        self.max_shift = max(self.max_shift, float(np.linalg.norm(pos - self.grasp_pos)))
+        dot = min(1.0, abs(float(np.dot(orn, self.grasp_orn))))
+        self.max_turn = max(self.max_turn, math.degrees(2 * math.acos(dot)))
+        q, qd = runner.arm_state()
+        desired_q, desired_qd = runner.desired
+        self.history.append(
+            [round(runner.time, 5)]
+            + _round(q)
+            + _round(qd)
+            + (_round(desired_q) + _round(desired_qd) if desired_q is not None else [None] * 12)
+            + _round(pos)
+            + _round(orn)
+        )
+
+    def released(self, runner: "SimRunner") -> dict:
+        """The record, as the object is let go (before the constraint goes)."""
+        w = runner.world
+        pos, orn = self.in_tcp(w)
+        lin, ang = w.pb.getBaseVelocity(w.object_id)
+        tcp = w.pb.getLinkState(w.robot_id, w.tcp_link, computeLinkVelocity=1)
+        q, qd = runner.arm_state()
+        return {
+            "episode": runner.episode_count,
+            "seed": runner.episode_seed,
+            "object": w.object_spec["name"] if w.object_spec else "",
+            "grasp": self.grasp,
+            "release": {
+                "time": runner.time,
+                "in_tcp": _round(pos) + _round(orn),
+                "object_velocity": _round(lin),
+                "object_angular_velocity": _round(ang),
+                "tcp_position": _round(tcp[4]),
+                "tcp_velocity": _round(tcp[6]),
+                "tcp_angular_velocity": _round(tcp[7]),
+                "q": _round(q),
+                "qd": _round(qd),
+            },
+            "max_shift_m": self.max_shift,
+            "max_turn_deg": self.max_turn,
+            # t, q (6), qd (6), setpoint q (6), setpoint qd (6), in_tcp position (3), xyzw (4)
+            "history": list(self.history),
+        }
+
+
+def _tilt_deg(orn) -> float:
+    """Angle (deg) between a body's z axis and the world's."""
+    x, y, _, _ = orn
+    return math.degrees(math.acos(max(-1.0, min(1.0, 1.0 - 2.0 * (x * x + y * y)))))
+
+
 class SimRunner:
     """The throwing world advanced one physics step at a time under commands (trajectories,
     gripper, episodes): what sim_node adapts to ROS."""
@@ -236,6 +346,18 @@ class SimRunner:
         # sensor's inertial term); None while nothing is held
         self._held_velocity: np.ndarray | None = None
         self.held_acceleration = np.zeros(3)
+        # Evaluation only (ground truth, never for perception, policy or executor): with
+        # ``record_held`` on, each release appends a HeldRecord's dict to ``held_records``
+        self.record_held = False
+        self.held_records: deque[dict] = deque()
+        self._held: HeldRecord | None = None
+        # and the first touch of each (robot link, body) per episode: the arm or the hand on the
+        # table, the basket, the obstacle or the object (not the pads on the object, not the base
+        # on the table)
+        self._touched: set = set()
+        self._tracking: dict | None = None
+        self.episode_seed: int | None = None
+        self.placed_pose = None
         home_aim = cfg["throw"]["stack"]["home_aim"]  # the executor's home pose reads it too
         self.home = self.kernel.joint_positions(
             self.kernel.pan_for_aim(home_aim),
@@ -353,6 +475,8 @@ class SimRunner:
                 )
         self.clear_object()
         self.clock_offset += self.world.time
+        self.episode_seed = int(seed)
+        self._touched = set()
         placed = (
             randomized_object(objects[spec.object_name], self.draws)
             if self.draws
@@ -361,6 +485,7 @@ class SimRunner:
         self.world.setup(spec, objects | {spec.object_name: placed})
         self._reset_arm(self.home)
         self.world.object_id = self._place_on_table(placed, rng)
+        self.placed_pose = self.world.pb.getBasePositionAndOrientation(self.world.object_id)
         self.episode_count += 1
         return {
             "episode": self.episode_count,
@@ -418,6 +543,7 @@ class SimRunner:
         """Remove the object from the world: nothing is held or watched after."""
         self.world.clear_object()
         self.held = False
+        self._held = None
         self.watch = None
 
     def _reset_arm(self, q):
@@ -434,6 +560,7 @@ class SimRunner:
         one."""
         q_now = self.arm_positions()
         checked = self.follower.validate(joint_names, points, q_now)
+        self._flush_tracking()
         start = self.time if start_time is None or start_time < self.time else float(start_time)
         self.follower.start(checked, start, q_now)
 
@@ -442,6 +569,7 @@ class SimRunner:
         off (an object in the hand stays there)."""
         self.follower.stop(self.arm_positions())
         self.pending_gripper.clear()
+        self._flush_tracking()
 
     def command_gripper(
         self, position: float, max_effort: float | None = None, at: float | None = None
@@ -494,6 +622,11 @@ class SimRunner:
             self._try_grasp()
         if self.held:
             self._track_held_object()
+            if self._held is not None:
+                self._held.observe(self)
+        if self.record_held:
+            self._record_touches()
+            self._record_tracking()
         if self.watch is not None:
             self.watch.observe(released=True)
             if self.watch.finished:
@@ -528,9 +661,93 @@ class SimRunner:
         self.held = True
         self._held_velocity, self.held_acceleration = None, np.zeros(3)
         self.finger_target = self._finger_opening()  # the pads rest on the object
+        if self.record_held:
+            self._held = HeldRecord(self)
+
+    def _record_tracking(self):
+        """Evaluation only: the most each joint fell behind the active trajectory's setpoint (rad)
+        and where the arm was then; appended to ``held_records`` when the next trajectory
+        replaces it or a stop ends it (``_flush_tracking``)."""
+        if self.desired[0] is None or (not self.follower.active and self._tracking is None):
+            return  # (after its end the arm still settles onto the trajectory's last point)
+        q, qd = self.arm_state()
+        error = np.asarray(q) - np.asarray(self.desired[0])
+        t = self._tracking
+        if t is None:
+            t = self._tracking = {
+                "tracking": "trajectory",
+                "episode": self.episode_count,
+                "seed": self.episode_seed,
+                "object": self.world.object_spec["name"] if self.world.object_spec else "",
+                "start": self.time,
+                "max_error": [0.0] * len(q),
+                "worst": None,
+            }
+        big = np.abs(error) > np.abs(t["max_error"])
+        t["max_error"] = [
+            round(float(e), 5) if b else m for e, m, b in zip(error, t["max_error"], big)
+        ]
+        if big.any():
+            t["worst"] = {
+                "time": self.time,
+                "q": _round(q),
+                "qd": _round(qd),
+                "setpoint": _round(self.desired[0]),
+                "setpoint_qd": _round(self.desired[1]),
+                "efforts": _round(
+                    [
+                        s[3]
+                        for s in self.world.pb.getJointStates(
+                            self.world.robot_id, self.world.arm_joints
+                        )
+                    ]
+                ),
+            }
+        t["end"] = self.time
+
+    def _flush_tracking(self):
+        if self._tracking is not None:
+            self.held_records.append(self._tracking)
+            self._tracking = None
+
+    def _record_touches(self):
+        """Evaluation only: the first contact of each robot link with each body this episode."""
+        w = self.world
+        for c in w.pb.getContactPoints(bodyA=w.robot_id):
+            body, link = c[2], c[3]
+            if (body == w.table_id and link <= 0) or (
+                body == w.object_id and (link in w.finger_joints or self.held)
+            ):
+                continue  # the base (and the shoulder's shell) on the table; the pads' grasp
+            if (link, body) in self._touched:
+                continue
+            self._touched.add((link, body))
+            names = {w.table_id: "table", w.basket_id: "basket", w.obstacle_id: "obstacle"}
+            q, qd = self.arm_state()
+            self.held_records.append(
+                {
+                    "contact": names.get(body, "object" if body == w.object_id else str(body)),
+                    "link": w.pb.getJointInfo(w.robot_id, link)[12].decode()
+                    if link >= 0
+                    else "base",
+                    "episode": self.episode_count,
+                    "seed": self.episode_seed,
+                    "object": w.object_spec["name"] if w.object_spec else "",
+                    "time": self.time,
+                    "depth": float(c[8]),
+                    "trajectory_time": self.follower.trajectory_time(self.time)
+                    if self.follower.active
+                    else None,
+                    "q": _round(q),
+                    "setpoint": None if self.desired[0] is None else _round(self.desired[0]),
+                }
+            )
 
     def _release(self):
         w = self.world
+        if self._held is not None:
+            self.held_records.append(self._held.released(self))
+            self._held = None
         w.let_go()
         self.held = False
         self.watch = FlightWatch(w, record_every=0)
