@@ -24,15 +24,20 @@ class Constant:
         return self.action
 
 
-@pytest.fixture(scope="module")
-def env():
-    made = ThrowEnv(
+def label_env() -> ThrowEnv:
+    """The env distill labels in: sac_objects' training pool and randomisation, Task 1."""
+    return ThrowEnv(
         task=1,
         objects="procedural+seen",
         cfg=load_config(),
         randomization="stack",
         object_aware=True,
     )
+
+
+@pytest.fixture(scope="module")
+def env():
+    made = label_env()
     yield made
     made.close()
 
@@ -78,13 +83,7 @@ def test_labels_resume_where_they_stopped(tmp_path):
     assert len(resumed["obs"]) == 3 and summary["scenes"] == 3
     np.testing.assert_array_equal(resumed["obs"][:2], first["obs"])
     # the third scene is the one a run of three from scratch labels first at its index
-    env = ThrowEnv(
-        task=1,
-        objects="procedural+seen",
-        cfg=load_config(),
-        randomization="stack",
-        object_aware=True,
-    )
+    env = label_env()
     np.testing.assert_array_equal(
         env.reset(seed=distill.LABEL_SEED_BASE + 2)[0], resumed["obs"][2]
     )
@@ -94,9 +93,7 @@ def test_labels_resume_where_they_stopped(tmp_path):
 
 def test_the_fit_moves_the_actor_to_the_labels_and_writes_a_loadable_model(tmp_path):
     cfg = load_config()
-    env = ThrowEnv(
-        task=1, objects="procedural+seen", cfg=cfg, randomization="stack", object_aware=True
-    )
+    env = label_env()
     shipped = load_controller("sac_objects", cfg, env.kernel, None, 1)
     obs = np.stack([env.reset(seed=s)[0] for s in range(64)])
     first = np.stack([shipped.act(o) for o in obs])

@@ -17,7 +17,7 @@ from throw_sim.world import ThrowWorld
 WIDTH, HEIGHT = 160, 120
 
 
-def _alive(pid: int) -> bool:
+def alive(pid: int) -> bool:
     """The process exists and is not a zombie."""
     try:
         with open(f"/proc/{pid}/stat") as f:
@@ -90,7 +90,7 @@ def test_the_worker_renders_what_the_world_renders_one_frame_at_a_time(cfg, runn
     runner.step()
     worker = CameraWorker(cfg, WIDTH, HEIGHT)
     try:
-        assert _alive(worker.pid)
+        assert alive(worker.pid)
         assert worker.poll() is None  # nothing submitted
         assert worker.submit(snapshot(w), 12.5)
         assert worker.busy
@@ -113,7 +113,7 @@ def test_the_worker_renders_what_the_world_renders_one_frame_at_a_time(cfg, runn
         assert np.nanmax(np.abs(rgb.astype(int) - clean.astype(int))) < 60
     finally:
         worker.close()
-    assert not _alive(worker.pid)
+    assert not alive(worker.pid)
     worker.close()  # twice: nothing
 
 
@@ -151,13 +151,13 @@ def test_the_worker_ends_when_its_parent_dies(how):
     )
     try:
         pid = int(parent.stdout.readline())
-        assert _alive(pid)
+        assert alive(pid)
         parent.send_signal(how)
         parent.wait(30)
         deadline = time.monotonic() + 10
-        while _alive(pid) and time.monotonic() < deadline:
+        while alive(pid) and time.monotonic() < deadline:
             time.sleep(0.05)
-        assert not _alive(pid), "the render worker outlived its parent"
+        assert not alive(pid), "the render worker outlived its parent"
     finally:
         if parent.poll() is None:
             parent.kill()

@@ -22,6 +22,7 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 from throw_interfaces.srv import StartEpisode
 from throw_core.config import ConfigError, config_dir
 from throw_sim.sim_node import SPECS, SimNode
+from test_render_worker import alive  # the same check of a worker process
 
 DOMAIN_ID = 111
 os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
@@ -396,15 +397,6 @@ def test_the_executable_started_on_a_bad_objects_file_exits_with_the_reason(tmp_
     assert "Traceback" not in done.stderr
 
 
-def _alive(pid: int) -> bool:
-    """The process exists and is not a zombie."""
-    try:
-        with open(f"/proc/{pid}/stat") as f:
-            return f.read().split(")")[-1].split()[0] != "Z"
-    except FileNotFoundError:
-        return False
-
-
 def _descendants(pid: int) -> list[int]:
     """Every process below ``pid`` (Linux /proc)."""
     out, todo = [], [pid]
@@ -427,7 +419,7 @@ def _descendants(pid: int) -> list[int]:
 
 def test_the_camera_renders_in_a_worker_and_frames_carry_their_capture_time(ros):
     sim, probe, executor, inbox, _ = ros
-    assert sim.camera is not None and _alive(sim.camera.pid)  # camera_worker: true (the YAML)
+    assert sim.camera is not None and alive(sim.camera.pid)  # camera_worker: true (the YAML)
     inbox["rgb"].clear()
     assert spin_until(executor, lambda: len(inbox["rgb"]) >= 5)
     period = 1.0 / sim._param("camera_rate")
@@ -472,9 +464,9 @@ def test_the_render_worker_ends_with_the_sim_node_process(how):
         proc.send_signal(getattr(signal, how))
         proc.wait(timeout=20)
         deadline = time.monotonic() + 10
-        while any(_alive(c) for c in children) and time.monotonic() < deadline:
+        while any(alive(c) for c in children) and time.monotonic() < deadline:
             time.sleep(0.05)
-        assert not [c for c in children if _alive(c)], f"left behind after {how}: {children}"
+        assert not [c for c in children if alive(c)], f"left behind after {how}: {children}"
     finally:
         if proc.poll() is None:
             proc.kill()
