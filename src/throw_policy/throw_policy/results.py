@@ -242,6 +242,8 @@ def write_markdown(cells: dict, curves: dict, episodes: int, docs: Path):
             for t in (1, 2, 3)
             for s, _ in SETS
         ]
+        if all(v is None for v in values) and algo not in PAPER:
+            continue  # no model shipped (sac_objects_distilled: results/distill/README.md)
         lines.append(f"| {ROW_NAMES[algo]} | " + " | ".join(_fmt(v) for v in values) + " |")
         if algo in PAPER:
             lines.append(
