@@ -37,7 +37,8 @@ from throw_core.config import load_config
 from throw_sim.env import ThrowEnv
 
 from .agents import DEFAULT_OBJECTS, DEFAULT_RANDOMIZATION, default_model_dir, load_controller
-from .oracle import hidden_physics
+from .oracle import hidden_physics, lands
+from .train import file_sha256
 
 # Label scenes' seeds start here: far from evaluate's (object index x 100 000 + episode, under
 # 10^7 for any set here) and from training's (SB3's seeded env stream).
@@ -52,11 +53,9 @@ def _throw(env: ThrowEnv, seed: int, name: str, spec: dict, action) -> bool:
     true = env.objects[name]
     env.objects[name] = spec
     try:
-        env.reset(seed=seed)
-        _, _, _, _, info = env.step(np.asarray(action, dtype=np.float32))
+        return lands(env, seed, action)
     finally:
         env.objects[name] = true
-    return info["outcome"]["category"] == "success"
 
 
 def _score(env, seed, name, copies, action, need_first: bool = True) -> int:
@@ -252,9 +251,7 @@ def fit(
             },
         }
     )
-    import hashlib
-
-    card["model_sha256"] = hashlib.sha256((out / "model.zip").read_bytes()).hexdigest()
+    card["model_sha256"] = file_sha256(out / "model.zip")
     (out / "card.json").write_text(json.dumps(card, indent=2) + "\n")
     return card
 

@@ -519,10 +519,8 @@ class SimNode(Node):
         if self.camera is None:  # it died meanwhile
             self._render_here(now)
             return
-        draws = self.runner.draws
-        noise = (draws.get("rgb_noise_std", 0.0), draws.get("depth_noise_std", 0.0))
         try:
-            if not self.camera.submit(snapshot(self.runner.world, noise), now):
+            if not self.camera.submit(snapshot(self.runner.world, self._noise_std()), now):
                 self.camera_counts["frames_dropped_busy"] += 1
         except WorkerGone as exc:
             self._worker_gone(exc)
@@ -586,16 +584,14 @@ class SimNode(Node):
         self.depth_info_pub.publish(info)
         self.camera_counts["frames_published"] += 1
 
-    def _noisy(self, rgb, depth):
-        """The episode's drawn image noise (randomisation), per pixel."""
+    def _noise_std(self) -> tuple[float, float]:
+        """The episode's drawn image noise (randomisation): rgb levels, depth m, per pixel."""
         draws = self.runner.draws
-        return add_image_noise(
-            rgb,
-            depth,
-            draws.get("rgb_noise_std", 0.0),
-            draws.get("depth_noise_std", 0.0),
-            self.noise_rng,
-        )
+        return draws.get("rgb_noise_std", 0.0), draws.get("depth_noise_std", 0.0)
+
+    def _noisy(self, rgb, depth):
+        """``rgb`` and ``depth`` with the episode's drawn image noise."""
+        return add_image_noise(rgb, depth, *self._noise_std(), self.noise_rng)
 
     def _camera_status(self) -> DiagnosticStatus:
         """The camera's counts since the start, and its frames' render times and delays since
