@@ -55,6 +55,13 @@ def one_process_stack(domain_id: int, executor_overrides: list) -> Iterator[dict
             Parameter("image_height", value=240),
             Parameter("camera_rate", value=15.0),
             Parameter("real_time_factor", value=REAL_TIME_FACTOR),
+            # The camera in sim_node's thread with 20 ms ticks, as this harness was proven with:
+            # with the render worker, frames reached perception here 0.3-0.47 s old (limit
+            # 0.25 s) in one CI of three and a goal failed stale_world_model; why in one shared
+            # interpreter is not found. The worker is tested in test_sim_node and runs in every
+            # full-stack evaluation (separate processes).
+            Parameter("camera_worker", value=False),
+            Parameter("max_wall_per_tick", value=0.02),
         ],
     )
     perception = PerceptionNode(context=context, parameter_overrides=sim_time)
