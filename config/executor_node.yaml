@@ -124,6 +124,13 @@ executor_node:
     # stale_world_model) is asked again; each retry is a new decision, with its own lead time.
     # A restarted perception_node takes DDS discovery (over 1.3 s seen in CI) to reach the policy.
     transient_wait: 3.0           # s of sim time
+    # s before the move to the ready pose is planned to end: the decision is asked then (and no
+    # sooner than min_weighing_time into the F/T window, which it ends), so that the answer is
+    # there when the arm arrives. The lead time still runs from the request, so the wind-up gets
+    # wind_up_time - this - the settle: 0.85 s, enough for 93 % of the fast-cycle column's
+    # wind-ups (the shoulder's 70 deg at 7 rad/s^2); a wider one is decided again at the ready
+    # pose with the whole lead. Saves this on every other throw. 0: decided at the ready pose.
+    decide_before_ready: 0.2      # s of sim time
     decision_retries: 5           # times an answer that left too little of the lead time for the wind-up is asked again
     decision_retry_wait: 0.1      # s of sim time between the tries
     # A moving basket predicted outside the throwing envelope (near the end of its path, before it

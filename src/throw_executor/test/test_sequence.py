@@ -444,6 +444,66 @@ def test_the_cycle_is_recorded_phase_by_phase_in_order_and_the_phases_tile_it():
     assert phases["wind_up"] + phases["kernel"] == pytest.approx(throw.duration, abs=2 * DT)
 
 
+def early_throw(**params):
+    """A throw whose move to the ready pose is longer than min_weighing_time (0.5 s here), so
+    the decision can be asked decide_before_ready before its end; returns (robot, outcome, seq,
+    the move to the ready pose's (sent at, planned end))."""
+    robot = FakeRobot()
+    robot.decision_time = 0.05
+    robot.decisions = [params.pop("answer", decision())]
+    outcome, seq, _ = run(robot, min_weighing_time=0.5, **params)
+    sent, _, move = next(t for t in robot.trajectories if t[2].name in TO_READY)
+    return robot, outcome, seq, (sent, sent + move.duration)
+
+
+def test_the_decision_is_asked_on_the_way_to_the_ready_pose_and_the_cycle_is_that_much_shorter():
+    ahead = DEFAULTS["decide_before_ready"]
+    assert ahead > 0
+    robot, outcome, seq, (_, end) = early_throw()
+    assert outcome.success, outcome.message
+    (t_request,) = robot.plan_requests
+    assert t_request == pytest.approx(end - ahead, abs=DT + 1e-9)  # before the arrival
+    assert t_request < seq.timing["ready"]
+    # the lead time runs from the request: the kernel starts then, the wind-up gets what is left
+    assert seq.timing["kernel_start"] == pytest.approx(t_request + LEAD)
+    sent, stamp, throw = robot.trajectories[3]
+    assert throw.name == "wind-up+kernel" and sent == pytest.approx(seq.timing["ready"])
+    assert stamp == pytest.approx(seq.timing["ready"] + DEFAULTS["start_margin"])
+    assert throw.kernel_start == pytest.approx(seq.timing["kernel_start"] - stamp)
+    planned = t_request + LEAD + 0.55 + TRAINED
+    assert outcome.release_planned == pytest.approx(planned)
+    # the same scene decided at the ready pose: later by what the early request saved
+    late, outcome0, seq0, (_, end0) = early_throw(decide_before_ready=0.0)
+    assert outcome0.success and late.plan_requests[0] >= seq0.timing["ready"] - 1e-9
+    cycle = seq.timing["home"] - seq.timing["accepted"]
+    cycle0 = seq0.timing["home"] - seq0.timing["accepted"]
+    assert cycle0 - cycle == pytest.approx(seq0.timing["ready"] - end + ahead, abs=2 * DT)
+    assert cycle0 - cycle >= ahead - 2 * DT  # a tick of the fake clock at each end
+
+
+def test_no_early_decision_before_min_weighing_time_of_the_window_or_at_0():
+    # the fake's move to the ready pose lasts min_weighing_time (1.0 s): no time is left
+    robot = FakeRobot()
+    robot.decisions = [decision()]
+    outcome, seq, _ = run(robot)
+    assert outcome.success and robot.plan_requests[0] >= seq.timing["ready"] - 1e-9
+    robot, outcome, seq, _ = early_throw(decide_before_ready=0.0)
+    assert outcome.success and robot.plan_requests[0] >= seq.timing["ready"] - 1e-9
+
+
+def test_an_early_decision_whose_wind_up_does_not_fit_is_asked_again_at_the_ready_pose():
+    """The widest wind-up (85 deg of shoulder) needs most of the lead time: what the early
+    request left is too short, so the policy is asked again at the ready pose, with the whole
+    lead time, and that answer is thrown."""
+    wide = decision(j_i=math.radians(-175.0), j_f=math.radians(-90.0), tau=1.5)
+    robot, outcome, seq, (_, end) = early_throw(answer=wide)
+    assert outcome.success, outcome.message
+    first, second = robot.plan_requests
+    assert first < seq.timing["ready"] <= second + 1e-9
+    assert seq.timing["early_decision_redone"] is True
+    assert seq.timing["kernel_start"] == pytest.approx(second + LEAD)
+
+
 def test_a_failed_goal_tiles_its_phases_to_where_it_ended():
     robot = FakeRobot()
     robot.object_under_fingers = False

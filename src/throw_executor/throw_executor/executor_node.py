@@ -219,6 +219,12 @@ SPECS: dict[str, Spec] = {
     ),
     "stop_time": Spec("s in which a cancelled goal brings the arm to rest", 0.05, 2.0),
     "service_timeout": Spec("s of wall time for /world_model and /plan_throw", 0.1, 120.0),
+    "decide_before_ready": Spec(
+        "s before the move to the ready pose is planned to end that the decision is asked (the "
+        "answer is there when the arm arrives; 0: asked at the ready pose)",
+        0.0,
+        1.0,
+    ),
     "decision_retries": Spec(
         "times an answer too late for the wind-up is asked again", 0, 100, integer=True
     ),

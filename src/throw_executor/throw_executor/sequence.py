@@ -314,7 +314,8 @@ class ThrowSequence:
         self.held: Held | None = None  # the object in the hand, for the clearance checks
         # what was measured of the object in the hand: sent with every plan request for it
         self.measured = ObjectMeasurement()
-        self._weighing: tuple[float, bool] | None = None  # (window start, arm at rest then)
+        self._weighing: float | None = None  # the F/T window's start (sim s)
+        self._weigh_again: str | None = None  # why the window's samples did not do: weigh at rest
         self.gravity = -float(cfg["scene"]["physics"]["gravity"])  # m/s^2, > 0
         self.gripper_latency: float | None = None  # measured at the last grasp (s)
         self.release_scheduled = False  # an open command is stamped for later
@@ -364,6 +365,7 @@ class ThrowSequence:
             if self._weighing is not None:  # ended before the ready pose: weighed on the next goal
                 self.robot.stop_wrench_record()
                 self._weighing = None
+            self._weigh_again = None
             self.timing["finished"] = self.robot.now()
             outcome.phases = cycle_phases(self.timing)
             self.running, self.stop_requested = False, False
@@ -434,6 +436,7 @@ class ThrowSequence:
             # gone (dropped, or taken out of the hand -- the sim's reset does that). Pick anew.
             self.log("info", "the object kept in the hand is no longer there: picking anew")
             self.holding = False
+        blend = None  # the lift and the move to the ready pose as one trajectory
         if self.holding and self.held is not None:
             # A cancelled goal left the object in the hand: no pick, straight to the ready pose.
             # Its measurements stay; a mass the cancel left unmeasured is weighed on this move.
@@ -475,31 +478,50 @@ class ThrowSequence:
                     lambda: self.robot.now() > stale, math.inf, self._wall_timeout(1.0)
                 )
             timing["planned"] = self.robot.now()
-            blended = await self._pick(planner, pick, label, obstacle)
+            blend = await self._pick(planner, pick, label, obstacle)
             self.held = pick.held
-            to_ready = [] if blended else pick.to_ready
+            to_ready = [] if blend is not None else pick.to_ready
             timing["grasped"] = self.robot.now()
 
         # aiming: the ready pose, then the decision
         self._feedback("aiming", 0.5)
+        last = None  # the move that ends at the ready pose: the decision is asked during it
+        if blend is not None:
+            last = blend
         for i, leg in enumerate(to_ready):
+            q_now, _ = self._arm()
             # the last leg ends the weighing window: long enough for its samples
-            last = i == len(to_ready) - 1 and self._weighing is not None
-            await self._move(
-                planner,
+            traj = self._checked(
+                planner.move,
                 leg.name,
+                leg.name,
+                q_now,
                 leg.end,
                 held=self.held,
                 obstacle=obstacle,
-                minimum=self.param("min_weighing_time") if last else None,
+                minimum=self.param("min_weighing_time")
+                if i == len(to_ready) - 1 and self._weighing is not None
+                else None,
             )
-        if self._weighing is not None:
+            if i < len(to_ready) - 1:
+                await self._run(traj)
+            else:
+                last = traj
+        early = None
+        if last is not None:
+            if blend is not None:  # "lifted": when the blend's move to the ready pose begins
+                timing["lifted"] = self.robot.now() + blend.blend_start
+            early = await self._run(last, before_end=self._early_decision(goal))
+        if self._weighing is not None or self._weigh_again is not None:
             await self._finish_weighing()  # arrived at the ready pose
         timing["ready"] = self.robot.now()
         self._log_measured()
         retries = int(self.param("decision_retries"))
         for attempt in range(1 + retries):
-            plan, t_request, t_answer, wall = await self._decide(goal)
+            if early is not None:
+                plan, t_request, t_answer, wall = early
+            else:
+                plan, t_request, t_answer, wall = await self._decide(goal)
             params = KernelParams(plan.j_i, plan.j_f, plan.tau, plan.t_r)
             kernel_start = t_request + self.lead_time
             try:
@@ -509,8 +531,14 @@ class ThrowSequence:
                 break
             except PlanError as exc:
                 # A slow answer leaves too little of the lead time for the wind-up: decide again.
+                # So does an early decision whose wind-up is wider than the time it left.
                 if exc.reason != "too_fast" or attempt == retries:
                     raise Failure(exc.reason, f"throw refused ({exc.reason}): {exc}") from None
+                if early is not None:
+                    self.log("info", f"the decision asked on the way to ready: {exc}; asked again")
+                    timing["early_decision_redone"] = True
+                    early = None
+                    continue
                 self.log(
                     "warning", f"decision took {t_answer - t_request:.3f} s: {exc}; deciding again"
                 )
@@ -557,9 +585,12 @@ class ThrowSequence:
             f"{timing['home'] - timing['accepted']:.2f} s"
         )
 
-    async def _pick(self, planner: MotionPlanner, pick, label: str, obstacle: Box | None) -> bool:
-        """grasping (approach, descent, close, check) and lifting; True when the lift went on to
-        the ready pose in one trajectory (PickPlan.lift_to_ready)."""
+    async def _pick(
+        self, planner: MotionPlanner, pick, label: str, obstacle: Box | None
+    ) -> Trajectory | None:
+        """grasping (approach, descent, close, check) and lifting. With PickPlan.lift_to_ready,
+        the lift and the move to the ready pose as ONE trajectory, planned from where the arm is
+        and returned for the caller to play; else the lift, played, and None."""
         self._feedback("grasping", 0.05)
         self._gripper(self.param("gripper_open"))
         for leg in pick.approach:
@@ -642,18 +673,14 @@ class ThrowSequence:
                 obstacle=obstacle,
                 minimum=self.param("min_weighing_time"),
             )
-            start = self.robot.now()
-            self.timing["lifted"] = start + blend.blend_start
             # aiming: the move to the ready pose is most of this trajectory (a cancel while
             # aiming still finds the object in the hand before the throw)
-            self._feedback("aiming", 0.5)
-            await self._run(blend)
-            return True
+            return blend
         await self._move(
             planner, "lift", pick.pre_grasp, held=pick.held, obstacle=obstacle, low_tcp=True
         )
         self.timing["lifted"] = self.robot.now()
-        return False
+        return None
 
     def _start_weighing(self) -> None:
         """Start the wrist F/T window of the held mass. The arm need not stand still: the
@@ -662,24 +689,41 @@ class ThrowSequence:
         self._weighing = self.robot.now()
 
     async def _finish_weighing(self) -> None:
-        """End the window at the arrival at the ready pose: the held mass, or a warning why it
-        was not measured (the request then says so). A window whose samples were too few (lost
-        by a busy host) is weighed again at rest there, for ``rest_weighing_time``."""
+        """At the ready pose: end the window if it still runs, and when its samples were too
+        few (lost by a busy host), weigh the object again at rest there for
+        ``rest_weighing_time``; the held mass, or a warning why it was not measured (the request
+        then says so)."""
+        if self._weighing is not None:
+            self._end_weighing_window()
+        why, self._weigh_again = self._weigh_again, None
+        if why is None:
+            return
+        rest = float(self.param("rest_weighing_time"))
+        self.log(
+            "warning",
+            f"held mass not measured over the move ({why}): weighing it {rest:.1f} s at rest",
+        )
+        self.robot.start_wrench_record()
+        begin = self.robot.now()
+        await self._wait(lambda: False, begin + rest, self._wall_timeout(rest))
+        estimate = self._estimate_mass(self.robot.stop_wrench_record(), begin)
+        self.timing["rest_weighing"] = self.robot.now() - begin
+        self._take_mass(estimate)
+
+    def _end_weighing_window(self) -> bool:
+        """End the window now (the arrival at the ready pose, or the early decision): True with
+        the held mass taken (or a warning why not); False when its samples were too few and it
+        is to be weighed again at rest (``_weigh_again`` says why)."""
         record = self.robot.stop_wrench_record()
         start, self._weighing = self._weighing, None
         estimate = self._estimate_mass(record, start)
-        rest = float(self.param("rest_weighing_time"))
-        if estimate.mass is None and record.forces and rest > 0:
-            self.log(
-                "warning",
-                f"held mass not measured over the move ({estimate.why}): "
-                f"weighing it {rest:.1f} s at rest",
-            )
-            self.robot.start_wrench_record()
-            begin = self.robot.now()
-            await self._wait(lambda: False, begin + rest, self._wall_timeout(rest))
-            estimate = self._estimate_mass(self.robot.stop_wrench_record(), begin)
-            self.timing["rest_weighing"] = self.robot.now() - begin
+        if estimate.mass is None and record.forces and float(self.param("rest_weighing_time")) > 0:
+            self._weigh_again = estimate.why
+            return False
+        self._take_mass(estimate)
+        return True
+
+    def _take_mass(self, estimate) -> None:
         if estimate.mass is None:
             self.log("warning", f"held mass not measured: {estimate.why}")
             return
@@ -687,6 +731,37 @@ class ThrowSequence:
         self.timing["wrench_samples"] = estimate.samples
         # s of the move its holes left without a sample (bridged: lost samples, not accuracy)
         self.timing["wrench_uncovered"] = estimate.uncovered
+
+    def _early_decision(self, goal: Goal):
+        """The decision asked ``decide_before_ready`` s before the move to the ready pose is
+        planned to end (and no sooner than ``min_weighing_time`` into the weighing window, which
+        it ends), so that the answer is there when the arm arrives: a hook for ``_run``
+        (``before_end``) that returns ``_decide``'s answer, or None to decide at the ready pose
+        (0 s, no time left, the move failing, too few F/T samples). The lead time still runs
+        from the request: the wind-up gets what the arm's arrival leaves of it."""
+        ahead = float(self.param("decide_before_ready"))
+        if ahead <= 0:
+            return None
+
+        async def decide(end: float):
+            at = end - ahead
+            if self._weighing is not None:
+                at = max(at, self._weighing + float(self.param("min_weighing_time")))
+            now = self.robot.now()
+            if at >= end:
+                return None
+
+            def due() -> bool:
+                return self.robot.now() >= at or self.robot.trajectory_failure() is not None
+
+            await self._wait(due, math.inf, self._wall_timeout(max(0.0, at - now)))
+            if self.robot.trajectory_failure() is not None:
+                return None  # raised by _run's arrival wait
+            if self._weighing is not None and not self._end_weighing_window():
+                return None
+            return await self._decide(goal)
+
+        return decide
 
     def _estimate_mass(self, record, start: float):
         return estimate_held_mass(
@@ -928,10 +1003,12 @@ class ThrowSequence:
         stamp: float | None = None,
         release_at: float | None = None,
         close_at: float | None = None,
-    ) -> None:
+        before_end=None,
+    ):
         """Play a trajectory and wait until the arm arrived; ``release_at``: the gripper open
         command, stamped to act then, goes out with it; ``close_at``: the close (a robot that
-        times the command itself may move it later)."""
+        times the command itself may move it later); ``before_end``: a coroutine function of the
+        planned end, awaited while the arm moves (the early decision); returns its result."""
         start = self.robot.now() if stamp is None else stamp
         end = start + traj.duration
         target, tolerance = traj.end, self.param("position_tolerance")
@@ -942,6 +1019,7 @@ class ThrowSequence:
             self.release_scheduled = True
         if close_at is not None:
             self._gripper(0.0, at=close_at, movable=True)
+        result = None if before_end is None else await before_end(end)
 
         def arrived() -> bool:
             if self.robot.trajectory_failure() is not None:
@@ -971,3 +1049,4 @@ class ThrowSequence:
                 f"{np.degrees(np.max(np.abs(q - target))):.1f} deg off "
                 f"{timeout} s after its planned end",
             )
+        return result
