@@ -21,3 +21,10 @@ policy_node:
     # 0.30 m outside, 2.5 cm walls: 0.125 m). Measured against the hand basket it does not tell the
     # throws that will land from those that will not at 2.5 s (results/basket_motion/README.md).
     predictable_sigma_max: 0.0
+    # m: how far the basket may move from where the plan predicted it if the kernel starts sooner
+    # than planned (PlanThrow start_slack = this / the basket's speed, at most the lead time). A
+    # basket at rest is where it was at any start, so the executor need not wait out the whole lead
+    # time (stack.wind_up_time, set by the widest wind-up) when this throw's wind-up is shorter; a
+    # moving one gets ~0 (0.02 s at 0.25 m/s). 5 mm: a 25th of the basket's inner half-width
+    # (0.125 m), well under the landing spread of a throw. 0: the kernel never starts sooner.
+    start_shift_tolerance: 0.005

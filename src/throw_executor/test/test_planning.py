@@ -275,6 +275,26 @@ def test_a_wind_up_too_short_for_the_lead_time_is_refused():
     assert caught.value.reason == "too_fast" and "lead time" in str(caught.value)
 
 
+@pytest.mark.parametrize("action", [[-1, 0, 0, 0], [0, 0, 0, 0], [1, 0, 0, 0], [0.3, 0, 0, 0]])
+def test_the_shortest_wind_up_is_planned_and_anything_shorter_refused(action):
+    """shortest_windup against the limits: a wind-up of that duration passes every check, one
+    3 % shorter is refused (too fast for the speed or the acceleration limit)."""
+    kernel = PLANNER.kernel
+    params = kernel.params_from_action(action)
+    aim = (1.2, 0.3)
+    ready = PLANNER.ready_pose(aim)
+    pan = kernel.pan_for_aim((1.0, -0.2))  # the base turns too
+    shortest = PLANNER.shortest_windup(ready, params, pan)
+    throw = PLANNER.windup_and_kernel(ready, params, pan, shortest)
+    assert throw.kernel_start == pytest.approx(shortest)
+    with pytest.raises(PlanError) as caught:
+        PLANNER.windup_and_kernel(ready, params, pan, 0.97 * shortest)
+    assert caught.value.reason in ("too_fast", "limits")
+    # the widest wind-up (85 deg of shoulder, 7 rad/s^2, 95 % of 180 deg/s): ~0.92 s (throw.yaml)
+    if action[0] == -1:
+        assert 0.9 < shortest < 0.99
+
+
 def test_bad_grasps_and_parameters_are_refused():
     obj = object_on_table("apple", PICK["centre"])
     obj.grasp_orientation = np.array([0.0, 0.0, 0.0, 1.0])  # tool z up

@@ -504,6 +504,39 @@ def test_an_early_decision_whose_wind_up_does_not_fit_is_asked_again_at_the_read
     assert seq.timing["kernel_start"] == pytest.approx(second + LEAD)
 
 
+@pytest.mark.parametrize("slack", [LEAD, 0.3, 0.0, -1.0, float("nan")])
+def test_a_basket_at_rest_lets_the_kernel_start_as_soon_as_its_shortest_wind_up_allows(slack):
+    """The policy's start_slack: with a basket at rest (the whole lead time) the kernel starts
+    the shortest wind-up after the throw's stamp, not the lead time after the request; a small
+    slack brings it that much sooner at most; none, a negative or a NaN one: at the lead time."""
+    from throw_executor.planning import MotionPlanner, settings_from
+
+    robot = FakeRobot()
+    robot.decisions = [decision(start_slack=slack)]
+    outcome, seq, _ = run(robot)
+    assert outcome.success, outcome.message
+    (t_request,) = robot.plan_requests
+    planned = t_request + LEAD
+    _, stamp, throw = robot.trajectories[3]
+    kernel_start = seq.timing["kernel_start"]
+    assert throw.kernel_start == pytest.approx(kernel_start - stamp)
+    planner = MotionPlanner(CFG, settings_from(DEFAULTS.__getitem__, seq.home_aim), KERNEL)
+    d = decision()
+    ready = robot.trajectories[2][2].end
+    soonest = stamp + planner.shortest_windup(
+        ready,
+        seq.kernel.params_from_action([0, 0, 0, 0]).__class__(d.j_i, d.j_f, d.tau, d.t_r),
+        d.pan,
+    )
+    taken = slack if math.isfinite(slack) and slack > 0 else 0.0
+    assert kernel_start == pytest.approx(max(planned - taken, soonest))
+    assert seq.timing["kernel_advance"] == pytest.approx(planned - kernel_start)
+    # the release follows the kernel: planned t_r + the trained latency after its start
+    assert outcome.release_planned == pytest.approx(kernel_start + 0.55 + TRAINED)
+    if slack == LEAD:
+        assert kernel_start < planned - 0.15  # the -150 deg wind-up needs well under the lead
+
+
 def test_a_failed_goal_tiles_its_phases_to_where_it_ended():
     robot = FakeRobot()
     robot.object_under_fingers = False

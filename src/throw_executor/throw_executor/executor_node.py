@@ -543,6 +543,7 @@ class ExecutorNode(Node):
             float(plan.tau),
             float(plan.t_r),
             float(plan.pan),
+            float(plan.start_slack),
         )
 
     async def _call(self, client, request, name: str, timeout: float):

@@ -43,6 +43,9 @@ from throw_core.kinematics import IKError, inverse_kinematics, tool_pose
 
 QUINTIC_PEAK = 1.875  # peak speed of a rest-to-rest quintic / mean speed
 CUBIC_PEAK = 1.5  # the same for a rest-to-rest cubic
+# share over the analytic shortest wind-up that shortest_windup gives (the sampled profile's
+# rounding; a wind-up it still refuses is planned over the whole lead time instead)
+SHORTEST_WINDUP_MARGIN = 0.01
 
 # The elbow-up, tool-down branch over the pick area (angles in degrees; pan is added per object):
 # upper arm leaning forward, elbow bent up, wrist turning the tool straight down.
@@ -757,6 +760,33 @@ class MotionPlanner:
         )
         self.check(traj, q_now, held=held, obstacle=obstacle)
         return traj
+
+    def shortest_windup(self, q_from, params: KernelParams, pan: float) -> float:
+        """The shortest duration ``windup`` can be given from ``q_from`` to the kernel's start
+        posture (pan, j_i): its trapezoid of speed (ramps of at least ``min_windup_ramp``, the
+        widest joint at most ``windup_speed_fraction`` of its speed limit) within every joint's
+        acceleration limit (without one: the cubic within the speed); a little over it, so
+        that the sampled profile passes the checks."""
+        k_start, _ = self.kernel.sample(params, pan, 0.0)
+        delta = np.abs(np.asarray(k_start, dtype=float) - np.asarray(q_from, dtype=float))
+        allowed = self.settings.windup_speed_fraction * self.velocity_limit
+        widest = float(np.max(delta / allowed))  # s at the allowed speed throughout
+        if self.acceleration_limit is None:
+            return max(CUBIC_PEAK * widest * (1 + SHORTEST_WINDUP_MARGIN), 2 * self.dt)
+
+        def fits(duration: float) -> bool:  # windup()'s own rule: ramp = 1 - mean speed share
+            ramp = min(1.0 - widest / duration, 0.5)
+            if ramp < self.settings.min_windup_ramp:
+                return False
+            peak = delta / (ramp * (1 - ramp) * duration**2)
+            return bool(np.all(peak <= self.acceleration_limit))
+
+        ramp_time = float(np.max(np.sqrt(delta / self.acceleration_limit)))
+        low, high = widest, 2 * widest + 2 * ramp_time  # high: a triangle within both limits
+        for _ in range(40):  # bisection: fits() is monotone in the duration
+            middle = 0.5 * (low + high)
+            low, high = (low, middle) if fits(middle) else (middle, high)
+        return max(high * (1 + SHORTEST_WINDUP_MARGIN), 2 * self.dt)
 
     def windup(self, q_from, q_to, duration: float) -> Trajectory:
         """The wind-up in exactly ``duration`` seconds: a trapezoid of speed whose ramps are as

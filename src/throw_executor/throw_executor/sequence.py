@@ -160,6 +160,8 @@ class Decision:
     tau: float = 0.0
     t_r: float = 0.0
     pan: float = 0.0
+    # s the kernel may start before the request + the lead time (PlanThrow start_slack)
+    start_slack: float = 0.0
 
 
 @dataclass
@@ -523,10 +525,17 @@ class ThrowSequence:
             else:
                 plan, t_request, t_answer, wall = await self._decide(goal)
             params = KernelParams(plan.j_i, plan.j_f, plan.tau, plan.t_r)
-            kernel_start = t_request + self.lead_time
+            planned_start = t_request + self.lead_time
             try:
-                throw, start = self._throw_trajectory(
-                    planner, params, plan.pan, kernel_start, obstacle
+                # a slack that is not a number, or beyond the lead time, is not taken
+                slack = plan.start_slack if math.isfinite(plan.start_slack) else 0.0
+                throw, start, kernel_start = self._throw_trajectory(
+                    planner,
+                    params,
+                    plan.pan,
+                    planned_start,
+                    obstacle,
+                    min(max(slack, 0.0), self.lead_time),
                 )
                 break
             except PlanError as exc:
@@ -542,7 +551,9 @@ class ThrowSequence:
                 self.log(
                     "warning", f"decision took {t_answer - t_request:.3f} s: {exc}; deciding again"
                 )
-        timing.update(decision=t_request, answer=t_answer)
+        # s the kernel starts before the lead time's end (a target at rest)
+        advance = planned_start - kernel_start
+        timing.update(decision=t_request, answer=t_answer, kernel_advance=advance)
         outcome.decision_latency, outcome.decision_latency_wall = t_answer - t_request, wall
         outcome.j_i, outcome.j_f, outcome.tau, outcome.t_r, outcome.pan = (
             params.j_i,
@@ -806,18 +817,34 @@ class ThrowSequence:
         pan: float,
         kernel_start: float,
         obstacle: Box | None,
-    ) -> tuple[Trajectory, float]:
-        """The wind-up and the kernel, stamped ``start_margin`` from now, as (trajectory, start);
-        planned again from a later start when planning ate into the margin's reserve."""
+        slack: float = 0.0,
+    ) -> tuple[Trajectory, float, float]:
+        """The wind-up and the kernel, stamped ``start_margin`` from now, as (trajectory, start,
+        kernel start); planned again from a later start when planning ate into the margin's
+        reserve. The kernel starts at ``kernel_start``, or up to ``slack`` s sooner (the policy's
+        start_slack: a target at rest is where it was planned for at any start) when the
+        shortest wind-up allows."""
         margin = self.param("start_margin")
         for _ in range(int(self.param("throw_plan_attempts"))):
             start = self.robot.now() + margin
             q_now, _ = self._arm()
-            throw = planner.windup_and_kernel(
-                q_now, params, pan, kernel_start - start, held=self.held, obstacle=obstacle
-            )
+            chosen = kernel_start
+            if slack > 0:
+                soonest = start + planner.shortest_windup(q_now, params, pan)
+                chosen = min(kernel_start, max(kernel_start - slack, soonest))
+            try:
+                throw = planner.windup_and_kernel(
+                    q_now, params, pan, chosen - start, held=self.held, obstacle=obstacle
+                )
+            except PlanError:
+                if chosen == kernel_start:
+                    raise
+                chosen = kernel_start  # the sooner wind-up refused: the one of the whole lead
+                throw = planner.windup_and_kernel(
+                    q_now, params, pan, chosen - start, held=self.held, obstacle=obstacle
+                )
             if self.robot.now() < start - self.param("start_margin_reserve") * margin:
-                return throw, start
+                return throw, start, chosen
         raise PlanError("too_fast", "could not get the throw out within its start margin")
 
     async def _decide(self, goal: Goal) -> tuple[Decision, float, float, float]:

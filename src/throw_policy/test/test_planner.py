@@ -76,6 +76,30 @@ def test_the_planner_builds_the_envs_state_for_the_same_scene(setup, task):
         assert np.array_equal(plan.state, obs) and plan.params.t_r < plan.params.tau
 
 
+def test_start_slack_is_the_time_the_basket_takes_to_move_the_tolerance():
+    from throw_policy.planner import start_slack
+
+    assert start_slack([0.0, 0.0, 0.0], 0.005, 1.15) == 1.15  # at rest: the whole lead time
+    assert start_slack([0.003, 0.0, 0.0], 0.005, 1.15) == 1.15  # 3.5 mm over the lead time
+    assert start_slack([0.0, 0.25, 0.0], 0.005, 1.15) == pytest.approx(0.02)
+    assert start_slack([0.03, 0.04, 0.5], 0.005, 1.15) == pytest.approx(0.1)  # z does not count
+    assert start_slack([0.0, 0.0, 0.0], 0.0, 1.15) == 0.0  # no tolerance: never sooner
+
+
+def test_the_plan_carries_the_start_slack_of_its_basket(setup):
+    cfg, envs, kernel, controller = setup
+    planner = ThrowPlanner(
+        cfg, kernel, controller, 0.2, lead_time=1.15, envelope_margin=0.05, shift_tolerance=0.005
+    )
+    envs[1].reset(seed=0)
+    assert planner.plan(view_of(envs[1]), now=10.0).start_slack == 1.15
+    envs[2].reset(seed=0)
+    speed = np.linalg.norm(envs[2].world.basket_velocity()[:2])
+    assert speed > 0.04
+    plan = planner.plan(view_of(envs[2]), now=10.0)
+    assert plan.start_slack == pytest.approx(0.005 / speed)
+
+
 def test_a_moving_basket_is_predicted_to_the_kernel_start(setup):
     cfg, envs, kernel, controller = setup
     envs[2].reset(seed=4)

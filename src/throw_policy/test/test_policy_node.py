@@ -173,6 +173,10 @@ def test_policy_node_state_equals_the_envs_state(ros, task):
                 response.state, obs, atol=1e-5
             )  # float32 both; the stamp shifts nothing when static
             assert response.t_r < response.tau
+            # a basket at rest: the kernel may start up to the whole lead time sooner
+            assert response.start_slack == pytest.approx(
+                load_config()["throw"]["stack"]["wind_up_time"]
+            )
     finally:
         env.close()
 

@@ -97,6 +97,20 @@ class ThrowPlan:
     kernel_start: float  # sim time the kernel is planned to start
     compute_seconds: float  # wall time of this decision
     landing_sigma: float | None = None  # m, see landing_sigma (None: no covariance)
+    start_slack: float = 0.0  # s the kernel may start sooner (start_slack)
+
+
+def start_slack(velocity, shift_tolerance: float, lead_time: float) -> float:
+    """Seconds a throw planned for a target moving at ``velocity`` (m/s, the table plane's part
+    counts) may start sooner with the target no more than ``shift_tolerance`` m from where the
+    plan predicted it: shift_tolerance / speed, at most ``lead_time`` (a target at rest: the
+    whole lead time), 0 without a tolerance."""
+    if shift_tolerance <= 0:
+        return 0.0
+    speed = math.hypot(float(velocity[0]), float(velocity[1]))
+    if speed * lead_time <= shift_tolerance:
+        return float(lead_time)
+    return float(shift_tolerance / speed)
 
 
 def landing_sigma(covariance, horizon: float) -> float:
@@ -130,9 +144,12 @@ class ThrowPlanner:
         lead_time: float,
         envelope_margin: float,
         sigma_max: float = 0.0,
+        shift_tolerance: float = 0.0,
     ):
-        """``sigma_max``: the largest landing_sigma (m) thrown at; 0 throws whatever it is."""
+        """``sigma_max``: the largest landing_sigma (m) thrown at; 0 throws whatever it is.
+        ``shift_tolerance``: m the target may move if the kernel starts sooner (start_slack)."""
         self.kernel = kernel
+        self.shift_tolerance = float(shift_tolerance)
         self.sigma_max = float(sigma_max)
         self.controller = controller
         self.max_age = float(max_age)
@@ -230,7 +247,15 @@ class ThrowPlanner:
         aim, pan = self.kernel.aim_and_pan(goal, velocity, params.t_r)
         sigma = self.check_predictable(basket, goal, kernel_start + params.t_r - world.stamp)
         return ThrowPlan(
-            params, pan, aim, state, goal, kernel_start, time.perf_counter() - started, sigma
+            params,
+            pan,
+            aim,
+            state,
+            goal,
+            kernel_start,
+            time.perf_counter() - started,
+            sigma,
+            start_slack(velocity, self.shift_tolerance, self.lead_time),
         )
 
     def check_predictable(self, basket: TrackView, goal, to_release: float) -> float | None:

@@ -88,6 +88,12 @@ SPECS = {
         0.0,
         1.0,
     ),
+    "start_shift_tolerance": Spec(
+        "m the basket may move if the kernel starts sooner than planned (start_slack: the "
+        "whole lead time for a basket at rest); 0 = never sooner",
+        0.0,
+        0.1,
+    ),
 }
 
 
@@ -122,6 +128,7 @@ class PolicyNode(Node):
             stack["wind_up_time"],
             self.get_parameter("envelope_margin").value,
             self.get_parameter("predictable_sigma_max").value,
+            self.get_parameter("start_shift_tolerance").value,
         )
         self.add_on_set_parameters_callback(self._on_set_parameters)
         group = ReentrantCallbackGroup()
@@ -167,6 +174,8 @@ class PolicyNode(Node):
                 self.planner.envelope_margin = float(p.value)
             if p.name == "predictable_sigma_max":
                 self.planner.sigma_max = float(p.value)
+            if p.name == "start_shift_tolerance":
+                self.planner.shift_tolerance = float(p.value)
         return SetParametersResult(successful=True)
 
     def _on_latest(self, msg: WorldModel):
@@ -214,6 +223,7 @@ class PolicyNode(Node):
         )
         response.aim.x, response.aim.y, response.aim.z = (float(v) for v in plan.aim)
         response.state = [float(v) for v in plan.state]
+        response.start_slack = float(plan.start_slack)
         return response
 
     def _refuse(self, response, exc: Refusal):
