@@ -37,10 +37,12 @@ executor_node:
     # from the whole 2 s window: sim_node lags its real-time factor under load (up to 0.5 sim s)
     # and then races to catch up; the window's best tick mapped the release up to 180 ms early.
     clock_map_recent: 0.25
-    # The lead time -- from the decision (the /plan_throw request, the arm waiting in the ready pose)
-    # to the kernel's start -- is config/throw.yaml's stack.wind_up_time, shared with the policy node,
-    # which predicts the basket that far ahead. The executor starts the kernel exactly then; the
-    # wind-up from the ready pose to (pan, j_i) fills the time left after the answer arrived.
+    # The lead time -- from the decision (the /plan_throw request, decide_before_ready before the
+    # arm reaches the ready pose) to the kernel's start -- is config/throw.yaml's
+    # stack.wind_up_time, shared with the policy node, which predicts the basket that far ahead.
+    # The executor starts the kernel then -- or up to the answer's start_slack sooner, as soon as
+    # this throw's shortest wind-up allows (a basket at rest) -- and the wind-up from the ready
+    # pose to (pan, j_i) fills the time left after the arm arrived and the answer came.
     # The throw trajectory is stamped this far after the decision arrived, so that the controller
     # receives it before it starts (it starts on arrival when the stamp has passed) and the kernel
     # starts when planned. It covers this node's clock lagging the sim's (in the one-process test

@@ -68,9 +68,10 @@ trajectory_limits:
   start_tolerance: 0.001       # rad: a first point at time 0 must be this close to the arm
 # The node suite's timing, shared by the policy node and the executor (not part of the env).
 stack:
-  # s from the decision (arm waiting in the ready pose) to the kernel's start: the executor winds
-  # the arm up from the ready pose to (pan, j_i) in exactly this time, and the policy predicts the
-  # basket this far ahead. 1.15 s: the widest wind-up (85 deg of shoulder) takes 0.92 s at 95% of
+  # s from the decision (asked as the arm reaches the ready pose) to the kernel's start: the
+  # executor winds the arm up from the ready pose to (pan, j_i) in this time, and the policy
+  # predicts the basket this far ahead (a basket at rest lets the kernel start sooner: the answer's
+  # start_slack, policy_node start_shift_tolerance). 1.15 s: the widest wind-up (85 deg of shoulder) takes 0.92 s at 95% of
   # the speed limit and the shoulder's 7 rad/s^2 (config/executor_node.yaml acceleration_limit),
   # plus the 0.1 s start_margin, leaves 0.13 s for the decision (measured: 10-20 ms of sim time).
   # (Was 1.3 s, with the wind-up at half the speed limit.)
