@@ -99,6 +99,13 @@ executor_node:
     transit_height: 0.5           # m, TCP
     table_clearance: 0.02         # m: wrist points, TCP and held object above the table top
     obstacle_margin: 0.05         # m between the obstacle box and the arm (link radius added)
+    # m: an object whose perceived footprint's sides differ by at most this (a can, a ball, a
+    # cube: perception's box of a ball is up to ~2 cm short on its hidden side) is also grasped
+    # with the fingers opening along the obstacle's faces when perception's grasp is blocked: the
+    # hand is a flat box (7 x 16 cm), and turned so, its thin side faces the obstacle. Each of
+    # the fast-cycle column's 4 Task 3 pick refusals had an object 16-20 cm from the obstacle;
+    # 3 of them (cans) are picked so. 0: perception's grasp only.
+    aligned_grasp_tolerance: 0.015
     gripper_open: 0.14            # m between the pads (2F-140 stroke)
     gripper_effort: 100.0         # N
     # The grasp is checked once the fingers, having moved, stood still for grasp_still_time (the

@@ -78,3 +78,19 @@ def test_gripper_box_holds_palm_and_open_fingers(arm, cfg):
     assert high[1] == pytest.approx(grip["stroke"] / 2 + grip["finger_size"][1])
     assert high[0] == pytest.approx(grip["palm_size"][0] / 2) and low[2] == 0.0
     assert high[2] == pytest.approx(grip["tcp_offset"] + grip["finger_size"][2] / 2)
+
+
+def test_the_hand_spread_covers_the_gripper_box_with_its_thin_side(arm):
+    """Every point of the gripper box's cross-section (across the approach axis) lies within the
+    spread's radius of one of its points on the closing axis; the radius is the thin side's, not
+    the cylinder's."""
+    offsets, radius = arm.hand_spread()
+    low, high = arm.gripper_box()
+    xs = np.linspace(low[0], high[0], 15)
+    ys = np.linspace(low[1], high[1], 41)
+    grid = np.array([(x, y) for x in xs for y in ys])
+    centres = np.stack([np.zeros_like(offsets), offsets], axis=1)
+    nearest = np.linalg.norm(grid[:, None, :] - centres[None, :, :], axis=2).min(axis=1)
+    assert np.all(nearest <= radius + 1e-12)
+    assert high[0] <= radius < arm.hand_radius / 2
+    assert np.all(np.diff(offsets) > 0) and offsets[0] == pytest.approx(-offsets[-1])

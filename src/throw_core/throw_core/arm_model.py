@@ -146,6 +146,21 @@ class ArmModel:
         """``chain_points`` of this arm."""
         return chain_points(self.dh, self.tcp_offset, frames, per_link)
 
+    def hand_spread(self) -> tuple[np.ndarray, float]:
+        """The hand as a flat box, not a cylinder as wide as its widest side: offsets (K,) along
+        the flange's y (the closing axis) at which each hand point of ``chain_points`` is
+        repeated, and the radius (m) of those points. Together they cover the gripper box's
+        cross-section (``gripper_box``: 2 x half_x by 2 x half_y) with the radius of its thin
+        side, so a hand whose fingers open along an obstacle's face may come nearer it than
+        ``hand_radius`` allows."""
+        low, high = self.gripper_box()
+        half_x, half_y = float(high[0]), float(high[1])
+        pitch = half_x  # the points' spacing along y: about the box's thickness
+        count = max(1, math.ceil(2 * half_y / pitch - 1e-9))
+        step = 2 * half_y / count  # each point covers a slice of the y extent this long
+        offsets = -half_y + step * (np.arange(count) + 0.5)
+        return offsets, float(math.hypot(half_x, step / 2))
+
 
 HAND = 6  # the piece of the point chain from the flange to the TCP
 

@@ -3,6 +3,7 @@ planned trajectory keeps the UR5e limits (checked also by the simulator's own co
 and trajectories through the table or the obstacle are refused."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -210,6 +211,62 @@ def test_a_trajectory_through_the_table_is_refused():
     PLANNER.move("descend", pre, grasp, low_tcp=True)
     with pytest.raises(PlanError, match="table"):
         PLANNER.move("descend", pre, grasp)
+
+
+def hand_next_to_obstacle(gap: float, closing_along_face: bool):
+    """A can on the pick area, a Task 3 obstacle (yaw 0) whose near face is ``gap`` m beyond the
+    can's axis, and the can's top-down grasp with the fingers opening along that face (world y)
+    or at it (world x). Returns (grasp joint positions, obstacle, can)."""
+    xy = np.asarray(PICK["centre"], float)
+    size = np.asarray(CFG["scene"]["obstacle"]["size"], float)
+    box = Box(np.array([xy[0] + gap + size[0] / 2, xy[1], size[2] / 2]), size)
+    # Rz(a) Rx(pi): the fingers open along a - 90 deg
+    can = object_on_table("coke_can", xy, 0.0 if closing_along_face else math.pi / 2)
+    _, grasp = PLANNER.pick_poses(can)
+    return grasp, box, can
+
+
+def test_a_hand_opening_along_the_obstacle_may_come_nearer_than_one_opening_at_it():
+    """The hand is a flat box (7 cm thick, 16 cm across the open fingers): 0.11 m from the face
+    to the can's axis leaves 7.5 cm beside its thin side (over the 5 cm margin) and 2.8 cm before
+    its wide one. Its cylinder (8.3 cm) refused both."""
+    margin = SETTINGS.obstacle_margin
+    half_x, half_y = PLANNER.arm.gripper_box()[1][:2]
+    assert half_x + margin < 0.11 < half_y + margin
+    for along, passes in ((True, True), (False, False)):
+        grasp, box, _ = hand_next_to_obstacle(0.11, along)
+        still = Trajectory("still", np.array([0.5]), grasp[None, :], np.zeros((1, 6)))
+        if passes:
+            PLANNER.check_clearance(still, obstacle=box, low_tcp=True)
+        else:
+            with pytest.raises(PlanError, match="obstacle"):
+                PLANNER.check_clearance(still, obstacle=box, low_tcp=True)
+    # nearer than the thin side allows: refused whichever way the fingers open
+    grasp, box, _ = hand_next_to_obstacle(half_x + margin - 0.01, True)
+    still = Trajectory("still", np.array([0.5]), grasp[None, :], np.zeros((1, 6)))
+    with pytest.raises(PlanError, match="obstacle"):
+        PLANNER.check_clearance(still, obstacle=box, low_tcp=True)
+
+
+def test_a_can_whose_grasp_the_obstacle_blocks_is_grasped_along_the_obstacle_s_face():
+    """Perception's grasp of a round object has the fingers opening at the obstacle: the pick
+    takes the aligned grasp instead; an elongated footprint, or tolerance 0, gets none."""
+    _, box, can = hand_next_to_obstacle(0.11, False)
+    aligned = PLANNER.aligned_grasps(can, box)
+    assert len(aligned) == 2
+    for view in aligned:  # the closing axis (tool y) parallel to a face of the yaw-0 box
+        closing = Rotation.from_quat(view.grasp_orientation).apply([0.0, 1.0, 0.0])
+        assert min(abs(closing[0]), abs(closing[1])) == pytest.approx(0.0, abs=1e-9)
+    plan = PLANNER.plan_pick(PLANNER.home_pose(), can, (1.2, 0.1), obstacle=box)
+    closing = PLANNER.tcp_at(plan.grasp)[:3, 1]
+    assert abs(closing[1]) == pytest.approx(1.0, abs=1e-6)  # along the face (world y)
+    strict = MotionPlanner(CFG, replace(SETTINGS, aligned_grasp_tolerance=0.0))
+    assert strict.aligned_grasps(can, box) == []
+    with pytest.raises(PlanError) as caught:
+        strict.plan_pick(strict.home_pose(), can, (1.2, 0.1), obstacle=box)
+    assert caught.value.reason == "obstacle"
+    soap = object_on_table("soap", PICK["centre"])  # 9 x 5.5 cm
+    assert PLANNER.aligned_grasps(soap, box) == [] and PLANNER.aligned_grasps(can, None) == []
 
 
 def test_a_trajectory_through_the_obstacle_is_refused():

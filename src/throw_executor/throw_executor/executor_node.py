@@ -181,6 +181,12 @@ SPECS: dict[str, Spec] = {
         "m the wrist points, TCP and held object keep above the table", 0.0, 0.3
     ),
     "obstacle_margin": Spec("m between the obstacle and the arm (link radius added)", 0.0, 0.5),
+    "aligned_grasp_tolerance": Spec(
+        "m: a footprint whose sides differ by at most this is also grasped with the fingers "
+        "opening along the obstacle's faces when perception's grasp is blocked; 0: never",
+        0.0,
+        0.1,
+    ),
     "gripper_open": Spec("m between the pads when open", 0.0, 0.14),
     "gripper_effort": Spec("N, grasp force", 0.0, 500.0),
     "grasp_settle": Spec(

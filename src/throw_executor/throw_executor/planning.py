@@ -30,12 +30,12 @@ box (every link's cylinder of ``throw_core.arm_model``, the hand and the held ob
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from throw_core.arm_model import ArmModel, batch_frames, chain_points
+from throw_core.arm_model import HAND, ArmModel, batch_frames, chain_points
 from throw_core.kernel import KernelParams, ThrowKernel
 from throw_core.limits import JointLimits, check_trajectory
 from throw_core.reasons import Failure
@@ -92,6 +92,8 @@ class Settings:
     transit_height: float = 0.5  # m, TCP over the object: the way around the obstacle
     table_clearance: float = 0.02  # m: TCP, wrist points and held object above the table top
     obstacle_margin: float = 0.05  # m between the obstacle box and the arm, hand or held object
+    # m: a footprint this near square is also grasped aligned with the obstacle (plan_pick)
+    aligned_grasp_tolerance: float = 0.0
     home_aim: tuple[float, float] = (1.0, 0.0)  # the home pose is the ready pose aimed here
 
 
@@ -110,6 +112,7 @@ def settings_from(param, home_aim=(1.0, 0.0)) -> Settings:
         transit_height=param("transit_height"),
         table_clearance=param("table_clearance"),
         obstacle_margin=param("obstacle_margin"),
+        aligned_grasp_tolerance=param("aligned_grasp_tolerance"),
         home_aim=tuple(float(v) for v in home_aim),
     )
 
@@ -425,6 +428,12 @@ class MotionPlanner:
         # diagonal of the gripper's palm.
         self.arm = ArmModel(cfg["robot"])
         self.point_radius = self.arm.chain_radius(per_link=3)
+        # The hand's points (flange to TCP, and the TCP); near the obstacle, the hand is also
+        # checked as the flat box it is (ArmModel.hand_spread): its fingers may open along a face
+        # nearer than the cylinder of its widest side allows.
+        pieces = np.asarray(self.arm.chain_pieces())
+        self.hand_points = np.concatenate([np.repeat(pieces == HAND, 3), [True]])
+        self.hand_offsets, self.hand_spread_radius = self.arm.hand_spread()
         self.dh = self.kernel.dh
         self.tcp_offset = self.kernel.tcp_offset
         self.ready_shoulder = math.radians(cfg["throw"]["kernel"]["ready_shoulder_deg"])
@@ -608,16 +617,40 @@ class MotionPlanner:
         does."""
         ready = self.ready_pose(target_xy)
         first_error = None
-        for grasp in self.grasp_candidates(
-            obj.grasp_position, obj.grasp_orientation, via=(q_now, ready)
-        ):
+        for view in [obj] + self.aligned_grasps(obj, obstacle):
             try:
-                return self._plan_pick(q_now, obj, ready, obstacle, grasp)
+                grasps = self.grasp_candidates(
+                    view.grasp_position, view.grasp_orientation, via=(q_now, ready)
+                )
             except PlanError as exc:
-                # the first refusal, one by the checks (obstacle, table, limits) before an "ik"
-                if first_error is None or (first_error.reason == "ik" and exc.reason != "ik"):
-                    first_error = exc
+                grasps, first_error = [], first_error or exc
+            for grasp in grasps:
+                try:
+                    return self._plan_pick(q_now, view, ready, obstacle, grasp)
+                except PlanError as exc:
+                    # the first refusal, one by the checks (obstacle, table, limits) before "ik"
+                    if first_error is None or (first_error.reason == "ik" and exc.reason != "ik"):
+                        first_error = exc
         raise first_error
+
+    def aligned_grasps(self, obj: ObjectView, obstacle: Box | None) -> list[ObjectView]:
+        """The object grasped top-down with the fingers opening along the obstacle's faces (its
+        two yaws), for a footprint within ``aligned_grasp_tolerance`` of square (the grasp is as
+        good at any yaw); none without an obstacle or for an elongated footprint."""
+        tolerance = self.settings.aligned_grasp_tolerance
+        if obstacle is None or tolerance <= 0:
+            return []
+        sides = np.asarray(obj.size, dtype=float)[:2]
+        if not np.all(sides > 0) or float(np.max(sides) - np.min(sides)) > tolerance:
+            return []
+        yaw = float(Rotation.from_quat(np.asarray(obstacle.orientation, float)).as_euler("zyx")[0])
+        # Rz(a) Rx(pi): the tool's z down, its y (the closing axis) at a - 90 deg: along the
+        # obstacle's faces across the throw line (a = the obstacle's yaw) or along it (a + 90)
+        down = Rotation.from_euler("x", math.pi)
+        return [
+            replace(obj, grasp_orientation=(Rotation.from_euler("z", a) * down).as_quat())
+            for a in (yaw, yaw + math.pi / 2)
+        ]
 
     def _plan_pick(self, q_now, obj: ObjectView, ready, obstacle: Box | None, grasp) -> PickPlan:
         """plan_pick for one solution of the grasp."""
@@ -943,7 +976,20 @@ class MotionPlanner:
                 )
         if obstacle is not None:
             distance = obstacle.distance(points.reshape(-1, 3)).reshape(z.shape)
-            near = (distance < self.point_radius[None, :] + margin).any(axis=1)
+            near_point = distance < self.point_radius[None, :] + margin
+            hand = self.hand_points
+            if np.any(near_point[:, hand]):
+                # the hand's cylinder is near: near only if its flat box is too (both cover it)
+                across = frames[:, -1, :3, 1]  # (N, 3): the flange's y, the closing axis
+                spread = (
+                    points[:, hand][:, :, None, :]
+                    + self.hand_offsets[None, None, :, None] * across[:, None, None, :]
+                )
+                box_distance = (
+                    obstacle.distance(spread.reshape(-1, 3)).reshape(spread.shape[:3]).min(axis=2)
+                )
+                near_point[:, hand] &= box_distance < self.hand_spread_radius + margin
+            near = near_point.any(axis=1)
             closest = distance.min(axis=1)
             if held_points is not None:
                 held_distance = (
