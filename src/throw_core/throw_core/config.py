@@ -116,6 +116,9 @@ def load_config(
     # on the straight basket keep their cards' hash.
     if (directory / "basket_motion.yaml").is_file():
         cfg["basket_motion"] = load_yaml(directory / "basket_motion.yaml")
+    # When to throw at a moving basket (throw_core.basket_wait); not in config_hash either.
+    if (directory / "basket_wait.yaml").is_file():
+        cfg["basket_wait"] = load_yaml(directory / "basket_wait.yaml")
     return cfg
 
 

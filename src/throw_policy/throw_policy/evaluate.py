@@ -53,6 +53,8 @@ def evaluate(
     randomization: str | None = None,
     basket_motion: str = "straight",
     blind: str | None = None,
+    wait: bool = False,
+    decision_lead: float = 0.0,
 ) -> dict:
     """Success rate, per-object outcomes, failure counts and mean miss of ``algo`` on ``task``:
     ``episodes_per_object`` seeded throws of each chosen object, the basket moving as
@@ -68,6 +70,8 @@ def evaluate(
         randomization=randomization,
         object_aware=algo in OBJECT_AWARE,
         basket_motion=basket_motion,
+        wait=wait,
+        decision_lead=decision_lead,
     )
     controller = load_controller(algo, cfg, env.kernel, model_dir, task)
     blind_index, blind_value = None, 0.0
@@ -81,6 +85,7 @@ def evaluate(
     per_object = {}
     failures = collections.Counter()
     misses = []
+    waits, wait_codes = [], collections.Counter()
     started = time.time()
     bar = tqdm(
         total=episodes_per_object * len(chosen),
@@ -93,7 +98,10 @@ def evaluate(
         env.use_objects({name: chosen[name]})
         counts = collections.Counter()
         for k in range(episodes_per_object):
-            obs, _ = env.reset(seed=seed + index * OBJECT_SEED_STRIDE + k)
+            obs, reset_info = env.reset(seed=seed + index * OBJECT_SEED_STRIDE + k)
+            if "wait" in reset_info:
+                waits.append(reset_info["waited"])
+                wait_codes[reset_info["wait"]] += 1
             if blind_index is not None:
                 obs = obs.copy()
                 obs[blind_index] = blind_value
@@ -122,6 +130,18 @@ def evaluate(
         "randomization": randomization or "none",
         **({"blind": blind, "blind_value": blind_value} if blind else {}),
         "basket_motion": basket_motion,
+        "decision_lead": decision_lead,
+        **(
+            {
+                "wait": {
+                    "mean_s": float(np.mean(waits)) if waits else 0.0,
+                    "max_s": float(np.max(waits)) if waits else 0.0,
+                    "decided_by": dict(sorted(wait_codes.items())),
+                }
+            }
+            if wait
+            else {}
+        ),
         "success_rate": successes / total,
         "episodes": total,
         "per_object": per_object,
@@ -187,6 +207,18 @@ def main(argv=None) -> int:
         default="straight",
         help="how the Task 2 basket moves (config/basket_motion.yaml)",
     )
+    parser.add_argument(
+        "--wait",
+        action="store_true",
+        help="the decision waits for a predictable moment (config/basket_wait.yaml)",
+    )
+    parser.add_argument(
+        "--decision-lead",
+        type=float,
+        default=0.0,
+        help="s from the decision to the kernel's start, the basket predicted at constant "
+        "velocity over it (the stack's: throw.yaml stack.wind_up_time, 1.15)",
+    )
     args = parser.parse_args(argv)
     if args.episodes_per_object < 1:
         parser.error("--episodes-per-object must be positive")
@@ -201,6 +233,8 @@ def main(argv=None) -> int:
             randomization=args.randomization,
             basket_motion=args.basket_motion,
             blind=args.blind,
+            wait=args.wait,
+            decision_lead=args.decision_lead,
         )
     except (FileNotFoundError, ValueError) as exc:
         print(f"evaluate: error: {exc}", file=sys.stderr)
@@ -221,6 +255,8 @@ def main(argv=None) -> int:
             f"  class {name:<10} {100 * p['success_rate']:5.1f}%  of {p['episodes']}",
             file=sys.stderr,
         )
+    if "wait" in result:
+        print(f"  wait {result['wait']}", file=sys.stderr)
     print(
         f"  failures {result['failures']}, "
         f"mean miss {100 * result['mean_miss_distance_m']:.1f} cm",

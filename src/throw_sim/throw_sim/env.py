@@ -34,6 +34,7 @@ from throw_core.basket_motion import (
     load_motion_settings,
     mixed_shares,
 )
+from throw_core.basket_wait import BasketWatch, decide, load_wait_settings
 from throw_core.config import (
     load_config,
     load_randomization,
@@ -142,6 +143,8 @@ class ThrowEnv(gym.Env):
         randomization: str | dict | None = None,
         object_aware: bool = False,
         basket_motion: str = "straight",
+        wait: bool = False,
+        decision_lead: float = 0.0,
     ):
         super().__init__()
         if task not in (1, 2, 3):
@@ -156,6 +159,15 @@ class ThrowEnv(gym.Env):
             else tuple(float(v) for v in motion_settings["env"]["start_offset"])
         )
         self.motion_mix = mixed_shares(motion_settings) if basket_motion == MIXED else None
+        # The decision: taken decision_lead s before the kernel's start, the basket predicted at
+        # constant velocity over it (the stack's wind-up: throw.yaml stack.wind_up_time); with
+        # ``wait`` after waiting for a predictable moment (throw_core.basket_wait).
+        self.decision_lead = float(decision_lead)
+        if not self.decision_lead >= 0.0:
+            raise ValueError(f"decision_lead must be >= 0 s, got {decision_lead!r}")
+        self.wait_settings = load_wait_settings(self.cfg) if wait else None
+        self.waited = 0.0
+        self.wait_decision = None
         self.use_objects(objects)
         self.randomization = load_randomization(randomization, config_dir)
         self.render_mode = render_mode
@@ -241,6 +253,14 @@ class ThrowEnv(gym.Env):
         if self.draws.get("basket_speed_scale", 1.0) != 1.0:
             scale = self.draws["basket_speed_scale"]
             episode.basket_velocity = tuple(float(v) * scale for v in episode.basket_velocity)
+        self.waited, self.wait_decision = 0.0, None
+        moving = episode.basket_motion != "straight" and (
+            any(episode.basket_velocity) or episode.hand_seed is not None
+        )
+        if moving and self.wait_settings is not None:
+            self.waited, self.wait_decision = self.wait_for_moment(episode)
+        if moving:  # the kernel starts after the wait and the lead; world time 0 is its start
+            episode.basket_motion_start -= self.waited + self.decision_lead
         objects = self.objects
         if self.draws:
             objects = {
@@ -252,20 +272,63 @@ class ThrowEnv(gym.Env):
         # measured after the draws above, and only when object-aware: the 19-D env's scenes stay
         # the ones its seeds always gave
         self.features = self.measure_object() if self.object_aware else None
+        # The basket as the decision sees it: at the decision (decision_lead before the kernel's
+        # start), carried at constant velocity to the start (exact for the straight basket).
+        lead = self.decision_lead if moving else 0.0  # straight: the prediction is exact
+        velocity = self.world.basket_velocity(-lead)
+        goal = self.world.basket_centre(-lead) + velocity * lead
+        self._aim = (goal, velocity)
         obs = pre_throw_state(
             self.kernel,
             self.ready_shoulder,
-            self.world.basket_centre(),
-            self.world.basket_velocity(),
+            goal,
+            velocity,
             self.world.obstacle_centre(),
             self.features,
         )
         self._pre_throw = obs
-        return obs, {
+        info = {
             "episode": episode.__dict__.copy(),
             "task": self.task,
             "randomization": dict(self.draws),
         }
+        if self.wait_decision is not None:
+            info["waited"] = self.waited
+            info["wait"] = self.wait_decision.code
+        return obs, info
+
+    def wait_for_moment(self, episode) -> tuple[float, object]:
+        """How long the decision waits (s after the arm is ready) and the rule's last answer: the
+        basket's positions (the sim's, with perception's noise; basket_wait.yaml ``env``) go to
+        throw_core.basket_wait's BasketWatch, and its ``decide`` is asked every decision period,
+        as the policy node does with its world model's basket track."""
+        settings = self.wait_settings
+        env = settings["env"]
+        world = self.world
+        world.episode = episode  # basket_centre reads the episode only
+        dt, period = 1.0 / float(env["rate"]), float(env["decision_period"])
+        # Its own generator: the scenes and draws of the env's stay as without the wait.
+        key = np.abs(np.r_[episode.basket_xy, episode.basket_velocity]) * 1e6
+        rng = np.random.default_rng(key.astype(np.int64).tolist())
+        watch = BasketWatch(settings)
+        distance = float(np.hypot(*episode.basket_xy))
+        horizon = (
+            self.decision_lead
+            + float(settings["rule"]["release_time"])
+            + self.kernel.nominal_flight_time(distance)
+        )
+        std = float(env["position_std"])
+        t = min(0.0, episode.basket_motion_start) - float(env["history"])
+        decision, waited = None, 0.0
+        while True:
+            while t <= waited + 1e-9:
+                xy = world.basket_centre(t)[:2] + rng.normal(0.0, std, 2)
+                watch.observe(t, xy)
+                t += dt
+            decision = decide(watch.cruise(), horizon, waited, settings)
+            if decision.throw:
+                return waited, decision
+            waited += period
 
     def step(self, action):
         """Throw with the action (scaled kernel parameters); return the finished throw's
@@ -273,7 +336,7 @@ class ThrowEnv(gym.Env):
         if self._pre_throw is None:
             raise RuntimeError("call reset() before step(): one throw per episode")
         params = self.kernel.params_from_action(action)
-        goal, velocity = self.world.basket_centre(), self.world.basket_velocity()
+        goal, velocity = self._aim
         _, pan = self.kernel.aim_and_pan(goal, velocity, params.t_r)
         outcome = self.world.throw(params, pan, self.draws.get("open_latency", self.open_latency))
         if outcome.obstacle_contact:

@@ -1,0 +1,28 @@
+# Waiting for a predictable moment to throw at a moving basket (issue 13 item 3):
+# throw_core.basket_wait, used by the training env (ThrowEnv(wait=True), evaluate --wait) and the
+# policy node (basket_wait parameter). Not in the configuration hash of the models' cards.
+# Figures chosen, not fitted: against config/basket_motion.yaml's hand basket (cruises 0.6-3 s,
+# manoeuvres >= 0.25 s) and perception's basket noise (3-4 mm per detection, 30 Hz).
+watch:
+  memory: 20.0            # s of cruises and manoeuvres remembered
+  break_window: 0.2       # s: the newest samples whose mean residual ends a steady stretch ...
+  break_tolerance: 0.004  # m ... when it is this far off the stretch's line (3 mm noise / 6 samples: 1.2 mm)
+  restart: 0.1            # s of samples a new stretch starts with after a break
+  min_cruise: 0.4         # s: a shorter stretch is part of a manoeuvre, not a cruise
+rule:
+  wait_max: 6.0           # s: the longest wait (hand: up to a 3 s cruise + a 2 s dwell + manoeuvres)
+  at_bound: throw         # throw (as it is) | refuse (unpredictable_basket, saying why)
+  min_observed: 1.0       # s watched before any decision
+  min_age: 0.3            # s steady before the velocity is trusted (9 samples: ~1 cm/s)
+  early_max: 0.6          # s: "early in a cruise" (hand: every cruise lasts 0.6 s at least)
+  steady_age: 3.0         # s steady: longer than any hand cruise, taken as a straight basket
+  stand_speed: 0.02       # m/s: slower is standing
+  period_tolerance: 0.15  # share two completed cruises may differ by and count as a fixed run
+  release_time: 0.6       # s: the release time assumed for the horizon (sac_motion: median 0.58)
+# The env's model of what the node sees (ThrowEnv wait): the basket's positions at this rate with
+# this noise (per axis), asked every decision_period (the executor's decision_retry_wait).
+env:
+  rate: 30.0
+  position_std: 0.003
+  decision_period: 0.1
+  history: 1.0            # s the standing basket is watched before it moves
