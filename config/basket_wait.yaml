@@ -15,6 +15,7 @@ rule:
   min_observed: 1.0       # s watched before any decision
   min_age: 0.3            # s steady before the velocity is trusted (9 samples: ~1 cm/s)
   early_max: 0.6          # s: "early in a cruise" (hand: every cruise lasts 0.6 s at least)
+  early_after: 1          # completed moving cruises seen before "early" throws (0: the first after a start)
   steady_age: 3.0         # s steady: longer than any hand cruise, taken as a straight basket
   stand_speed: 0.02       # m/s: slower is standing
   period_tolerance: 0.15  # share two completed cruises may differ by and count as a fixed run

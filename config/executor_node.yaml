@@ -133,7 +133,9 @@ executor_node:
     # predictable_sigma_max: it is turning, stopping or starting) is asked about again, every
     # decision_retry_wait, for this long; then the throw is refused with unpredictable_basket.
     # basket_motion.yaml hand: manoeuvres last 0.25-2 s and dwells 0.3-2 s, cruises 0.6-3 s.
-    predictable_wait: 3.0         # s of sim time
+    # policy_node basket_wait refuses with the same code while it waits, up to its own bound
+    # (config/basket_wait.yaml rule.wait_max, 6 s), then throws: this is longer.
+    predictable_wait: 7.0         # s of sim time
     # The release is stamped by the gripper latency measured at the grasp (the fingers' motion after
     # the close, stamped gripper_command_lead ahead), so the fingers open when the policy planned for
     # whatever this gripper's latency; off: by the latency the policy was trained with (20 ms).

@@ -21,3 +21,8 @@ policy_node:
     # 0.30 m outside, 2.5 cm walls: 0.125 m). Measured against the hand basket it does not tell the
     # throws that will land from those that will not at 2.5 s (results/basket_motion/README.md).
     predictable_sigma_max: 0.0
+    # Wait, bounded, for a predictable moment to throw at a moving basket (throw_core.basket_wait,
+    # config/basket_wait.yaml: early in a steady stretch; a basket seen going to and fro is aimed
+    # along its path, its reversals included). The env models the same wait (evaluate --wait);
+    # results/basket_wait/README.md.
+    basket_wait: false

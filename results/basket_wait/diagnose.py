@@ -27,8 +27,9 @@ p.add_argument("--json")
 a = p.parse_args()
 cfg = load_config()
 chosen = select_objects(cfg["objects"], "unseen")
-env = ThrowEnv(task=2, objects=chosen, cfg=cfg, basket_motion=a.motion, wait=a.wait,
-               decision_lead=a.lead)
+env = ThrowEnv(
+    task=2, objects=chosen, cfg=cfg, basket_motion=a.motion, wait=a.wait, decision_lead=a.lead
+)
 ctl = load_controller(a.algo, cfg, env.kernel, None, 2)
 rows = []
 for i, name in enumerate(sorted(chosen)):
@@ -53,10 +54,22 @@ for i, name in enumerate(sorted(chosen)):
             pc = hm.piece(tm)
             kind = pc.kind
             age = tm - pc.t0
-        rows.append(dict(object=name, k=k, success=out["is_success"], cat=out["outcome"]["category"],
-                         wait=info.get("wait"), waited=info.get("waited"), changed=changed,
-                         pred_err=err, piece=kind, true_age=age, speed=float(np.linalg.norm(v[0])),
-                         horizon=a.lead + land))
+        rows.append(
+            dict(
+                object=name,
+                k=k,
+                success=out["is_success"],
+                cat=out["outcome"]["category"],
+                wait=info.get("wait"),
+                waited=info.get("waited"),
+                changed=changed,
+                pred_err=err,
+                piece=kind,
+                true_age=age,
+                speed=float(np.linalg.norm(v[0])),
+                horizon=a.lead + land,
+            )
+        )
 env.close()
 n = len(rows)
 print(f"{a.motion} wait={a.wait} lead={a.lead}: success {sum(r['success'] for r in rows)}/{n}")
@@ -67,10 +80,12 @@ for key in ("changed", "wait", "piece"):
         c[r[key]][1] += 1
     print(f"  by {key}: " + ", ".join(f"{k}: {s}/{t}" for k, (s, t) in sorted(c.items(), key=str)))
 e = np.array([r["pred_err"] for r in rows])
-print(f"  cv prediction error at landing: median {np.median(e):.3f} m, p90 {np.percentile(e, 90):.3f}, "
-      f"share < 5 cm {np.mean(e < 0.05):.2f}")
+print(
+    f"  cv prediction error at landing: median {np.median(e):.3f} m, "
+    f"p90 {np.percentile(e, 90):.3f}, share < 5 cm {np.mean(e < 0.05):.2f}"
+)
 s = np.array([r["success"] for r in rows])
-for lo, hi in ((0, .03), (.03, .06), (.06, .1), (.1, 9)):
+for lo, hi in ((0, 0.03), (0.03, 0.06), (0.06, 0.1), (0.1, 9)):
     m = (e >= lo) & (e < hi)
     print(f"    err {lo:.2f}-{hi:.2f}: {s[m].sum()}/{m.sum()}")
 if a.json:

@@ -362,7 +362,7 @@ def summarise(records: list[dict], args) -> dict:
         protocol["hardware"] = sorted({r.get("hardware", "sim") for r in records})
     if any("basket_motion" in r for r in records):  # runs before the option: all straight
         protocol["basket_motion"] = sorted({r.get("basket_motion", "straight") for r in records})
-    for key in ("basket_filter", "predictable_sigma_max"):  # only when given
+    for key in ("basket_filter", "predictable_sigma_max", "basket_wait"):  # only when given
         if any(key in r for r in records):
             protocol[key] = sorted({r.get(key) for r in records}, key=str)
     return {
@@ -463,6 +463,13 @@ def parse_args(argv=None, settings: dict | None = None):
         "at the landing, m (default policy_node.yaml's: off)",
     )
     parser.add_argument(
+        "--basket-wait",
+        action="store_true",
+        help="policy_node basket_wait: wait, bounded, for a predictable moment to throw at a "
+        "moving basket, and aim one seen going to and fro along its path "
+        "(config/basket_wait.yaml)",
+    )
+    parser.add_argument(
         "--out", help="results folder (default results/stack, results/stack_<motion> for others)"
     )
     parser.add_argument("--seed", type=int, default=settings["seed"])
@@ -531,7 +538,8 @@ def stack_overrides(args, first_task: int) -> dict[str, list[str]]:
             []
             if getattr(args, "predictable_sigma_max", None) is None
             else [f"predictable_sigma_max:={args.predictable_sigma_max}"]
-        ),
+        )
+        + (["basket_wait:=true"] if getattr(args, "basket_wait", False) else []),
         **(
             {"perception_node": [f"basket_filter:={args.basket_filter}"]}
             if getattr(args, "basket_filter", None)
@@ -634,6 +642,8 @@ class Suite:
             record["basket_filter"] = args.basket_filter
         if getattr(args, "predictable_sigma_max", None) is not None:
             record["predictable_sigma_max"] = args.predictable_sigma_max
+        if getattr(args, "basket_wait", False):
+            record["basket_wait"] = True
         attempt = self.commander.attempt(task, args.object_set, seed, object_name=name)
         if attempt.status == "no_episode":
             raise RuntimeError(f"episode refused: {attempt.message}")

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -47,9 +48,11 @@ class Cruise:
     now: float
     start: float  # when the stretch began (s, the watch's clock)
     velocity: np.ndarray  # (2,) m/s, the fitted line's
-    previous: tuple[float, ...] = ()  # how long the completed cruises before it lasted, latest last
+    previous: tuple[float, ...] = ()  # the completed cruises' durations (s), latest last
     manoeuvres: int = 0  # breaks seen in the watch's memory
     observed: float = 0.0  # s the watch has been observing
+    reversed: bool = False  # the completed cruise before it ran the other way along its line
+    previous_speeds: tuple[float, ...] = ()  # the completed cruises' speeds (m/s), latest last
 
     @property
     def age(self) -> float:
@@ -90,16 +93,17 @@ class BasketWatch:
         self.min_cruise = float(s["min_cruise"])
         self.reset()
 
-    def reset(self):
+    def reset(self) -> None:
         """Forget everything (a new scene, or a clock that went back)."""
         self.t: list[float] = []
         self.xy: list[np.ndarray] = []
         self.first: float | None = None
         self.breaks: deque[float] = deque()
         self.cruises: deque[tuple[float, float]] = deque()  # (start, end) of completed ones
+        self.lines: deque[Line] = deque()  # their fitted lines, the same order
         self._velocity = np.zeros(2)
 
-    def observe(self, t: float, xy) -> None:
+    def observe(self, t: float, xy: Sequence[float] | np.ndarray) -> None:
         """One position (m, the plane's x, y) at time t (s). A time not after the last one is
         ignored; one more than a second before it (a new episode, a clock reset) resets."""
         t = float(t)
@@ -120,6 +124,7 @@ class BasketWatch:
             self.breaks.popleft()
         while self.cruises and self.cruises[0][1] < t - self.memory:
             self.cruises.popleft()
+            self.lines.popleft()
 
     def _fit(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The stretch's line: its residuals (N, 2), velocity (2,) and times centred."""
@@ -146,11 +151,45 @@ class BasketWatch:
         end = t[-1] - self.window
         if end - t[0] >= self.min_cruise:
             self.cruises.append((t[0], end))
+            before = [i for i, ti in enumerate(t) if ti < end]
+            self.lines.append(fit_line([t[i] for i in before], [self.xy[i] for i in before]))
         self.breaks.append(t[-1])
         keep = [i for i, ti in enumerate(t) if ti >= t[-1] - self.restart]
         self.t = [t[i] for i in keep]
         self.xy = [self.xy[i] for i in keep]
         _, self._velocity, _ = self._fit() if len(self.t) >= 2 else (None, np.zeros(2), None)
+
+    def line(self) -> "Line | None":
+        """The current stretch's fitted line (None with fewer than two positions)."""
+        if len(self.t) < 2:
+            return None
+        return fit_line(self.t, self.xy)
+
+    def to_and_fro(self, tolerance: float = 0.15, parallel: float = 0.95) -> "ToAndFro | None":
+        """The basket's path when it is seen going to and fro: its two completed cruises before
+        the current one and the current one run along one line at the same speed (within the
+        ``tolerance`` share), each the other way (cosines below -``parallel``); the path's ends
+        are where the fitted lines meet. None otherwise."""
+        current = self.line()
+        if current is None or len(self.lines) < 2 or self.t[-1] - self.t[0] < self.min_cruise:
+            return None
+        a, b = self.lines[-2], self.lines[-1]
+        speeds = [float(np.linalg.norm(x.velocity)) for x in (a, b, current)]
+        if min(speeds) <= 0 or (max(speeds) - min(speeds)) > tolerance * max(speeds):
+            return None
+        for x, y in ((a, b), (b, current)):
+            cos = float(x.velocity @ y.velocity) / (
+                np.linalg.norm(x.velocity) * np.linalg.norm(y.velocity)
+            )
+            if cos > -parallel:
+                return None
+        far, near = meeting(a, b), meeting(b, current)  # the end it heads for, the one it left
+        if far is None or near is None:
+            return None
+        length = float(np.linalg.norm(far - near))
+        if length <= 0.0:
+            return None
+        return ToAndFro(near, (far - near) / length, length, speeds[-1], current)
 
     def cruise(self) -> Cruise | None:
         """The current stretch (None before any position)."""
@@ -163,7 +202,88 @@ class BasketWatch:
             previous=tuple(end - start for start, end in self.cruises),
             manoeuvres=len(self.breaks),
             observed=self.t[-1] - self.first,
+            reversed=self._reversed(),
+            previous_speeds=tuple(float(np.linalg.norm(x.velocity)) for x in self.lines),
         )
+
+    def _reversed(self, parallel: float = 0.8) -> bool:
+        current = self.line()
+        if current is None or not self.lines or self.t[-1] - self.t[0] < self.window:
+            return False
+        last = self.lines[-1]
+        a, b = float(np.linalg.norm(last.velocity)), float(np.linalg.norm(current.velocity))
+        if min(a, b) <= 0:  # its speed not compared: a young cruise's is not yet accurate
+            return False
+        return float(last.velocity @ current.velocity) / (a * b) < -parallel
+
+
+@dataclass(frozen=True)
+class Line:
+    """A fitted constant-velocity line: at ``t0`` at ``p0``, moving at ``velocity``."""
+
+    t0: float
+    p0: np.ndarray
+    velocity: np.ndarray
+
+    def at(self, t: float) -> np.ndarray:
+        """Its position at time t."""
+        return self.p0 + self.velocity * (t - self.t0)
+
+
+def fit_line(times: Sequence[float], positions: Sequence[np.ndarray]) -> Line:
+    """The least-squares constant-velocity line through positions (N, 2) at times (N,)."""
+    t = np.asarray(times, dtype=float)
+    xy = np.asarray(positions, dtype=float)
+    tc = t - t.mean()
+    denom = float(tc @ tc)
+    v = (tc @ (xy - xy.mean(axis=0))) / denom if denom > 0 else np.zeros(2)
+    return Line(float(t.mean()), xy.mean(axis=0), v)
+
+
+def meeting(a: Line, b: Line) -> np.ndarray | None:
+    """Where two lines of a to-and-fro path meet: the time at which their positions are closest
+    (least squares), and the point midway between them then."""
+    dv = a.velocity - b.velocity
+    denom = float(dv @ dv)
+    if denom <= 0:
+        return None
+    # a.at(t) - b.at(t) = c + dv t; closest at t = -(c . dv) / |dv|^2
+    c = (a.p0 - a.velocity * a.t0) - (b.p0 - b.velocity * b.t0)
+    t = -float(c @ dv) / denom
+    return 0.5 * (a.at(t) + b.at(t))
+
+
+@dataclass(frozen=True)
+class ToAndFro:
+    """A basket going to and fro between two ends at a constant speed (``BasketWatch.to_and_fro``):
+    ``near`` the end it left last, ``axis`` the unit vector towards the other, ``length`` apart."""
+
+    near: np.ndarray
+    axis: np.ndarray
+    length: float
+    speed: float
+    line: Line  # the current cruise's
+
+    def state(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        """Position and velocity (2,) predicted at time t (reversing at each end)."""
+        x = float((self.line.at(t) - self.near) @ self.axis)  # as if it went straight on
+        period = 2 * self.length
+        u = x % period
+        if u <= self.length:
+            return self.near + u * self.axis, self.speed * self.axis
+        return self.near + (period - u) * self.axis, -self.speed * self.axis
+
+
+def effective_target(
+    model: ToAndFro, kernel_start: float, lead: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """The basket for the decision when its path is known: where it will be at the kernel's
+    start, and the constant velocity that carries it from there to where it will be ``lead`` s
+    later (the release and the flight: the aiming rule's lead, throw_core.kernel.aim_point), so
+    that a state and an aim built at constant velocity meet it where it will really be."""
+    start, _ = model.state(kernel_start)
+    later, _ = model.state(kernel_start + lead)
+    return start, (later - start) / max(lead, 1e-6)
 
 
 def periodic_run(previous: tuple[float, ...], tolerance: float) -> float | None:
@@ -177,21 +297,34 @@ def periodic_run(previous: tuple[float, ...], tolerance: float) -> float | None:
     return None
 
 
-def decide(cruise: Cruise | None, horizon: float, waited: float, settings: dict) -> Decision:
+def decide(
+    cruise: Cruise | None,
+    horizon: float,
+    waited: float,
+    settings: dict,
+    path: ToAndFro | None = None,
+) -> Decision:
     """Throw now, or wait for a more predictable moment (see the module text).
 
     ``horizon``: s from this decision to the landing; ``waited``: s this throw has waited
     already. Settings (config/basket_wait.yaml ``rule``): in order, the first that applies --
 
     - waited ``wait_max`` or more: throw (``at_bound: throw``) or refuse (``refuse``);
+    - its to-and-fro ``path`` is known (BasketWatch.to_and_fro): throw (the prediction follows it
+      through its reversals: effective_target);
     - not observed for ``min_observed`` s, or in a stretch younger than ``min_age`` (it is
       manoeuvring, or the fit has too few samples): wait;
-    - standing (slower than ``stand_speed``) after it moved: wait (it may set off);
+    - standing (slower than ``stand_speed``) and never seen to move: throw (a static basket);
+      standing after it moved: wait (it may set off), up to ``steady_age``;
+    - it has just turned back along its line at the same speed (``Cruise.reversed``) and its
+      path is not known yet: wait for the path's other end (a basket pushed to and fro);
     - its runs last a fixed time (two completed cruises alike, ``period_tolerance``): throw if
       the run outlasts the horizon from now; when its runs are shorter than the horizon, throw
       early in one (age up to ``early_max``); else wait;
     - steady for ``steady_age`` s or more, or never seen to manoeuvre: throw (a straight basket);
-    - young in a cruise (age up to ``early_max``): throw; else wait (late in a cruise: the next
+    - young in a cruise (age up to ``early_max``) after ``early_after`` completed moving cruises
+      at least (the first cruise after a start may be one of a basket pushed to and fro, whose
+      path is worth waiting for): throw; else wait (late in a cruise: the next
       manoeuvre may come before the landing).
     """
     r = settings["rule"] if "rule" in settings else settings
@@ -203,6 +336,10 @@ def decide(cruise: Cruise | None, horizon: float, waited: float, settings: dict)
             f"waited {waited:.1f} s (bound {float(r['wait_max']):.1f} s) for a moment early in "
             "a steady stretch of the basket" + ("" if refuse else ": thrown as it is"),
         )
+    if path is not None:
+        return Decision(
+            True, "path", f"to and fro over {path.length:.2f} m at {path.speed:.2f} m/s"
+        )
     if cruise is None or cruise.observed < float(r["min_observed"]):
         return Decision(False, "unseen", "the basket has not been watched long enough")
     age, speed = cruise.age, cruise.speed
@@ -213,8 +350,18 @@ def decide(cruise: Cruise | None, horizon: float, waited: float, settings: dict)
             f"the basket is manoeuvring (steady for {age:.2f} s, "
             f"{float(r['min_age']):.2f} s needed)",
         )
-    if speed < float(r["stand_speed"]) and cruise.manoeuvres > 0 and age < float(r["steady_age"]):
+    stand = float(r["stand_speed"])
+    moved = any(v >= stand for v in cruise.previous_speeds)
+    if speed < stand and not moved:  # a static basket (Task 1 and 3), or one yet to set off
+        return Decision(True, "static", "the basket stands and has not been seen to move")
+    if speed < stand and age < float(r["steady_age"]):
         return Decision(False, "standing", "the basket stopped and may set off again")
+    if cruise.reversed:
+        return Decision(
+            False,
+            "reversed",
+            "the basket turned back along its path: waiting to see the path's other end",
+        )
     early = age <= float(r["early_max"])
     run = periodic_run(cruise.previous, float(r["period_tolerance"]))
     if run is not None:
@@ -231,7 +378,8 @@ def decide(cruise: Cruise | None, horizon: float, waited: float, settings: dict)
         )
     if age >= float(r["steady_age"]) or cruise.manoeuvres == 0:
         return Decision(True, "steady", f"steady for {age:.2f} s")
-    if early:
+    moving_before = sum(v >= stand for v in cruise.previous_speeds)
+    if early and moving_before >= int(r["early_after"]):
         return Decision(True, "early", f"early in a cruise ({age:.2f} s steady)")
     return Decision(
         False,

@@ -291,3 +291,60 @@ def test_the_landing_horizon_runs_from_the_stamp_to_the_nominal_landing(setup):
     assert plan.landing_sigma == pytest.approx(0.01 * horizon)
     # without a covariance (a world view that does not carry one) nothing is checked
     assert planner.plan(view_of(envs[2]), now=10.0).landing_sigma is None
+
+
+def test_the_wait_refuses_a_manoeuvring_basket_and_aims_a_to_and_fro_one_along_its_path(setup):
+    """policy_node basket_wait: the planner feeds its watch from the world models and refuses
+    (unpredictable_basket, saying why) until the rule of throw_core.basket_wait says throw; a
+    basket seen going to and fro is aimed where its path takes it, past its reversal."""
+    from throw_core.basket_motion import basket_travel
+    from throw_core.basket_wait import load_wait_settings
+
+    cfg, _, kernel, controller = setup
+    planner = ThrowPlanner(
+        cfg,
+        kernel,
+        controller,
+        max_age=0.2,
+        lead_time=1.15,
+        envelope_margin=0.05,
+        wait_settings=load_wait_settings(cfg),
+    )
+    speed, half = 0.2, 0.3  # runs of 3 s; stands 1 s, then reverses at 2.5, 5.5, 8.5 s ...
+
+    def world(t):
+        x, sign = basket_travel(speed, half, max(0.0, t - 1.0))
+        position = np.array([1.0 + x, 0.2, 0.1])
+        velocity = np.array([sign * speed if t > 1.0 else 0.0, 0.0, 0.0])
+        return WorldView(t, [TrackView(1, "basket", position, velocity, t)], 1, True)
+
+    rng = np.random.default_rng(0)
+    answers = {}
+    for k in range(int(7.0 * 30)):
+        t = k / 30
+        w = world(t)
+        w.tracks[0].position = w.tracks[0].position + np.r_[rng.normal(0, 0.003, 2), 0.0]
+        planner.observe(w)
+        if k % 3 == 0 and t > 2.9:
+            try:
+                answers[round(t, 1)] = planner.plan(w, now=t).wait
+            except Refusal as exc:
+                assert exc.reason == "unpredictable_basket"
+                answers[round(t, 1)] = "refused: " + str(exc)
+    # just after the first reversal: waits for the path's other end
+    assert answers[3.2].startswith("refused") and "turned back" in answers[3.2]
+    # after the second: thrown, aimed along the path
+    assert answers[6.5] == "path"
+    plan = planner.plan(world(7.0), now=7.0)
+    landing = 7.0 + 1.15 + planner.aim_lead(plan.goal_at_start)
+    x, _ = basket_travel(speed, half, landing - 1.0)  # reversed at 8.5 s, before the landing
+    assert (
+        np.linalg.norm(
+            plan.aim[:2]
+            - kernel.aim_point(plan.goal_at_start, plan.state[8:11], plan.params.t_r)[:2]
+        )
+        < 1e-6
+    )
+    expected = np.array([1.0 + x, 0.2])
+    nominal = plan.goal_at_start[:2] + plan.state[8:10] * planner.aim_lead(plan.goal_at_start)
+    assert np.linalg.norm(nominal - expected) < 0.03

@@ -18,6 +18,13 @@ covariance (perception's; for the IMM filter it holds the spread between its con
 manoeuvring and stationary models, large while the basket turns, stops or starts) carried with
 the constant-velocity prediction the plan aims by, from the world model's stamp to the planned
 landing (``landing_sigma``). A track without a covariance is not checked.
+
+The bounded wait for a predictable moment (``wait_settings``, config/basket_wait.yaml; the
+policy node's ``basket_wait``): the basket track's positions, fed to ``observe`` with every
+world model, go to throw_core.basket_wait's BasketWatch, and its ``decide`` -- the function the
+training env's wait uses -- says throw now or wait (refused ``unpredictable_basket`` with why;
+the executor asks again). A basket seen going to and fro is aimed at where its path takes it
+(throw_core.basket_wait.effective_target), reversals included.
 """
 
 from __future__ import annotations
@@ -29,6 +36,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from throw_core import reasons
+from throw_core.basket_wait import BasketWatch, WaitClock, decide, effective_target
 from throw_core.envelope import Envelope
 from throw_core.kernel import KernelParams, ThrowKernel
 from throw_core.state import object_features, pre_throw_state
@@ -97,6 +105,7 @@ class ThrowPlan:
     kernel_start: float  # sim time the kernel is planned to start
     compute_seconds: float  # wall time of this decision
     landing_sigma: float | None = None  # m, see landing_sigma (None: no covariance)
+    wait: str | None = None  # the wait rule's answer (basket_wait's Decision.code), None: off
 
 
 def landing_sigma(covariance, horizon: float) -> float:
@@ -130,9 +139,12 @@ class ThrowPlanner:
         lead_time: float,
         envelope_margin: float,
         sigma_max: float = 0.0,
+        wait_settings: dict | None = None,
     ):
-        """``sigma_max``: the largest landing_sigma (m) thrown at; 0 throws whatever it is."""
+        """``sigma_max``: the largest landing_sigma (m) thrown at; 0 throws whatever it is.
+        ``wait_settings``: config/basket_wait.yaml to wait for a predictable moment; None: off."""
         self.kernel = kernel
+        self.set_wait(wait_settings)
         self.sigma_max = float(sigma_max)
         self.controller = controller
         self.max_age = float(max_age)
@@ -141,6 +153,24 @@ class ThrowPlanner:
         self.ready_shoulder = math.radians(cfg["throw"]["kernel"]["ready_shoulder_deg"])
         self.envelope = Envelope.from_config(cfg["throw"])
         self.basket_centre_height = cfg["scene"]["basket"]["size"][2] / 2
+
+    def set_wait(self, wait_settings: dict | None) -> None:
+        """Turn the wait on (with these settings, its watch starting afresh) or off (None)."""
+        self.wait_settings = wait_settings
+        self.watch = BasketWatch(wait_settings) if wait_settings else None
+        self.wait_clock = WaitClock()
+
+    def observe(self, world: WorldView) -> None:
+        """Feed the basket track of one world model to the wait's watch (no-op when off)."""
+        if self.watch is None or not world.basket_tracked:
+            return
+        basket = next((t for t in world.tracks if t.id == world.basket_id), None)
+        if basket is None or not basket.tracked:
+            return
+        position = np.asarray(basket.position, float) + np.asarray(basket.velocity, float) * (
+            world.stamp - basket.stamp
+        )
+        self.watch.observe(world.stamp, position[:2])
 
     def in_envelope(self, xy) -> bool:
         """The throwing envelope (throw_core.envelope), widened by the planner's margin."""
@@ -211,6 +241,14 @@ class ThrowPlanner:
         goal = position + velocity * (kernel_start - world.stamp)
         goal[2] = self.basket_centre_height
         velocity = np.array([velocity[0], velocity[1], 0.0])
+        wait = None
+        if self.watch is not None and wanted == world.basket_id:
+            self.observe(world)
+            wait, path = self.check_wait(now, goal)
+            if path is not None:
+                xy, vxy = effective_target(path, kernel_start, self.aim_lead(goal))
+                goal = np.array([xy[0], xy[1], goal[2]])
+                velocity = np.array([vxy[0], vxy[1], 0.0])
         if not self.in_envelope(goal[:2]):
             raise Refusal(
                 "outside_envelope",
@@ -230,8 +268,28 @@ class ThrowPlanner:
         aim, pan = self.kernel.aim_and_pan(goal, velocity, params.t_r)
         sigma = self.check_predictable(basket, goal, kernel_start + params.t_r - world.stamp)
         return ThrowPlan(
-            params, pan, aim, state, goal, kernel_start, time.perf_counter() - started, sigma
+            params, pan, aim, state, goal, kernel_start, time.perf_counter() - started, sigma, wait
         )
+
+    def aim_lead(self, goal) -> float:
+        """s from the kernel's start to the landing as the wait assumes them (basket_wait.yaml
+        rule.release_time and the kernel's nominal flight): the env's ``_aim_lead``."""
+        release = float(self.wait_settings["rule"]["release_time"])
+        return release + self.kernel.nominal_flight_time(math.hypot(goal[0], goal[1]))
+
+    def check_wait(self, now: float, goal):
+        """The wait rule's answer for a decision at ``now`` (its code) and the to-and-fro path
+        seen (or None); raises Refusal unpredictable_basket when it says wait."""
+        path = self.watch.to_and_fro(float(self.wait_settings["rule"]["period_tolerance"]))
+        horizon = self.lead_time + self.aim_lead(goal)
+        waited = self.wait_clock.waited(now)
+        decision = decide(self.watch.cruise(), horizon, waited, self.wait_settings, path)
+        if not decision.throw:
+            raise Refusal(
+                "unpredictable_basket", f"waiting for a predictable moment: {decision.why}"
+            )
+        self.wait_clock.last = None  # thrown: the next request is a new throw's
+        return decision.code, path
 
     def check_predictable(self, basket: TrackView, goal, to_release: float) -> float | None:
         """The landing_sigma of the basket's track from the world model's stamp to the landing

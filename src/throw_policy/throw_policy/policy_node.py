@@ -29,6 +29,7 @@ from rclpy.node import Node
 
 from throw_interfaces.msg import WorldModel
 from throw_interfaces.srv import GetWorldModel, PlanThrow
+from throw_core.basket_wait import load_wait_settings
 from throw_core.config import load_config
 from throw_core.kernel import ThrowKernel
 from throw_core.parameters import Spec, declare_all, declare_builtins
@@ -88,6 +89,10 @@ SPECS = {
         0.0,
         1.0,
     ),
+    "basket_wait": Spec(
+        "wait, bounded, for a predictable moment to throw at a moving basket and aim a basket "
+        "seen going to and fro along its path (config/basket_wait.yaml; the env's --wait)"
+    ),
 }
 
 
@@ -122,6 +127,7 @@ class PolicyNode(Node):
             stack["wind_up_time"],
             self.get_parameter("envelope_margin").value,
             self.get_parameter("predictable_sigma_max").value,
+            load_wait_settings(cfg) if self.get_parameter("basket_wait").value else None,
         )
         self.add_on_set_parameters_callback(self._on_set_parameters)
         group = ReentrantCallbackGroup()
@@ -167,10 +173,14 @@ class PolicyNode(Node):
                 self.planner.envelope_margin = float(p.value)
             if p.name == "predictable_sigma_max":
                 self.planner.sigma_max = float(p.value)
+            if p.name == "basket_wait":
+                self.planner.set_wait(load_wait_settings(self.cfg) if p.value else None)
         return SetParametersResult(successful=True)
 
     def _on_latest(self, msg: WorldModel):
         self.latest = msg
+        if self.planner.watch is not None:
+            self.planner.observe(world_view(msg))
 
     async def _on_plan(self, request, response):
         if self.planner.controller is None:

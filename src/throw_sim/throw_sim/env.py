@@ -34,7 +34,7 @@ from throw_core.basket_motion import (
     load_motion_settings,
     mixed_shares,
 )
-from throw_core.basket_wait import BasketWatch, decide, load_wait_settings
+from throw_core.basket_wait import BasketWatch, decide, effective_target, load_wait_settings
 from throw_core.config import (
     load_config,
     load_randomization,
@@ -257,8 +257,9 @@ class ThrowEnv(gym.Env):
         moving = episode.basket_motion != "straight" and (
             any(episode.basket_velocity) or episode.hand_seed is not None
         )
+        path = None
         if moving and self.wait_settings is not None:
-            self.waited, self.wait_decision = self.wait_for_moment(episode)
+            self.waited, self.wait_decision, path = self.wait_for_moment(episode)
         if moving:  # the kernel starts after the wait and the lead; world time 0 is its start
             episode.basket_motion_start -= self.waited + self.decision_lead
         objects = self.objects
@@ -277,6 +278,10 @@ class ThrowEnv(gym.Env):
         lead = self.decision_lead if moving else 0.0  # straight: the prediction is exact
         velocity = self.world.basket_velocity(-lead)
         goal = self.world.basket_centre(-lead) + velocity * lead
+        if path is not None:  # the to-and-fro path the watch saw, through its reversals
+            xy, vxy = effective_target(path, self.waited + lead, self._aim_lead(goal))
+            goal = np.array([xy[0], xy[1], goal[2]])
+            velocity = np.array([vxy[0], vxy[1], 0.0])
         self._aim = (goal, velocity)
         obs = pre_throw_state(
             self.kernel,
@@ -297,11 +302,18 @@ class ThrowEnv(gym.Env):
             info["wait"] = self.wait_decision.code
         return obs, info
 
-    def wait_for_moment(self, episode) -> tuple[float, object]:
+    def _aim_lead(self, goal) -> float:
+        """s from the kernel's start to the landing, as the decision assumes them: basket_wait's
+        release_time and the kernel's nominal flight."""
+        release = float(self.wait_settings["rule"]["release_time"])
+        return release + self.kernel.nominal_flight_time(float(np.hypot(goal[0], goal[1])))
+
+    def wait_for_moment(self, episode) -> tuple[float, object, object]:
         """How long the decision waits (s after the arm is ready) and the rule's last answer: the
         basket's positions (the sim's, with perception's noise; basket_wait.yaml ``env``) go to
         throw_core.basket_wait's BasketWatch, and its ``decide`` is asked every decision period,
-        as the policy node does with its world model's basket track."""
+        as the policy node does with its world model's basket track. Third: the to-and-fro path
+        the watch saw (BasketWatch.to_and_fro), or None."""
         settings = self.wait_settings
         env = settings["env"]
         world = self.world
@@ -325,9 +337,10 @@ class ThrowEnv(gym.Env):
                 xy = world.basket_centre(t)[:2] + rng.normal(0.0, std, 2)
                 watch.observe(t, xy)
                 t += dt
-            decision = decide(watch.cruise(), horizon, waited, settings)
+            path = watch.to_and_fro(float(settings["rule"]["period_tolerance"]))
+            decision = decide(watch.cruise(), horizon, waited, settings, path)
             if decision.throw:
-                return waited, decision
+                return waited, decision, path
             waited += period
 
     def step(self, action):

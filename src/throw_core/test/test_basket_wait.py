@@ -1,0 +1,132 @@
+"""The wait for a predictable moment against scripted basket tracks (throw_core.basket_wait)."""
+
+import copy
+
+import numpy as np
+import pytest
+
+from throw_core.basket_motion import basket_travel
+from throw_core.basket_wait import BasketWatch, decide, effective_target, load_wait_settings
+
+RATE = 30.0
+NOISE = 0.003  # m per axis: perception's basket
+
+
+@pytest.fixture(scope="module")
+def settings(cfg):
+    return load_wait_settings(cfg)
+
+
+def watch_track(settings, track, until, seed=0, start=0.0):
+    """A watch fed ``track(t) -> xy`` from ``start`` to ``until`` at 30 Hz with 3 mm noise."""
+    rng = np.random.default_rng(seed)
+    watch = BasketWatch(settings)
+    for t in np.arange(start, until, 1.0 / RATE):
+        watch.observe(float(t), np.asarray(track(t)) + rng.normal(0.0, NOISE, 2))
+    return watch
+
+
+def answer(settings, watch, horizon=1.2, waited=0.0):
+    return decide(watch.cruise(), horizon, waited, settings, watch.to_and_fro())
+
+
+def straight(t):
+    return np.array([1.0, 0.0]) + np.array([0.15, 0.1]) * t
+
+
+def to_and_fro(t, speed=0.2, half=0.3):
+    x, _ = basket_travel(speed, half, max(0.0, t - 1.0))  # stands 1 s, then to and fro
+    return np.array([1.0 + x, 0.2])
+
+
+def turning(t):
+    """Cruises at 0.2 m/s along x to t = 2, turns (constant acceleration) to 0.2 m/s along y by
+    t = 3, cruises along y."""
+    v0, v1 = np.array([0.2, 0.0]), np.array([0.0, 0.2])
+    a = (v1 - v0) / 1.0
+    p2 = np.array([1.0, 0.0]) + v0 * 2.0
+    if t <= 2.0:
+        return np.array([1.0, 0.0]) + v0 * t
+    if t <= 3.0:
+        dt = t - 2.0
+        return p2 + v0 * dt + 0.5 * a * dt * dt
+    p3 = p2 + v0 + 0.5 * a
+    return p3 + v1 * (t - 3.0)
+
+
+def test_a_basket_steady_all_along_is_thrown_at_at_once(settings):
+    watch = watch_track(settings, straight, 4.0)
+    d = answer(settings, watch)
+    assert d.throw and d.code == "steady"
+    assert np.allclose(watch.cruise().velocity, [0.15, 0.1], atol=0.01)
+
+
+def test_a_static_basket_is_thrown_at_at_once(settings):
+    d = answer(settings, watch_track(settings, lambda t: np.array([1.2, 0.1]), 2.0))
+    assert d.throw and d.code == "static"
+
+
+def test_nothing_is_decided_before_the_basket_was_watched(settings):
+    d = answer(settings, watch_track(settings, straight, 0.5))
+    assert not d.throw and d.code == "unseen"
+
+
+def test_a_turning_basket_is_waited_for_and_thrown_at_early_in_its_next_cruise(settings):
+    # a first cruise completed (after a start from standing) so that "early" applies
+    def track(t):
+        return turning(t) if t >= 0 else turning(0.0)
+
+    late = answer(settings, watch_track(settings, track, 1.9, start=-1.0))
+    assert not late.throw  # the basket set off 1.9 s ago: late in its first cruise, or waiting
+    # as the turn begins: manoeuvring. (Mid-way through this gentle turn, 0.28 m/s^2, a 0.5 s
+    # stretch of it fits a line within the noise and reads as a young cruise: a known limit,
+    # results/basket_wait/README.md.)
+    during = answer(settings, watch_track(settings, track, 2.5, start=-1.0))
+    assert not during.throw and during.code == "manoeuvring"
+    # after the turn: steady again; thrown within early_max of the cruise's start
+    times = np.arange(3.0, 4.5, 0.1)
+    answers = [answer(settings, watch_track(settings, track, t, start=-1.0)) for t in times]
+    thrown = [t for t, d in zip(times, answers) if d.throw]
+    assert thrown and 3.2 <= thrown[0] <= 3.0 + settings["rule"]["early_max"] + 0.2
+    assert answers[list(times).index(thrown[0])].code == "early"
+    # well into the cruise (past early_max): late, waited for
+    d = answer(settings, watch_track(settings, track, 4.6, start=-1.0))
+    assert not d.throw and d.code == "late"
+
+
+def test_a_basket_going_to_and_fro_is_predicted_through_its_reversals(settings):
+    # speed 0.2 over +-0.3 m: a run lasts 3 s, the reversals at t = 2.5, 5.5, 8.5 ...
+    reversed_only = answer(settings, watch_track(settings, to_and_fro, 3.2))
+    assert not reversed_only.throw and reversed_only.code == "reversed"
+    watch = watch_track(settings, to_and_fro, 6.5)
+    path = watch.to_and_fro()
+    assert path is not None
+    assert path.length == pytest.approx(0.6, abs=0.02)
+    assert path.speed == pytest.approx(0.2, abs=0.01)
+    d = answer(settings, watch, horizon=2.5)
+    assert d.throw and d.code == "path"
+    for t in (7.0, 8.4, 8.9, 9.5):  # through the reversal at 8.5, up to 3 s ahead
+        predicted, _ = path.state(t)
+        assert np.linalg.norm(predicted - to_and_fro(t)) < 0.025, t
+    # the decision's target: at the kernel's start, and a velocity that reaches the landing
+    start, velocity = effective_target(path, 8.0, 1.0)
+    assert np.linalg.norm(start - to_and_fro(8.0)) < 0.025
+    assert np.linalg.norm(start + velocity * 1.0 - to_and_fro(9.0)) < 0.025
+
+
+def test_the_wait_is_bounded(settings):
+    watch = watch_track(settings, to_and_fro, 3.2)
+    bound = float(settings["rule"]["wait_max"])
+    assert not answer(settings, watch, waited=bound - 0.1).throw
+    d = answer(settings, watch, waited=bound)
+    assert d.throw and d.code == "bound"
+    refusing = copy.deepcopy(settings)
+    refusing["rule"]["at_bound"] = "refuse"
+    d = answer(refusing, watch, waited=bound)
+    assert not d.throw and d.code == "bound" and "waited" in d.why
+
+
+def test_the_watch_forgets_a_clock_that_went_back(settings):
+    watch = watch_track(settings, straight, 4.0)
+    watch.observe(0.5, straight(0.5))
+    assert watch.cruise().observed == 0.0
