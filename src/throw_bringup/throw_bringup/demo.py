@@ -2,8 +2,15 @@
 and a video of the first throw.
 
     ros2 run throw_bringup demo [--throws 6] [--task 2] [--objects unseen] [--seed 0]
+                                [--basket-motion back_and_forth|hand|straight] [--no-basket-wait]
                                 [--video PATH]
                                 [--bag DIR]   (a rosbag2 folder of the run; --bag '' for none)
+
+--basket-motion: how the Task 2 basket moves (config/basket_motion.yaml). back_and_forth (the
+default, as sim_node's own) and hand move from the episode's start; straight starts on a trigger
+as the arm aims, at a constant velocity, as in training. With a basket that turns the policy
+waits, bounded, for a predictable moment and aims a basket seen going to and fro along its path
+(policy_node basket_wait; --no-basket-wait: throw at once).
 
 --objects: seen, unseen, all, procedural_test, names, or a path to an objects file (the schema of
 config/objects.yaml), e.g. config/objects_ur.yaml; sim_node draws the episodes from it (its
@@ -64,6 +71,18 @@ def parse_args(argv=None):
         "(e.g. config/objects_ur.yaml)",
     )
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--basket-motion",
+        choices=("back_and_forth", "hand", "straight"),
+        default="back_and_forth",
+        help="how the Task 2 basket moves: back_and_forth (default) and hand turn; straight "
+        "starts on a trigger, as in training",
+    )
+    parser.add_argument(
+        "--no-basket-wait",
+        action="store_true",
+        help="with a basket that turns, throw at once (no policy_node basket_wait)",
+    )
     parser.add_argument("--video", default="outputs/demo/throw.mp4")
     parser.add_argument("--no-bringup", action="store_true", help="the nodes are already running")
     parser.add_argument("--bag", default="outputs/demo/bag", help="record the run here ('': none)")
@@ -81,9 +100,12 @@ def parse_args(argv=None):
 
 def stack_overrides(args) -> dict[str, list[str]]:
     """The nodes' parameters for the demo (over their config/<node>.yaml)."""
+    turns = args.basket_motion != "straight"
+    motion = args.basket_motion if turns else "on_trigger"
+    wait = turns and not args.no_basket_wait
     return {
-        "policy_node": [f"task:={args.task}"],
-        "sim_node": ["basket_motion:=on_trigger", f"object_set:={args.object_set}"],
+        "policy_node": [f"task:={args.task}"] + (["basket_wait:=true"] if wait else []),
+        "sim_node": [f"basket_motion:={motion}", f"object_set:={args.object_set}"],
     }
 
 
@@ -109,9 +131,8 @@ def main(argv=None) -> int:
             log_dir = Path.cwd() / "log" / "stack"
             recorder = start_recorder(Path(args.bag), log_dir, stack.env if stack else None)
         commander = ThrowCommander(node, executor)
-        commander.trigger_basket = (
-            True  # a moving basket sets off as the arm aims (sim: on_trigger)
-        )
+        # the straight basket sets off as the arm aims (sim: on_trigger); the others move already
+        commander.trigger_basket = args.basket_motion == "straight"
         print("waiting for the nodes ...", flush=True)
         if not commander.wait_for_servers():
             print("demo: the node suite did not come up; see log/stack/*.log", file=sys.stderr)
