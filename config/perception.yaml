@@ -10,7 +10,11 @@ segmentation:
                             # beyond is background (the renderer's far plane is 6 m)
   table_margin: 0.02        # m a point may lie outside the table's footprint (edge pixels)
   min_pixels: 25            # smaller blobs are noise: the soap, the smallest object, covers ~280 px
-                            # at the pick spot (0.45, -0.35), 2.6 m from the camera
+                            # at the pick spot (0.45, -0.35), 2.6 m from the camera. At the
+                            # camera's full resolution (scene.yaml camera, 640 x 480), scaled by
+                            # the pixel count of a smaller image (320 x 240, the evaluation's: 6):
+                            # a 4 cm box covers ~100 px at 640 x 480 and ~25 at 320 x 240, where a
+                            # fixed 25 hid it in every frame (results/stack_objects_procedural_*)
   depth_split: 0.05         # m depth jump between neighbouring pixels that splits a blob in two
                             # (an object seen in front of another); under the 6.6 cm of a can
 colour:

@@ -192,6 +192,54 @@ def test_another_catalog_and_an_unknown_object(sim, cfg, pcfg, intrinsics, tmp_p
     ].label_confidence > 0.9
 
 
+def test_a_small_object_is_seen_in_a_half_resolution_image(sim, cfg, pcfg, intrinsics, tmp_path):
+    """A 4 cm box (the held-out procedural set's smallest, ~100 px at 640 x 480) in the
+    evaluation's 320 x 240 image (the full frame halved): min_pixels scales with the pixel
+    count, so it is found there too; an unscaled 25 px would hide it (it did, in every frame of
+    the full-stack runs)."""
+    import copy
+
+    from throw_perception.camera import scene_camera
+
+    perception = Perception(cfg, pcfg)
+    half = scene_camera(cfg["scene"], intrinsics.width // 2, intrinsics.height // 2)[0]
+    assert perception.min_pixels(half.width, half.height) == round(
+        pcfg["segmentation"]["min_pixels"] / 4
+    )
+    unscaled_cfg = copy.deepcopy(cfg)  # its camera's full resolution is the half one
+    unscaled_cfg["scene"]["camera"].update(width=half.width, height=half.height)
+    unscaled = Perception(unscaled_cfg, pcfg)
+    box = {
+        "set": "unseen",
+        "mass": 0.013,
+        "colour": [0.55, 0.85, 0.45, 1.0],
+        "shapes": [{"type": "box", "size": [0.040, 0.036, 0.034]}],
+    }
+    path = tmp_path / "box.yaml"
+    path.write_text("objects:\n  green_box: " + repr(box).replace("'", "") + "\n")
+    spec = dict(load_objects(path)["green_box"], name="green_box")
+    low, _ = catalog_extent(spec)
+    sim.world.setup(EpisodeSpec("coke_can", (5.0, 5.0)), cfg["objects"])
+    body = sim.world.spawn_object(spec, [PICK_XY[0], PICK_XY[1], -low[2] + 0.001])
+    try:
+        sim.step(0.15)
+        rgb, depth, stamp, q = sim.frame()
+    finally:
+        sim.world.pb.removeBody(body)
+    small = (rgb[::2, ::2].copy(), depth[::2, ::2].copy())
+
+    def found(p, image, k):
+        return [
+            d
+            for d in p.process(*image, k, stamp, q)
+            if d.kind == "object" and np.linalg.norm(d.position[:2] - PICK_XY) < 0.03
+        ]
+
+    assert found(perception, (rgb, depth), intrinsics)
+    assert found(perception, small, half)
+    assert not found(unscaled, small, half)
+
+
 UR_OBJECTS = load_objects(config_dir() / "objects_ur.yaml")
 # near a catalog object in colour and size: perception may take them for it (white and about a
 # milk box's size; kraft brown and about a peach's size)

@@ -39,6 +39,9 @@ from .robot_mask import RobotModel
 
 BASKET, OBSTACLE, OBJECT = "basket", "obstacle", "object"
 _CLASS_BASKET, _CLASS_OBSTACLE, _CLASS_OTHER = 1, 2, 3
+# The fewest pixels of a blob at any resolution (segmentation.min_pixels scales with the image):
+# below it a blob is a few noisy depth pixels, not an object to pick.
+MIN_BLOB_PIXELS = 4
 _PROBE = 0.015  # m beyond a seen edge where we look for what ended it (border, occluder)
 _OCCLUDER = 0.02  # m nearer than the probe point: something in front hides the edge
 
@@ -266,12 +269,18 @@ class Perception:
         crop = class_image[v0:v1, u0:u1]
         depth_crop = depth[v0:v1, u0:u1]
         frame = _Frame(rgb, depth, k, rays)
+        min_pixels = self.min_pixels(width, height)
         blobs = {c: [] for c in (_CLASS_BASKET, _CLASS_OBSTACLE, _CLASS_OTHER)}
         for c in blobs:
             blobs[c] = [
                 _Blob(pixels, frame)
                 for pixels in self._components(
-                    crop == c, depth_crop, (u0, v0), split=c != _CLASS_BASKET, width=width
+                    crop == c,
+                    depth_crop,
+                    (u0, v0),
+                    split=c != _CLASS_BASKET,
+                    width=width,
+                    min_pixels=min_pixels,
                 )
             ]
         lap("segment")
@@ -314,14 +323,27 @@ class Perception:
             ] = c
         return out
 
+    def min_pixels(self, width: int, height: int) -> int:
+        """The fewest pixels a blob keeps in an image of this size: segmentation.min_pixels is for
+        the camera's full resolution (scene.yaml camera), scaled by the pixel count (an object
+        covers a quarter of the pixels at half the resolution), at least MIN_BLOB_PIXELS."""
+        cam = self.cfg["scene"]["camera"]
+        share = (width * height) / float(cam["width"] * cam["height"])
+        return max(MIN_BLOB_PIXELS, round(self.pcfg["segmentation"]["min_pixels"] * share))
+
     def _components(
-        self, mask: np.ndarray, depth: np.ndarray, offset, split: bool, width: int
+        self,
+        mask: np.ndarray,
+        depth: np.ndarray,
+        offset,
+        split: bool,
+        width: int,
+        min_pixels: int,
     ) -> list[np.ndarray]:
         """Flat pixel indices of each connected blob of ``mask`` (a crop at ``offset``) with enough
-        pixels; with ``split`` a blob is cut where neighbouring depths jump (one object in front of
-        another: the farther side of the jump is dropped)."""
+        pixels (``min_pixels``); with ``split`` a blob is cut where neighbouring depths jump (one
+        object in front of another: the farther side of the jump is dropped)."""
         seg = self.pcfg["segmentation"]
-        min_pixels = seg["min_pixels"]
         if not mask.any():
             return []
         mask8 = mask.view(np.uint8)
