@@ -24,6 +24,7 @@ LEARNED = (
     "multitask",
     "sac_objects",
     "sac_objects_distilled",
+    "sac_objects_select",
     "sac_motion",
 )
 ALGOS = LEARNED + ("analytic",)
@@ -36,6 +37,7 @@ SB3_CLASS = {
     "multitask": SAC,
     "sac_objects": SAC,
     "sac_objects_distilled": SAC,
+    "sac_objects_select": SAC,
     "sac_motion": SAC,
 }
 # sac_dr: SAC trained with the "objects" domain randomisation (config/randomization.yaml);
@@ -44,7 +46,9 @@ DEFAULT_RANDOMIZATION = {"sac_dr": "objects", "sac_objects": "stack"}
 # sac_objects_distilled: sac_objects' actor regressed on the throws a search found where it
 # missed (throw_policy.distill); made by distill, not train.
 # the object-aware state (throw_core.state.OBJECT_AWARE_STATE_SIZE); the others read the paper's
-OBJECT_AWARE = ("sac_objects", "sac_objects_distilled")
+# sac_objects_select: sac_objects' actor proposes candidate actions, a critic picks one at the
+# decision (throw_policy.select); its model folder holds the critic and names the actor.
+OBJECT_AWARE = ("sac_objects", "sac_objects_distilled", "sac_objects_select")
 # what an algorithm trains on when no --objects is given
 DEFAULT_OBJECTS = {"sac_objects": "procedural+seen"}
 # sac_motion: SAC on the paper's state, its Task 2 basket moving as the motion models say (each
@@ -124,6 +128,44 @@ class PolicyController(Controller):
         return np.asarray(action, dtype=np.float32)
 
 
+class SelectController(Controller):
+    """An actor's candidates scored by a critic, the best thrown (throw_policy.select): the
+    SAC's own twin critics (min Q1, Q2) or a landing critic. One batched forward pass."""
+
+    def __init__(self, algo: str, model, candidates, critic=None, margin: float = 0.0):
+        self.name = algo
+        self.model = model
+        self.candidates = candidates
+        self.critic = critic  # a select.LandingCritic; None: the SAC's twin critics
+        self.margin = float(margin)
+        self.object_aware = algo in OBJECT_AWARE
+        self.size = model.observation_space.shape[0]
+
+    def scores(self, obs) -> tuple[torch.Tensor, torch.Tensor]:
+        """The candidates (n, 4) for this state and the critic's score of each (n,)."""
+        obs = np.asarray(obs, dtype=np.float32).reshape(-1)
+        if obs.shape != (self.size,) or not np.all(np.isfinite(obs)):
+            raise ValueError(f"{self.name}: state must be {self.size} finite numbers")
+        with torch.no_grad():
+            o = torch.as_tensor(obs)[None]
+            mu, log_std, _ = self.model.policy.actor.get_action_dist_params(o)
+            actions = self.candidates.actions(mu, log_std)
+            many = o.expand(len(actions), -1)
+            if self.critic is None:
+                score = torch.min(*self.model.policy.critic(many, actions)).squeeze(-1)
+            else:
+                score = self.critic(many, actions)
+        return actions, score
+
+    def act(self, obs):
+        """The candidate the critic scores best (the actor's mean unless one beats it by more
+        than the margin)."""
+        from .select import select
+
+        actions, score = self.scores(obs)
+        return actions[select(score, self.margin)].numpy().astype(np.float32)
+
+
 def default_model_dir(algo: str, task) -> Path:
     """Where the shipped model of ``algo`` for ``task`` is (share/throw_policy/models when
     installed)."""
@@ -144,6 +186,8 @@ def load_controller(
     if algo == "analytic":
         return AnalyticController(thrower)
     model_dir = Path(model_dir) if model_dir else default_model_dir(algo, task)
+    if algo == "sac_objects_select":
+        return _load_select(algo, cfg, kernel, model_dir, task)
     path = model_dir / "model.zip"
     if not path.is_file():
         raise FileNotFoundError(
@@ -161,3 +205,32 @@ def load_controller(
         card = json.loads((model_dir / "card.json").read_text())
         residual = ResidualPhysics(thrower, card["residual_scale"])
     return PolicyController(algo, model, residual)
+
+
+def _load_select(algo: str, cfg: dict, kernel, model_dir: Path, task) -> SelectController:
+    """A SelectController from a select model folder: its card names the actor (a sac_objects
+    model folder, relative to the shipped models) and the critic."""
+    from .select import CandidateSet, LandingCritic
+
+    card_path = model_dir / "card.json"
+    if not card_path.is_file():
+        raise FileNotFoundError(
+            f"no selector at {card_path}: fit one with python -m throw_policy.select"
+        )
+    card = json.loads(card_path.read_text())
+    actor_dir = Path(card["actor"])
+    if not actor_dir.is_absolute():
+        from throw_core.config import shipped_models_dir
+
+        actor_dir = shipped_models_dir() / actor_dir
+    base = load_controller("sac_objects", cfg, kernel, actor_dir, task)
+    spec = card["candidates"]
+    candidates = CandidateSet(
+        spec["samples"], spec["per_spread"], tuple(spec["spreads"]), spec.get("seed", 0)
+    )
+    critic = None
+    if card["critic"] == "landing":
+        critic = LandingCritic.load(model_dir / card["critic_file"])
+    elif card["critic"] != "sac":
+        raise ValueError(f"{card_path}: critic must be 'landing' or 'sac', not {card['critic']!r}")
+    return SelectController(algo, base.model, candidates, critic, card.get("margin", 0.0))

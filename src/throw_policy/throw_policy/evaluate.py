@@ -133,7 +133,9 @@ def evaluate(
     if algo != "analytic":
         card = Path(model_dir or default_model_dir(algo, task)) / "card.json"
         if card.is_file():
-            result["model_sha256"] = json.loads(card.read_text())["model_sha256"]
+            card = json.loads(card.read_text())
+            if "model_sha256" in card:  # a selector with the SAC's own critic has no file
+                result["model_sha256"] = card["model_sha256"]
     return result
 
 

@@ -1,0 +1,136 @@
+"""Decision-time selection (throw_policy.select): candidates, the argmax, the landing critic."""
+
+import json
+import types
+
+import numpy as np
+import pytest
+import torch
+
+from throw_core.state import OBJECT_AWARE_STATE_SIZE
+from throw_policy import select
+from throw_policy.agents import SelectController
+
+TARGET = torch.tensor([0.3, -0.2, 0.5, 0.1])
+
+
+class Actor:
+    """An actor of fixed (mean, log std) whatever the state."""
+
+    def __init__(self, mu=(0.0, 0.0, 0.0, 0.0), log_std=(-1.0, -1.0, -1.0, -1.0)):
+        self.mu = torch.tensor([mu], dtype=torch.float32)
+        self.log_std = torch.tensor([log_std], dtype=torch.float32)
+
+    def get_action_dist_params(self, obs):
+        return self.mu, self.log_std, {}
+
+
+def twin(obs, actions):
+    """Twin critics peaked at TARGET, the second lower by a constant: min is the second."""
+    q = -((actions - TARGET) ** 2).sum(-1, keepdim=True)
+    return q, q - 0.1
+
+
+def fake_model(actor=None, critic=twin):
+    space = types.SimpleNamespace(shape=(OBJECT_AWARE_STATE_SIZE,))
+    policy = types.SimpleNamespace(actor=actor or Actor(), critic=critic)
+    return types.SimpleNamespace(policy=policy, observation_space=space)
+
+
+def obs():
+    return np.linspace(-1, 1, OBJECT_AWARE_STATE_SIZE).astype(np.float32)
+
+
+def test_select_returns_the_argmax_and_keeps_the_mean_within_the_margin():
+    assert select.select(torch.tensor([0.1, 0.5, 0.3])) == 1
+    assert select.select(torch.tensor([0.5, 0.5, 0.3])) == 0  # a tie: the actor's mean
+    assert select.select(torch.tensor([0.40, 0.45]), margin=0.1) == 0
+    assert select.select(torch.tensor([0.40, 0.55]), margin=0.1) == 1
+
+
+@pytest.mark.parametrize("bad", [[], [0.1, float("nan")], [float("inf")]])
+def test_select_refuses_empty_or_non_finite_scores(bad):
+    with pytest.raises(ValueError):
+        select.select(torch.tensor(bad))
+
+
+def test_the_candidate_set_is_the_same_every_time_the_mean_first_inside_the_box():
+    a, b = select.CandidateSet(8, 5, seed=3), select.CandidateSet(8, 5, seed=3)
+    mu, log_std = torch.tensor([[0.2, 3.0, -0.1, 0.0]]), torch.full((1, 4), -1.0)
+    first, second = a.actions(mu, log_std), b.actions(mu, log_std)
+    assert len(a) == 1 + 8 + 5 * len(select.SPREADS) == len(first)
+    assert torch.equal(first, second)
+    assert torch.allclose(first[0], torch.tanh(mu[0]))
+    assert float(first.abs().max()) <= 1.0
+    with pytest.raises(ValueError):
+        select.CandidateSet(-1, 4)
+
+
+def test_the_controller_throws_the_candidate_the_twin_critics_min_scores_best():
+    controller = SelectController("sac_objects_select", fake_model(), select.CandidateSet())
+    actions, score = controller.scores(obs())
+    expected = torch.min(*twin(None, actions)).squeeze(-1)
+    assert torch.allclose(score, expected)
+    chosen = controller.act(obs())
+    assert np.allclose(chosen, actions[int(torch.argmax(expected))].numpy())
+    # nearer the critic's peak than the actor's mean (tanh(0) = 0) is
+    assert np.linalg.norm(chosen - TARGET.numpy()) < np.linalg.norm(TARGET.numpy())
+    assert controller.object_aware
+
+
+def test_with_a_landing_critic_it_throws_the_most_likely_candidate():
+    critic = select.LandingCritic(np.zeros(OBJECT_AWARE_STATE_SIZE), np.ones(24), (8,))
+    controller = SelectController(
+        "sac_objects_select", fake_model(), select.CandidateSet(16, 8), critic
+    )
+    actions, score = controller.scores(obs())
+    with torch.no_grad():
+        expected = critic(torch.as_tensor(obs())[None].expand(len(actions), -1), actions)
+    assert torch.allclose(score, expected)
+    assert np.allclose(controller.act(obs()), actions[int(torch.argmax(expected))].numpy())
+
+
+@pytest.mark.parametrize("bad", [np.zeros(19), np.full(OBJECT_AWARE_STATE_SIZE, np.nan)])
+def test_the_controller_refuses_a_malformed_state(bad):
+    controller = SelectController("sac_objects_select", fake_model(), select.CandidateSet())
+    with pytest.raises(ValueError):
+        controller.act(bad)
+
+
+def test_a_saved_landing_critic_loads_the_same(tmp_path):
+    torch.manual_seed(0)
+    critic = select.LandingCritic(np.arange(24.0), np.full(24, 2.0), (16, 8))
+    critic.save(tmp_path / "landing.pt")
+    loaded = select.LandingCritic.load(tmp_path / "landing.pt")
+    o, a = torch.randn(5, 24), torch.rand(5, 4) * 2 - 1
+    assert torch.allclose(critic(o, a), loaded(o, a))
+
+
+def test_fit_learns_which_actions_land_and_the_selector_uses_it(tmp_path):
+    # synthetic throws: an action lands when its first component is positive
+    rng = np.random.default_rng(0)
+    n = 3000
+    states = rng.normal(size=(n, OBJECT_AWARE_STATE_SIZE)).astype(np.float32)
+    actions = rng.uniform(-1, 1, (n, 4)).astype(np.float32)
+    data = tmp_path / "data"
+    data.mkdir()
+    np.savez(
+        data / "throws.npz",
+        obs=states,
+        action=actions,
+        landed=actions[:, 0] > 0,
+        reward=np.zeros(n),
+        scene=np.arange(n) // 6,
+    )
+    card = select.fit([data], tmp_path / "model", actor="sac_objects_task1", epochs=15)
+    assert (tmp_path / "model" / "landing.pt").is_file()
+    saved = json.loads((tmp_path / "model" / "card.json").read_text())
+    assert saved["critic"] == "landing" and saved["actor"] == "sac_objects_task1"
+    assert card["fit"]["validation_accuracy"] > 0.9
+    critic = select.LandingCritic.load(tmp_path / "model" / "landing.pt")
+    # an actor whose mean throws a[0] = tanh(-0.5) < 0: a miss the selector should avoid
+    actor = Actor(mu=(-0.5, 0.0, 0.0, 0.0), log_std=(0.0, 0.0, 0.0, 0.0))
+    controller = SelectController(
+        "sac_objects_select", fake_model(actor), select.CandidateSet(), critic
+    )
+    assert controller.act(obs())[0] > 0
