@@ -79,13 +79,14 @@ def test_the_controller_throws_the_candidate_the_twin_critics_min_scores_best():
 
 
 def test_with_a_landing_critic_it_throws_the_most_likely_candidate():
-    critic = select.LandingCritic(np.zeros(OBJECT_AWARE_STATE_SIZE), np.ones(24), (8,))
+    critic = select.LandingCritic(np.zeros(28), np.ones(28), (8,))
     controller = SelectController(
         "sac_objects_select", fake_model(), select.CandidateSet(16, 8), critic
     )
     actions, score = controller.scores(obs())
     with torch.no_grad():
-        expected = critic(torch.as_tensor(obs())[None].expand(len(actions), -1), actions)
+        inputs = torch.cat([torch.as_tensor(obs())[None].expand(len(actions), -1), actions], 1)
+        expected = torch.sigmoid(critic.net(inputs).squeeze(-1))
     assert torch.allclose(score, expected)
     assert np.allclose(controller.act(obs()), actions[int(torch.argmax(expected))].numpy())
 
@@ -99,11 +100,16 @@ def test_the_controller_refuses_a_malformed_state(bad):
 
 def test_a_saved_landing_critic_loads_the_same(tmp_path):
     torch.manual_seed(0)
-    critic = select.LandingCritic(np.arange(24.0), np.full(24, 2.0), (16, 8))
+    critic = select.LandingCritic(np.arange(28.0), np.full(28, 2.0), (16, 8))
     critic.save(tmp_path / "landing.pt")
     loaded = select.LandingCritic.load(tmp_path / "landing.pt")
-    o, a = torch.randn(5, 24), torch.rand(5, 4) * 2 - 1
+    o, a = obs(), torch.rand(5, 4) * 2 - 1
     assert torch.allclose(critic(o, a), loaded(o, a))
+    with pytest.raises(ValueError):
+        select.LandingCritic(np.zeros(24), np.ones(24))  # not the 28 inputs of state_action
+    with pytest.raises(RuntimeError):  # a throw-feature critic without its featurizer
+        size = select.ThrowFeatures.SIZE
+        select.LandingCritic(np.zeros(size), np.ones(size), (8,), "throw")(o, a)
 
 
 def test_fit_learns_which_actions_land_and_the_selector_uses_it(tmp_path):
@@ -134,3 +140,64 @@ def test_fit_learns_which_actions_land_and_the_selector_uses_it(tmp_path):
         "sac_objects_select", fake_model(actor), select.CandidateSet(), critic
     )
     assert controller.act(obs())[0] > 0
+
+
+@pytest.fixture(scope="module")
+def env():
+    from throw_core.config import load_config
+    from throw_sim.env import ThrowEnv
+
+    made = ThrowEnv(task=3, objects="seen", cfg=load_config(), object_aware=True)
+    yield made
+    made.close()
+
+
+def test_throw_features_release_where_and_when_the_sim_does(env):
+    from throw_core.config import load_config
+
+    features = select.ThrowFeatures(env.kernel, load_config())
+    rng = np.random.default_rng(1)
+    for seed in range(4):
+        state, _ = env.reset(seed=seed)
+        action = rng.uniform(-1, 1, 4).astype(np.float32)
+        outcome = env.step(action)[4]["outcome"]
+        position, velocity, t = features.release(state, action[None])
+        assert t[0] == pytest.approx(outcome["release_time"], abs=0.005)
+        # the hand's point and speed; the object's centre lies a little off it
+        assert np.linalg.norm(position[0] - outcome["release_position"]) < 0.12
+        assert np.linalg.norm(velocity[0] - outcome["release_velocity"]) < 0.25
+        x = features.features(state, np.stack([action, -action]))
+        assert x.shape == (2, select.ThrowFeatures.SIZE) and np.all(np.isfinite(x))
+        assert np.allclose(x[:, -5:], state[-5:])  # the object features, as measured
+
+
+def test_a_landing_critic_of_throw_features_is_fitted_and_selects(env, tmp_path):
+    from throw_core.config import load_config
+
+    featurizer = select.ThrowFeatures(env.kernel, load_config())
+    rng = np.random.default_rng(2)
+    states, actions, landed, scenes = [], [], [], []
+    for scene in range(60):
+        state, _ = env.reset(seed=scene)
+        for _ in range(6):
+            action = rng.uniform(-1, 1, 4).astype(np.float32)
+            states.append(state)
+            actions.append(action)
+            # "lands" when the ballistic landing is within 10 cm along the throw
+            landed.append(abs(featurizer.features(state, action[None])[0, 0]) < 0.1)
+            scenes.append(scene)
+    data = tmp_path / "data"
+    data.mkdir()
+    np.savez(data / "throws.npz", obs=states, action=actions, landed=landed,
+             reward=np.zeros(len(landed)), scene=scenes)  # fmt: skip
+    card = select.fit([data], tmp_path / "m", "sac_objects_task1", epochs=30,
+                      inputs="throw", featurizer=featurizer)  # fmt: skip
+    assert card["inputs"] == "throw"
+    critic = select.LandingCritic.load(tmp_path / "m" / "landing.pt")
+    critic.load_featurizer(env.kernel, load_config())
+    state, _ = env.reset(seed=100)
+    controller = SelectController(
+        "sac_objects_select", fake_model(), select.CandidateSet(), critic
+    )
+    chosen = controller.act(state)
+    assert abs(featurizer.features(state, chosen[None])[0, 0]) < 0.2

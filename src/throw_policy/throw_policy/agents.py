@@ -150,11 +150,11 @@ class SelectController(Controller):
             o = torch.as_tensor(obs)[None]
             mu, log_std, _ = self.model.policy.actor.get_action_dist_params(o)
             actions = self.candidates.actions(mu, log_std)
-            many = o.expand(len(actions), -1)
             if self.critic is None:
+                many = o.expand(len(actions), -1)
                 score = torch.min(*self.model.policy.critic(many, actions)).squeeze(-1)
             else:
-                score = self.critic(many, actions)
+                score = self.critic(obs, actions)
         return actions, score
 
     def act(self, obs):
@@ -231,6 +231,7 @@ def _load_select(algo: str, cfg: dict, kernel, model_dir: Path, task) -> SelectC
     critic = None
     if card["critic"] == "landing":
         critic = LandingCritic.load(model_dir / card["critic_file"])
+        critic.load_featurizer(kernel, cfg)
     elif card["critic"] != "sac":
         raise ValueError(f"{card_path}: critic must be 'landing' or 'sac', not {card['critic']!r}")
     return SelectController(algo, base.model, candidates, critic, card.get("margin", 0.0))

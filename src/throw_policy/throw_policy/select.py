@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -40,7 +41,7 @@ import numpy as np
 import torch
 
 from throw_core.config import load_config
-from throw_core.state import OBJECT_AWARE_STATE_SIZE
+from throw_core.state import OBJECT_AWARE_STATE_SIZE, OBJECT_FEATURE_NAMES, STATE_SIZE
 
 ACTION_SIZE = 4
 SOURCE_ALGO = "sac_objects"
@@ -100,40 +101,165 @@ def draw_candidates(mu: np.ndarray, log_std: np.ndarray, count: int, rng) -> np.
     return out
 
 
-class LandingCritic(torch.nn.Module):
-    """P(the throw lands | state, action): an MLP on the scaled state and the action."""
+class ThrowFeatures:
+    """What a candidate throw does, computed from the state and the action with the kernel alone
+    (no sim): the release the arm gives the object (the quintic at t_r plus the gripper's open
+    latency, the hand's velocity there), its ballistic arc down to the analytic baseline's target
+    height, and so: the landing's error from the basket (along and across the throw), the speed
+    it comes in with (horizontal, vertical), the flight time, the release height, and the arc's
+    clearance over the obstacle (its top; 1 m when there is none). With the object features
+    these are the landing critic's inputs (``features``): the scene falls out of them, so that a
+    critic learns how far a landing may be off for a ball coming in that fast, which holds in
+    every scene, and not where the basket was."""
 
-    def __init__(self, obs_mean, obs_std, hidden=(256, 256)):
+    NAMES = (
+        "along_error",
+        "lateral_error",
+        "speed_h",
+        "speed_down",
+        "flight_time",
+        "release_height",
+        "obstacle_clearance",
+        "obstacle_lateral",
+    )
+    SIZE = len(NAMES) + len(OBJECT_FEATURE_NAMES)
+
+    def __init__(self, kernel, cfg: dict):
+        self.kernel = kernel
+        self.latency = float(cfg["throw"]["gripper"]["open_latency"])
+        self.gravity = -float(cfg["scene"]["physics"]["gravity"])
+        self.target_height = float(cfg["throw"]["analytic"]["target_height"])
+        self.obstacle_half_height = float(cfg["scene"]["obstacle"]["size"][2]) / 2
+        # the hand at pan 0 over the shoulder's range, and its derivative
+        self.q = np.linspace(-math.pi - 0.2, 0.2, 4001)
+        tcp = np.array([kernel.tcp_position(kernel.joint_positions(0.0, q)) for q in self.q])
+        self.tcp = tcp
+        self.dtcp = np.gradient(tcp, self.q, axis=0)
+
+    def _pan(self, goal, velocity, t_r):
+        k = self.kernel
+        lead = t_r + k.nominal_flight_time(math.hypot(goal[0], goal[1]))
+        x, y = goal[0] + velocity[0] * lead, goal[1] + velocity[1] * lead
+        r = np.maximum(np.hypot(x, y), abs(k.plane_offset) + 1e-3)
+        heading = np.arctan2(y, x) - np.arcsin(k.plane_offset / r)
+        offset = heading - k.forward_azimuth_at_zero_pan - k.forward_pan
+        return k.forward_pan + np.arctan2(np.sin(offset), np.cos(offset))
+
+    def release(self, obs: np.ndarray, actions: np.ndarray):
+        """Release positions and velocities (n, 3 each) and release times (n,) of ``actions``."""
+        k = self.kernel
+        a = np.clip(np.asarray(actions, dtype=float).reshape(-1, ACTION_SIZE), -1.0, 1.0)
+
+        def lerp(u, bounds):
+            return bounds[0] + (u + 1.0) * 0.5 * (bounds[1] - bounds[0])
+
+        j_i, j_f = lerp(a[:, 0], k.j_i_range), lerp(a[:, 1], k.j_f_range)
+        tau = np.maximum(lerp(a[:, 2], k.tau_range), k.min_tau(j_i, j_f))
+        t_r = lerp(a[:, 3], k.release_fraction_range) * tau
+        t = t_r + self.latency
+        u = np.clip(t / tau, 0.0, 1.0)
+        q = j_i + (j_f - j_i) * (10 * u**3 - 15 * u**4 + 6 * u**5)
+        qd = (j_f - j_i) / tau * (30 * u**2 - 60 * u**3 + 30 * u**4)
+        pos0 = np.stack([np.interp(q, self.q, self.tcp[:, i]) for i in range(3)], 1)
+        vel0 = np.stack([np.interp(q, self.q, self.dtcp[:, i]) for i in range(3)], 1) * qd[:, None]
+        pan = self._pan(obs[5:7], obs[8:10], t_r)
+        c, s = np.cos(pan), np.sin(pan)
+
+        def turn(v):  # about z by the pan
+            return np.stack([c * v[:, 0] - s * v[:, 1], s * v[:, 0] + c * v[:, 1], v[:, 2]], 1)
+
+        return turn(pos0), turn(vel0), t
+
+    def features(self, obs, actions) -> np.ndarray:
+        """The critic's inputs (n, SIZE) for one 24-D state and candidate actions (n, 4)."""
+        obs = np.asarray(obs, dtype=float).reshape(-1)
+        pos, vel, t = self.release(obs, actions)
+        g = self.gravity
+        drop = np.maximum(pos[:, 2] - self.target_height, 0.0)
+        flight = (vel[:, 2] + np.sqrt(vel[:, 2] ** 2 + 2 * g * drop)) / g
+        land = pos[:, :2] + vel[:, :2] * flight[:, None]
+        basket = obs[5:7] + obs[8:10] * (t + flight)[:, None]
+        speed_h = np.linalg.norm(vel[:, :2], axis=1)
+        ahead = vel[:, :2] / np.maximum(speed_h, 1e-6)[:, None]
+        err = land - basket
+        along = (err * ahead).sum(1)
+        lateral = ahead[:, 0] * err[:, 1] - ahead[:, 1] * err[:, 0]
+        speed_down = g * flight - vel[:, 2]
+        clearance, off = np.ones(len(t)), np.ones(len(t))
+        if np.any(obs[2:5] != 0.0):
+            rel = obs[2:4] - pos[:, :2]
+            reach = (rel * ahead).sum(1) / np.maximum(speed_h, 1e-6)
+            height = pos[:, 2] + vel[:, 2] * reach - 0.5 * g * reach**2
+            clearance = height - (obs[4] + self.obstacle_half_height)
+            off = ahead[:, 0] * rel[:, 1] - ahead[:, 1] * rel[:, 0]
+        physics = np.stack(
+            [along, lateral, speed_h, speed_down, flight, pos[:, 2], clearance, off], 1
+        )
+        return np.concatenate([physics, np.tile(obs[STATE_SIZE:], (len(t), 1))], 1)
+
+
+INPUTS = ("state_action", "throw")  # the landing critic's input: raw (24 + 4) or ThrowFeatures
+
+
+class LandingCritic(torch.nn.Module):
+    """P(the throw lands | state, action): an MLP on scaled inputs, either the state and the
+    action (``state_action``) or what the throw does (``throw``: ``ThrowFeatures``, which needs
+    ``featurizer`` set, as ``load_featurizer`` does)."""
+
+    def __init__(self, in_mean, in_std, hidden=(256, 256), inputs: str = "state_action"):
         super().__init__()
-        self.register_buffer("obs_mean", torch.as_tensor(obs_mean, dtype=torch.float32))
-        self.register_buffer("obs_std", torch.as_tensor(obs_std, dtype=torch.float32))
-        layers, width = [], OBJECT_AWARE_STATE_SIZE + ACTION_SIZE
+        if inputs not in INPUTS:
+            raise ValueError(f"inputs must be one of {INPUTS}, not {inputs!r}")
+        self.inputs = inputs
+        size = OBJECT_AWARE_STATE_SIZE + ACTION_SIZE if inputs == "state_action" else None
+        size = size or ThrowFeatures.SIZE
+        self.register_buffer("in_mean", torch.as_tensor(in_mean, dtype=torch.float32))
+        self.register_buffer("in_std", torch.as_tensor(in_std, dtype=torch.float32))
+        if self.in_mean.shape != (size,) or self.in_std.shape != (size,):
+            raise ValueError(f"input scaling must have {size} entries for {inputs}")
+        layers, width = [], size
         for h in hidden:
             layers += [torch.nn.Linear(width, h), torch.nn.ReLU()]
             width = h
         layers.append(torch.nn.Linear(width, 1))
         self.net = torch.nn.Sequential(*layers)
         self.hidden = tuple(hidden)
+        self.featurizer: ThrowFeatures | None = None
 
-    def logits(self, obs: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
-        """Landing logits (n,) for states (n, 24) and actions (n, 4)."""
-        x = torch.cat([(obs - self.obs_mean) / self.obs_std, actions], dim=-1)
-        return self.net(x).squeeze(-1)
+    def load_featurizer(self, kernel, cfg: dict):
+        """Set the ThrowFeatures a ``throw`` critic computes its inputs with."""
+        self.featurizer = ThrowFeatures(kernel, cfg)
+
+    def encode(self, obs: np.ndarray, actions: torch.Tensor) -> torch.Tensor:
+        """The unscaled inputs (n, size) for one state (24,) and candidates (n, 4)."""
+        if self.inputs == "state_action":
+            o = torch.as_tensor(np.asarray(obs, dtype=np.float32)).reshape(1, -1)
+            return torch.cat([o.expand(len(actions), -1), torch.as_tensor(actions)], -1)
+        if self.featurizer is None:
+            raise RuntimeError("a throw-feature critic needs load_featurizer(kernel, cfg) first")
+        x = self.featurizer.features(obs, np.asarray(actions, dtype=float))
+        return torch.as_tensor(x, dtype=torch.float32)
+
+    def logits(self, x: torch.Tensor) -> torch.Tensor:
+        """Landing logits (n,) for unscaled inputs (n, size)."""
+        return self.net((x - self.in_mean) / self.in_std).squeeze(-1)
 
     def forward(self, obs, actions):
-        """Landing probabilities (n,)."""
-        return torch.sigmoid(self.logits(obs, actions))
+        """Landing probabilities (n,) of candidates (n, 4) in one state (24,)."""
+        return torch.sigmoid(self.logits(self.encode(obs, actions)))
 
     def save(self, path: Path):
-        """Weights, scaling and widths in one torch file."""
-        torch.save({"hidden": self.hidden, "state_dict": self.state_dict()}, path)
+        """Weights, scaling, widths and input kind in one torch file."""
+        torch.save(
+            {"hidden": self.hidden, "inputs": self.inputs, "state_dict": self.state_dict()}, path
+        )
 
     @classmethod
     def load(cls, path: Path) -> LandingCritic:
         """A critic saved by ``save``."""
         saved = torch.load(path, map_location="cpu", weights_only=True)
         sd = saved["state_dict"]
-        critic = cls(sd["obs_mean"], sd["obs_std"], tuple(saved["hidden"]))
+        critic = cls(sd["in_mean"], sd["in_std"], tuple(saved["hidden"]), saved["inputs"])
         critic.load_state_dict(sd)
         critic.eval()
         return critic
@@ -150,6 +276,14 @@ def select(scores: torch.Tensor, margin: float = 0.0) -> int:
 
 
 # --- labelling ------------------------------------------------------------------------------
+def hard_object(obs) -> bool:
+    """Whether the measured object is one the policy misses most: round (its box's three sides
+    within 1.5 cm: a ball) or light (under 100 g held)."""
+    f = np.asarray(obs, dtype=float)[STATE_SIZE:]
+    ball = abs(f[0] - f[2]) < 0.015 and abs(f[1] - f[2]) < 0.015
+    return bool(ball or f[4] < 0.1)
+
+
 def label(
     task: int,
     scenes: int,
@@ -159,9 +293,15 @@ def label(
     seed_base: int = LABEL_SEED_BASE,
     checkpoint: int = 200,
     progress: bool = True,
+    randomization: str | None = None,
+    others_kept: float = 1.0,
 ) -> dict:
     """Throw ``scenes`` training scenes, each with the actor's mean and ``actions`` - 1 drawn
-    candidates; write (state, action, landed, reward, scene) to ``out``/throws.npz (resuming)."""
+    candidates; write (state, action, landed, reward, scene) to ``out``/throws.npz (resuming).
+    ``randomization``: the env's profile (default: sac_objects' training one). ``others_kept``:
+    the share of scenes kept whose measured object is none of the hard ones (``hard_object``:
+    round or light); below 1 the hard ones are thrown more often. The choice reads only the
+    measured features, so that what lands given the state is not biased, only which states."""
     from tqdm import tqdm
 
     from throw_sim.env import ThrowEnv
@@ -173,7 +313,7 @@ def label(
         task=task,
         objects=DEFAULT_OBJECTS[SOURCE_ALGO],
         cfg=cfg,
-        randomization=DEFAULT_RANDOMIZATION[SOURCE_ALGO],
+        randomization=randomization or DEFAULT_RANDOMIZATION[SOURCE_ALGO],
         object_aware=True,
     )
     actor = load_controller(SOURCE_ALGO, cfg, env.kernel, model_dir, task).model.policy.actor
@@ -188,9 +328,15 @@ def label(
     rng = np.random.default_rng([seed_base, task, done])  # a resumed run draws on
     bar = tqdm(total=scenes, initial=done, desc=f"label task {task}", disable=not progress)
     started = time.time()
-    for i in range(done, scenes):
+    skipped = 0
+    i = max(rows["scene"], default=-1) + 1
+    while done < scenes:
         seed = seed_base + i
         obs, _ = env.reset(seed=seed)
+        if others_kept < 1.0 and not hard_object(obs) and rng.random() >= others_kept:
+            skipped += 1
+            i += 1
+            continue
         with torch.no_grad():
             mu, log_std, _ = actor.get_action_dist_params(torch.as_tensor(obs)[None])
         mu, log_std = mu.numpy()[0], log_std.numpy()[0]
@@ -205,7 +351,9 @@ def label(
             rows["reward"].append(reward)
             rows["scene"].append(i)
         bar.update()
-        if (i + 1) % checkpoint == 0 or i + 1 == scenes:  # whole or not at all: a kill resumes
+        i += 1
+        done += 1
+        if done % checkpoint == 0 or done == scenes:  # whole or not at all: a kill resumes
             partial = path.with_suffix(".partial")
             with partial.open("wb") as file:
                 np.savez(file, **{k: np.asarray(v) for k, v in rows.items()})
@@ -220,7 +368,9 @@ def label(
         "actions_per_scene": actions,
         "seed_base": seed_base,
         "objects": DEFAULT_OBJECTS[SOURCE_ALGO],
-        "randomization": DEFAULT_RANDOMIZATION[SOURCE_ALGO],
+        "randomization": randomization or DEFAULT_RANDOMIZATION[SOURCE_ALGO],
+        "others_kept": others_kept,
+        "skipped_this_run": skipped,
         "throws": int(len(landed)),
         "mean_action_lands": float(landed[first].mean()),
         "candidates_land": float(landed[~first].mean()) if (~first).any() else None,
@@ -244,6 +394,8 @@ def fit(
     seed: int = 0,
     margin: float = 0.0,
     candidates: CandidateSet | None = None,
+    inputs: str = "state_action",
+    featurizer: ThrowFeatures | None = None,
 ) -> dict:
     """Fit a LandingCritic (binary cross-entropy) on ``label``'s throws, a ``validation`` share
     of the scenes held out; keep the epoch of the lowest held-out loss; write ``landing.pt`` and
@@ -256,15 +408,24 @@ def fit(
     landed = np.concatenate([s["landed"] for s in sets]).astype(np.float32)
     # scenes of different sets are different scenes
     scene = np.concatenate([s["scene"] + (k << 32) for k, s in enumerate(sets)])
+    if inputs == "state_action":
+        x = np.concatenate([obs, act], 1)
+    else:
+        if featurizer is None:
+            raise ValueError("a throw-feature critic is fitted with a featurizer")
+        x = np.empty((len(obs), ThrowFeatures.SIZE), dtype=np.float32)
+        starts = np.flatnonzero(np.r_[True, scene[1:] != scene[:-1]])
+        for a, b in zip(starts, np.r_[starts[1:], len(obs)]):  # one state per scene
+            x[a:b] = featurizer.features(obs[a], act[a:b])
     rng = np.random.default_rng(seed)
     scenes = np.unique(scene)
     held = np.isin(scene, rng.choice(scenes, int(round(validation * len(scenes))), False))
     torch.manual_seed(seed)
-    std = obs[~held].std(0)
-    critic = LandingCritic(obs[~held].mean(0), np.where(std > 1e-6, std, 1.0), hidden)
-    tensors = [torch.as_tensor(a) for a in (obs, act, landed)]
-    train = [t[torch.as_tensor(~held)] for t in tensors]
-    val = [t[torch.as_tensor(held)] for t in tensors]
+    std = x[~held].std(0)
+    critic = LandingCritic(x[~held].mean(0), np.where(std > 1e-6, std, 1.0), hidden, inputs)
+    xt, yt = torch.as_tensor(x), torch.as_tensor(landed)
+    mask = torch.as_tensor(~held)
+    train, val = (xt[mask], yt[mask]), (xt[~mask], yt[~mask])
     optimiser = torch.optim.Adam(critic.parameters(), lr=learning_rate, weight_decay=weight_decay)
     bce = torch.nn.functional.binary_cross_entropy_with_logits
     best, best_state, history = float("inf"), None, []
@@ -273,13 +434,13 @@ def fit(
         order = torch.randperm(len(train[0]))
         for start in range(0, len(order), batch_size):
             b = order[start : start + batch_size]
-            loss = bce(critic.logits(train[0][b], train[1][b]), train[2][b])
+            loss = bce(critic.logits(train[0][b]), train[1][b])
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
         critic.eval()
         with torch.no_grad():
-            val_loss = float(bce(critic.logits(val[0], val[1]), val[2])) if len(val[0]) else 0.0
+            val_loss = float(bce(critic.logits(val[0]), val[1])) if len(val[0]) else 0.0
         history.append(round(val_loss, 5))
         if val_loss < best:
             best, best_epoch = val_loss, epoch
@@ -287,14 +448,16 @@ def fit(
     critic.load_state_dict(best_state)
     critic.eval()
     with torch.no_grad():
-        p = critic(val[0], val[1]).numpy() if len(val[0]) else np.zeros(0)
-    y = val[2].numpy()
+        p = torch.sigmoid(critic.logits(val[0])).numpy() if len(val[0]) else np.zeros(0)
+    y = val[1].numpy()
+    auc = _within_scene_auc(p, y, scene[held])
     out.mkdir(parents=True, exist_ok=True)
     critic.save(out / "landing.pt")
     candidates = candidates or CandidateSet()
     card = {
         "algorithm": "sac_objects_select",
         "critic": "landing",
+        "inputs": inputs,
         "critic_file": "landing.pt",
         "critic_sha256": file_sha256(out / "landing.pt"),
         # evaluate writes the model's hash into its results: here the critic's
@@ -319,10 +482,36 @@ def fit(
             "validation_bce_per_epoch": history,
             "validation_accuracy": round(float(np.mean((p > 0.5) == (y > 0.5))), 4),
             "validation_brier": round(float(np.mean((p - y) ** 2)), 5),
+            # how well it ranks the candidates of one scene (what the selector asks of it)
+            "validation_within_scene_auc": round(auc, 4),
         },
     }
     (out / "card.json").write_text(json.dumps(card, indent=2) + "\n")
     return card
+
+
+def _featurizer(task: int) -> ThrowFeatures:
+    """ThrowFeatures with the env's kernel and configuration."""
+    from throw_sim.env import ThrowEnv
+
+    cfg = load_config()
+    env = ThrowEnv(task=task, objects="seen", cfg=cfg, object_aware=True)
+    try:
+        return ThrowFeatures(env.kernel, cfg)
+    finally:
+        env.close()
+
+
+def _within_scene_auc(p: np.ndarray, y: np.ndarray, scene: np.ndarray) -> float:
+    """The mean over scenes with landed and missed candidates of the probability that a landed
+    one scores above a missed one (NaN when there is none)."""
+    aucs = []
+    for s in np.unique(scene):
+        m = scene == s
+        pos, neg = p[m][y[m] > 0.5], p[m][y[m] <= 0.5]
+        if len(pos) and len(neg):
+            aucs.append(float(np.mean(pos[:, None] > neg[None, :])))
+    return float(np.mean(aucs)) if aucs else float("nan")
 
 
 def main(argv=None) -> int:
@@ -338,6 +527,8 @@ def main(argv=None) -> int:
     lab.add_argument("--actions", type=int, default=6, help="throws per scene (mean first)")
     lab.add_argument("--from", dest="model_dir", help="the actor (default: shipped sac_objects)")
     lab.add_argument("--seed-base", type=int, default=LABEL_SEED_BASE)
+    lab.add_argument("--randomization", help="the env's profile (default: sac_objects')")
+    lab.add_argument("--others-kept", type=float, default=1.0, help="share of easy scenes kept")
     fit_cmd = sub.add_parser("fit", help="fit a landing critic on labelled throws")
     fit_cmd.add_argument("--data", type=Path, nargs="+", required=True)
     fit_cmd.add_argument("--out", type=Path, required=True)
@@ -349,6 +540,8 @@ def main(argv=None) -> int:
     fit_cmd.add_argument("--hidden", type=int, nargs="+", default=[256, 256])
     fit_cmd.add_argument("--margin", type=float, default=0.0)
     fit_cmd.add_argument("--seed", type=int, default=0)
+    fit_cmd.add_argument("--inputs", choices=INPUTS, default="throw")
+    fit_cmd.add_argument("--task", type=int, default=1, choices=(1, 2, 3), help="for the kernel")
     args = parser.parse_args(argv)
     if args.command == "fit":
         result = fit(
@@ -360,13 +553,22 @@ def main(argv=None) -> int:
             hidden=tuple(args.hidden),
             seed=args.seed,
             margin=args.margin,
+            inputs=args.inputs,
+            featurizer=_featurizer(args.task) if args.inputs == "throw" else None,
         )
         result.pop("fit")
     elif args.command == "label":
         if args.scenes < 1 or args.actions < 1:
             parser.error("--scenes and --actions must be positive")
         result = label(
-            args.task, args.scenes, args.out, args.actions, args.model_dir, args.seed_base
+            args.task,
+            args.scenes,
+            args.out,
+            args.actions,
+            args.model_dir,
+            args.seed_base,
+            randomization=args.randomization,
+            others_kept=args.others_kept,
         )
     print(json.dumps(result))
     return 0
