@@ -5,7 +5,8 @@ from setuptools import find_packages, setup
 package_name = 'throw_policy'
 
 # The trained models (models/ at the workspace root) are this package's share data:
-# share/throw_policy/models/<name>/{model.zip,card.json,progress.csv}. Sources relative to here.
+# share/throw_policy/models/<name>/{model.zip,card.json,progress.csv,landing.pt}.
+# Sources relative to here.
 _here = os.path.dirname(os.path.abspath(__file__))
 _models_root = os.path.join(_here, '..', '..', 'models')
 _models = []
@@ -13,7 +14,7 @@ for _name in sorted(os.listdir(_models_root)):
     _files = sorted(
         os.path.relpath(os.path.join(_models_root, _name, f), _here)
         for f in os.listdir(os.path.join(_models_root, _name))
-        if f in ('model.zip', 'card.json', 'progress.csv')
+        if f in ('model.zip', 'card.json', 'progress.csv', 'landing.pt')
     )
     if _files:
         _models.append(('share/' + package_name + '/models/' + _name, _files))

@@ -1,7 +1,8 @@
 """Decision latency: from the /plan_throw request (the executor's decision) through the policy
 node's /world_model call and the actor to the throw parameters, as the caller sees it.
 
-    ros2 run throw_bringup bench_decision [--requests 200] [--task 2]
+    ros2 run throw_bringup bench_decision [--requests 200] [--task 2] [--algo sac]
+        [--model-dir DIR]
 
 Starts sim_node (a Task N episode, basket tracked), perception_node and policy_node (own
 processes, this ROS_DOMAIN_ID, localhost), waits until a plan succeeds, then sends --requests
@@ -45,11 +46,15 @@ def main(argv=None) -> int:
     parser.add_argument("--requests", type=int, default=200)
     parser.add_argument("--task", type=int, default=2, choices=(1, 2, 3))
     parser.add_argument("--algo", default="sac")
+    parser.add_argument("--model-dir", default="", help="the policy node's model_dir")
     args = parser.parse_args(argv)
+    policy = [f"task:={args.task}", f"algo:={args.algo}"]
+    if args.model_dir:
+        policy.append(f"model_dir:={os.path.abspath(args.model_dir)}")
     stack = Stack(
         {
             "sim_node": [f"start_task:={args.task}"],
-            "policy_node": [f"task:={args.task}", f"algo:={args.algo}"],
+            "policy_node": policy,
         },
         with_executor=False,
         domain_id=int(os.environ.get("ROS_DOMAIN_ID", "42")),
@@ -101,6 +106,7 @@ def main(argv=None) -> int:
             "max_ms": 1000 * latencies[-1] if latencies else None,
             "task": args.task,
             "algo": args.algo,
+            "model_dir": args.model_dir or None,
             "world_model_call_median_ms": 1000 * statistics.median(world_calls)
             if world_calls
             else None,

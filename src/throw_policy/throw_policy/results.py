@@ -28,6 +28,7 @@ ROWS = (
     "sac",
     "sac_objects",
     "sac_objects_distilled",
+    "sac_objects_select",
     "sac_dr",
     "sac_motion",
     "ddpg",
@@ -40,6 +41,7 @@ ROW_NAMES = {
     "sac": "SAC",
     "sac_objects": "SAC, object-aware (+ size, grasp width, mass; procedural objects)",
     "sac_objects_distilled": "SAC, object-aware, search-distilled (throw_policy.distill)",
+    "sac_objects_select": "SAC, object-aware + landing critic choosing among actor candidates",
     "sac_dr": "SAC + randomisation (T2: physics, latency, basket speed; T3: physics)",
     "sac_motion": "SAC + basket motion models (T2: straight, back-and-forth, hand baskets)",
     "ddpg": "DDPG",
@@ -56,7 +58,14 @@ PAPER = {
 SETS = (("seen", "S-S"), ("unseen", "U-S"))
 # The held-out procedural objects (config/objects_procedural_test.yaml, 200 objects): these rows,
 # this many throws per object (2000 per task).
-PROCEDURAL_ROWS = ("sac", "sac_objects", "sac_objects_distilled", "residual", "analytic")
+PROCEDURAL_ROWS = (
+    "sac",
+    "sac_objects",
+    "sac_objects_distilled",
+    "sac_objects_select",
+    "residual",
+    "analytic",
+)
 PROCEDURAL_EPISODES = 10
 
 
@@ -75,6 +84,8 @@ def _model_sha(algo: str, task: int) -> str | None:
 
 
 def _has_model(algo: str, task: int) -> bool:
+    if algo == "sac_objects_select":  # a critic and a card naming the actor (throw_policy.select)
+        return (default_model_dir(algo, task) / "card.json").is_file()
     return algo == "analytic" or (default_model_dir(algo, task) / "model.zip").is_file()
 
 

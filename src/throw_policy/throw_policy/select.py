@@ -107,7 +107,9 @@ class ThrowFeatures:
     latency, the hand's velocity there), its ballistic arc down to the analytic baseline's target
     height, and so: the landing's error from the basket (along and across the throw), the speed
     it comes in with (horizontal, vertical), the flight time, the release height, and the arc's
-    clearance over the obstacle (its top; 1 m when there is none). With the object features
+    clearance over the obstacle (its top; 1 m when there is none), the landing's error and the
+    throw's heading in the base frame (the basket stands square to it) and the basket's distance.
+    With the object features
     these are the landing critic's inputs (``features``): the scene falls out of them, so that a
     critic learns how far a landing may be off for a ball coming in that fast, which holds in
     every scene, and not where the basket was."""
@@ -121,6 +123,11 @@ class ThrowFeatures:
         "release_height",
         "obstacle_clearance",
         "obstacle_lateral",
+        "error_x",
+        "error_y",
+        "heading_x",
+        "heading_y",
+        "goal_distance",
     )
     SIZE = len(NAMES) + len(OBJECT_FEATURE_NAMES)
 
@@ -192,8 +199,13 @@ class ThrowFeatures:
             height = pos[:, 2] + vel[:, 2] * reach - 0.5 * g * reach**2
             clearance = height - (obs[4] + self.obstacle_half_height)
             off = ahead[:, 0] * rel[:, 1] - ahead[:, 1] * rel[:, 0]
+        # the basket stands square to the base frame: where in it and from where it comes in
+        # decide which wall or corner a rolling object meets
         physics = np.stack(
-            [along, lateral, speed_h, speed_down, flight, pos[:, 2], clearance, off], 1
+            [along, lateral, speed_h, speed_down, flight, pos[:, 2], clearance, off]
+            + [err[:, 0], err[:, 1], ahead[:, 0], ahead[:, 1]]
+            + [np.full(len(t), math.hypot(obs[5], obs[6]))],
+            1,
         )
         return np.concatenate([physics, np.tile(obs[STATE_SIZE:], (len(t), 1))], 1)
 
