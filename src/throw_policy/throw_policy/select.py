@@ -412,7 +412,7 @@ def fit(
     """Fit a LandingCritic (binary cross-entropy) on ``label``'s throws, a ``validation`` share
     of the scenes held out; keep the epoch of the lowest held-out loss; write ``landing.pt`` and
     ``card.json`` to ``out``."""
-    from .train import file_sha256
+    from .train import env_hash_for, file_sha256
 
     sets = [np.load(Path(d) / "throws.npz") for d in data]
     obs = np.concatenate([s["obs"] for s in sets]).astype(np.float32)
@@ -471,6 +471,8 @@ def fit(
         "critic": "landing",
         "inputs": inputs,
         "critic_file": "landing.pt",
+        "model_file": "landing.pt",
+        "env_config_hash": env_hash_for("sac_objects_select"),
         "critic_sha256": file_sha256(out / "landing.pt"),
         # evaluate writes the model's hash into its results: here the critic's
         "model_sha256": file_sha256(out / "landing.pt"),
