@@ -362,3 +362,42 @@ def test_records_without_the_breakdown_give_no_phases_in_the_summary():
     assert "phases" not in record  # a result without phase_names (an older executor)
     summary = summarise([dict(record, task=1, object="can", stack_run=1)], _summary_args())
     assert "phases_s" not in summary["tasks"]["1"]
+
+
+def test_a_straight_baskets_truth_is_carried_back_from_the_outcome_and_waits_before_it_set_off():
+    """The record's basket_truth: the outcome's basket carried back at the truth's velocity to
+    the decision, the kernel's start and the landing; before it set off it stood where it
+    waited."""
+    attempt = thrown(100.0, 100.02, False, t_r=0.4)  # kernel start 99.6, decision LEAD_TIME before
+    attempt.outcome.header = SimpleNamespace(stamp=to_time(102.0))
+    attempt.outcome.goal_position = SimpleNamespace(x=1.3, y=0.2, z=0.075)
+    # it waited at (0.7, 0.2) and moves at 0.1 m/s in x: it set off at 96.0
+    truth = {
+        "basket": {
+            "xy": [0.7, 0.2],
+            "velocity": [0.1, 0.0],
+            "half_length": None,
+            "start_time": 0.0,
+        }
+    }
+    where = record_of(attempt, truth)["basket_truth"]
+    assert where["at_kernel_start"] == pytest.approx([1.3 - 0.1 * 2.4, 0.2])
+    assert where["at_decision"] == pytest.approx([1.3 - 0.1 * (102.0 - 99.6 + LEAD_TIME), 0.2])
+    assert where["at_landing"] == pytest.approx([1.3 - 0.1 * (102.0 - 100.52), 0.2])
+    assert where["velocity"] == [0.1, 0.0]
+    # set off only at 99.0 (it stood at 1.0 until then): at the decision (98.1) it was still there
+    truth["basket"]["xy"] = [1.0, 0.2]
+    where = record_of(attempt, truth)["basket_truth"]
+    assert where["at_decision"] == [1.0, 0.2]
+    assert where["at_kernel_start"] == pytest.approx([1.06, 0.2])
+
+
+def test_no_basket_truth_for_a_basket_at_rest_or_one_on_a_path():
+    attempt = thrown(100.0, 100.02, False)
+    attempt.outcome.header = SimpleNamespace(stamp=to_time(102.0))
+    attempt.outcome.goal_position = SimpleNamespace(x=1.3, y=0.2, z=0.075)
+    for basket in (
+        {"xy": [1.3, 0.2], "velocity": [0.0, 0.0], "half_length": None, "start_time": 0.0},
+        {"xy": [1.3, 0.2], "velocity": [0.1, 0.0], "half_length": 0.3, "start_time": 0.0},
+    ):
+        assert "basket_truth" not in record_of(attempt, {"basket": basket})

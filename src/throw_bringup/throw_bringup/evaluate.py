@@ -26,8 +26,11 @@ Every throw is one JSON line in <out>/throws.jsonl, written when it ends; a run 
 resumes where it was (same seeds). Each line has the outcome (sim ground truth, read here only),
 the failure class, the decision latency, the release timing, sim_node's counts of commands it
 played and refused (its /diagnostics) and the node processes' memory, threads and file
-descriptors (the soak figures). <out>/summary.json is rewritten after every
-throw; `python -m throw_policy.results` puts it on docs/results.md.
+descriptors (the soak figures); a thrown Task 2 record with the straight basket also has
+"basket_truth", where the basket truly was at the decision, the kernel's start and the
+landing (``basket_truth``: from the outcome's basket and the episode's truth; what the
+decision's world model is judged against, e.g. results/task2_gap/replay.py). <out>/summary.json
+is rewritten after every throw; `python -m throw_policy.results` puts it on docs/results.md.
 
 Failure classes (the paper's failure analysis). A throw that was not thrown is classed by its
 result's reason code (ThrowObject.Result.reason; throw_core.reasons.FAILURE_CLASS maps each code
@@ -120,6 +123,44 @@ def basket_turned(
         for i in range(steps + 1)
     }
     return len(signs) > 1
+
+
+def straight_basket_at(basket: dict, goal_at: list, stamp: float, t: float) -> list[float]:
+    """Ground truth: where a straight basket (no back-and-forth path, no hand) was at sim time
+    ``t``, from where the sim's outcome saw it (``goal_at``, x y, at ``stamp``) and its truth
+    (``basket``: "xy" where it stood before it set off, "velocity"): carried back at its
+    velocity, and standing at "xy" before it set off (the on-trigger basket waits there)."""
+    v = [float(c) for c in basket["velocity"][:2]]
+    p = [float(goal_at[i]) - v[i] * (stamp - t) for i in range(2)]
+    w = [float(c) for c in basket["xy"][:2]]
+    if (p[0] - w[0]) * v[0] + (p[1] - w[1]) * v[1] < 0.0:  # before it set off
+        return w
+    return p
+
+
+def basket_truth(basket: dict, outcome, kernel_start: float, decided: float) -> dict | None:
+    """Ground truth of a straight moving basket for the record (evaluation only): where it was
+    at the decision, at the kernel's start and at the landing (outcome release + flight), and
+    its velocity. None for a basket at rest, a turning one or an outcome without a stamp."""
+    if (
+        not any(basket.get("velocity") or [])
+        or basket.get("half_length") is not None
+        or basket.get("hand_seed") is not None
+        or getattr(outcome, "goal_position", None) is None
+        or getattr(outcome, "header", None) is None
+    ):
+        return None
+    stamp = to_seconds(outcome.header.stamp)
+    goal = [outcome.goal_position.x, outcome.goal_position.y]
+    landing = outcome.release_time + max(0.0, outcome.flight_time)
+    return {
+        "velocity": [float(c) for c in basket["velocity"][:2]],
+        "at_decision": straight_basket_at(basket, goal, stamp, decided),
+        "at_kernel_start": straight_basket_at(basket, goal, stamp, kernel_start),
+        "at_landing": straight_basket_at(basket, goal, stamp, landing),
+        "landing_time": landing,
+        "kernel_start": kernel_start,
+    }
 
 
 def classify(record: dict, tolerance: float) -> str:
@@ -246,6 +287,14 @@ def describe(
             record["release_error"] = outcome.release_time - commanded - latency
             # what the policy met: fingers vs the time it planned for
             record["release_deviation"] = outcome.release_time - planned
+            if truth.get("basket"):
+                # the basket's ground truth at the decision, the kernel's start and the landing
+                # (evaluation only: what the decision's world model is judged against)
+                where = basket_truth(
+                    truth["basket"], outcome, planned - trained_latency - result.t_r, decided
+                )
+                if where is not None:
+                    record["basket_truth"] = where
     if truth.get("basket"):
         record["basket_turned"] = basket_turned(
             truth["basket"], decided, window_end, turn_step, cfg
