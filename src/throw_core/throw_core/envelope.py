@@ -55,6 +55,18 @@ class Envelope:
         slack = math.degrees(margin / max(r, 1e-6))
         return self.azimuth_deg[0] - slack <= azimuth <= self.azimuth_deg[1] + slack
 
+    def holds_moving(
+        self, xy: Sequence[float], velocity: Sequence[float], margin: float = 0.0
+    ) -> bool:
+        """A basket at ``xy`` moving at ``velocity`` (m/s) as the env's episodes hold one (its
+        sample_episode): within the radii now and inside the sector ``reference_time`` later
+        (each widened by ``margin``). Its azimuth now is not checked: a moving basket may be a
+        little to the side of the sector as it comes in, and the policies were trained so."""
+        ahead = np.asarray(xy, dtype=float)[:2] + np.asarray(velocity, dtype=float)[:2] * (
+            self.reference_time
+        )
+        return self.within_radius(xy, margin) and self.contains(ahead, margin)
+
     def sample(self, rng: np.random.Generator) -> np.ndarray:
         """A point (2,) uniform in radius, then uniform in azimuth (two draws of ``rng``, in
         this order: the env's episodes depend on it)."""

@@ -372,3 +372,34 @@ def test_the_wait_refuses_a_manoeuvring_basket_and_aims_a_to_and_fro_one_along_i
     expected = np.array([1.0 + x, 0.2])
     nominal = plan.goal_at_start[:2] + plan.state[8:10] * planner.aim_lead(plan.goal_at_start)
     assert np.linalg.norm(nominal - expected) < 0.03
+
+
+def test_a_moving_basket_is_thrown_at_wherever_the_env_trains_one_and_refused_beyond(setup):
+    """The env's Task 2 baskets come in from beside the sector (sample_episode checks the
+    sector reference_time on, not at the kernel's start): the planner plans every one of them,
+    and still refuses one that is leaving the sector or standing beside it."""
+    cfg, envs, kernel, controller = setup
+    planner = ThrowPlanner(cfg, kernel, controller, 0.2, lead_time=0.0, envelope_margin=0.05)
+    beside = 0
+    for seed in range(200):
+        obs, _ = envs[2].reset(seed=seed)
+        view = view_of(envs[2])
+        beside += not planner.envelope.contains(view.tracks[0].position[:2], 0.05)
+        assert np.array_equal(planner.plan(view, now=10.0).state, obs)
+    assert beside > 0  # some of them: what the sector alone refused
+    # at 50 deg, 1.2 m out: beside the sector; heading in, thrown at; heading out or at rest, not
+    xy = 1.2 * np.array([np.cos(np.radians(50.0)), np.sin(np.radians(50.0))])
+    inward = np.array([0.1, -0.2, 0.0])
+    for velocity, thrown in ((inward, True), (-inward, False), (np.zeros(3), False)):
+        view = WorldView(
+            stamp=10.0,
+            tracks=[TrackView(1, "basket", np.array([*xy, 0.075]), velocity, 10.0)],
+            basket_id=1,
+            basket_tracked=True,
+        )
+        if thrown:
+            planner.plan(view, now=10.0)
+        else:
+            with pytest.raises(Refusal) as caught:
+                planner.plan(view, now=10.0)
+            assert caught.value.reason == "outside_envelope"

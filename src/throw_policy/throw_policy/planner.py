@@ -189,9 +189,15 @@ class ThrowPlanner:
         )
         self.watch.observe(world.stamp, position[:2])
 
-    def in_envelope(self, xy) -> bool:
-        """The throwing envelope (throw_core.envelope), widened by the planner's margin."""
-        return self.envelope.contains(xy, self.envelope_margin)
+    def in_envelope(self, xy, velocity=None) -> bool:
+        """The throwing envelope (throw_core.envelope), widened by the planner's margin; a basket
+        moving at ``velocity`` also where the training env's episodes hold one
+        (Envelope.holds_moving: within the radii, inside the sector reference_time later)."""
+        if self.envelope.contains(xy, self.envelope_margin):
+            return True
+        return velocity is not None and self.envelope.holds_moving(
+            xy, velocity, self.envelope_margin
+        )
 
     def features(self, measured: ObjectMeasurement | None) -> np.ndarray | None:
         """The held object's features for an object-aware controller (None for a 19-D one, which
@@ -266,7 +272,7 @@ class ThrowPlanner:
                 xy, vxy = effective_target(path, kernel_start, self.aim_lead(goal))
                 goal = np.array([xy[0], xy[1], goal[2]])
                 velocity = np.array([vxy[0], vxy[1], 0.0])
-        if not self.in_envelope(goal[:2]):
+        if not self.in_envelope(goal[:2], velocity[:2]):
             raise Refusal(
                 "outside_envelope",
                 f"the basket will be at ({goal[0]:.2f}, {goal[1]:.2f}) m, outside the "
