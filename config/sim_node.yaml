@@ -42,11 +42,21 @@ sim_node:
     # 10-throw full-stack trial).
     basket_motion: back_and_forth
     # s, straight and on_trigger: from setting off to the basket at its sampled start, where the
-    # env's kernel starts with it. Measured in the full-stack evaluation: the first "aiming" feedback comes
-    # 5.03-5.10 s before the kernel starts (median 5.07 s over 139 throws). The first guess, 3.3 s,
-    # left the basket 1.8 s further on at the kernel's start: 6 of 45 Task 2 throws were refused
-    # as outside the envelope (results/stack/task2_lead_in_3.3.jsonl).
-    basket_lead_in: 5.0
+    # env's kernel starts with it. Measured in the full-stack evaluation of the fast cycle
+    # (results/stack_fast_cycle_column): the first "aiming" feedback comes 2.35 s before the
+    # kernel starts (median of the 53 Task 2 throws without a wait; p10 2.18, p90 2.43 s). It was
+    # 5.0 s, measured with the 13.5 s cycle (median 5.07 s over 139 throws): with the fast cycle
+    # that left the basket 2.6 s short of its start when the kernel started, outside the
+    # envelope for half the throws (waited for, thrown at its edge) and refused for 3 of 100
+    # (results/task2_gap). The first guess, 3.3 s, had 6 of 45 refused (results/stack/
+    # task2_lead_in_3.3.jsonl).
+    basket_lead_in: 2.35
+    # A basket heading away from the robot waits nearer its start (beyond the arm's reach):
+    # false, it sets off at the trigger all the same and passes its start sooner; true, it sets
+    # off later so as to pass its start basket_lead_in after the trigger -- about when the stack
+    # decides, so that the decision saw it standing: 9 of the 17 Task 2 misses of results/stack
+    # (results/task2_gap).
+    basket_late_start: false
     # --- the UR driver's and the Robotiq gripper controller's interfaces (ur_driver.py) ---
     # The speed slider (0..1). A throw needs 1.0; a test lowers it. Published x 100 (percent) on
     # /speed_scaling_state_broadcaster/speed_scaling, as ur_controllers' broadcaster does.

@@ -443,17 +443,23 @@ def test_any_trajectory_the_controller_accepts_keeps_the_ur5e_limits(cfg):
     assert counts["accepted"] > 20 and counts["refused"] > 20
 
 
-def test_a_triggered_basket_passes_its_start_after_the_lead_in_even_when_it_must_wait_far_out(cfg):
+@pytest.mark.parametrize("late_start", [True, False])
+def test_a_triggered_basket_that_must_wait_far_out_sets_off_at_once_or_late(cfg, late_start):
     """Baskets heading away from the robot would wait on the arm's side: they wait beyond its
-    reach and set off later, and still pass their sampled start basket_lead_in after the
-    trigger."""
+    reach. With basket_late_start they set off later and still pass their sampled start
+    basket_lead_in after the trigger; without, they set off at the trigger and pass it sooner,
+    on the same line at the same speed."""
     plain, triggered = SimRunner(cfg), SimRunner(cfg)
     try:
         delayed = 0
         for seed in range(40):
             reference = plain.start_episode(task=2, seed=seed)["spec"]
             spec = triggered.start_episode(
-                task=2, seed=seed, basket_motion="on_trigger", basket_lead_in=5.0
+                task=2,
+                seed=seed,
+                basket_motion="on_trigger",
+                basket_lead_in=5.0,
+                basket_late_start=late_start,
             )["spec"]
             velocity = np.asarray(spec.basket_velocity)
             start = (
@@ -466,9 +472,22 @@ def test_a_triggered_basket_passes_its_start_after_the_lead_in_even_when_it_must
             )
             t0 = triggered.world.time
             assert triggered.move_basket()
-            delayed += triggered.basket_delay > 0
-            at = triggered.world.basket_centre(t0 + 5.0)[:2]
-            assert at == pytest.approx(start, abs=1e-6), seed
+            waited_near = not np.allclose(spec.basket_xy, start - velocity * 5.0)
+            delayed += waited_near
+            if late_start or not waited_near:
+                assert triggered.basket_delay == pytest.approx(
+                    5.0
+                    - np.linalg.norm(start - np.asarray(spec.basket_xy)) / np.linalg.norm(velocity)
+                )
+                at = triggered.world.basket_centre(t0 + 5.0)[:2]
+                assert at == pytest.approx(start, abs=1e-6), seed
+            else:  # it set off at the trigger: moving at once, past its start at 5 s
+                assert triggered.basket_delay == 0.0
+                assert triggered.world.basket_centre(t0 + 0.5)[:2] == pytest.approx(
+                    np.asarray(spec.basket_xy) + velocity * 0.5, abs=1e-6
+                )
+                beyond = triggered.world.basket_centre(t0 + 5.0)[:2] - start
+                assert float(beyond @ velocity) > 0.0, seed
         assert delayed > 0
     finally:
         plain.close()

@@ -117,6 +117,11 @@ SPECS = {
         0.0,
         10.0,
     ),
+    "basket_late_start": Spec(
+        "straight, on_trigger: a basket whose waiting spot was pulled in (heading away from "
+        "the robot) sets off that much later, passing its start basket_lead_in after the "
+        "trigger; false: it sets off at once and passes its start sooner"
+    ),
     # The UR driver's and the gripper controller's interfaces (throw_sim/ur_driver.py)
     "speed_scaling": Spec(
         "the speed slider: the trajectory clock runs at this share of sim time "
@@ -380,6 +385,7 @@ class SimNode(Node):
                 else None,
                 basket_motion=self._param("basket_motion"),
                 basket_lead_in=self._param("basket_lead_in"),
+                basket_late_start=self._param("basket_late_start"),
             )
         except (CommandError, ConfigError, ValueError) as exc:
             response.success, response.message = False, str(exc)

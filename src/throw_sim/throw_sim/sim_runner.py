@@ -391,6 +391,7 @@ class SimRunner:
         basket_velocity=None,
         basket_motion: str = "back_and_forth",
         basket_lead_in: float = 2.0,
+        basket_late_start: bool = False,
     ) -> dict:
         """Lay out a new scene: basket (moving in Task 2), obstacle (Task 3) and the object on the
         table's pick area; the arm goes home, the gripper opens. The object is ``object_name``
@@ -401,7 +402,11 @@ class SimRunner:
         seed), or straight on at constant speed, as in training: on_trigger stands until
         ``move_basket`` is called, straight sets off at once; either waits where it reaches the
         sampled start ``basket_lead_in`` s after it sets off (about when the stack decides), so
-        the tracker has seen it move for that long."""
+        the tracker has seen it move for that long. A basket heading away from the robot waits
+        nearer its start (beyond basket_wait_min_radius): it sets off at once all the same and
+        passes its start sooner (``basket_late_start`` True: it sets off that much later, passing
+        its start basket_lead_in after the trigger -- but then it may set off about when the stack
+        decides, unforeseen by any tracker: results/task2_gap)."""
         if basket_motion not in SIM_BASKET_MOTIONS:
             raise CommandError(
                 f"basket_motion must be one of {', '.join(SIM_BASKET_MOTIONS)}, "
@@ -437,8 +442,8 @@ class SimRunner:
         self.basket_delay = 0.0
         if any(spec.basket_velocity) and basket_motion in ("on_trigger", "straight"):
             # It waits out of the arm's reach (it must not stand on the pick area or the robot): a
-            # basket heading away from the robot waits nearer its start and sets off that much
-            # later after the trigger, so that it still passes its start basket_lead_in after it.
+            # basket heading away from the robot waits nearer its start; it sets off at once (or,
+            # basket_late_start, that much later, still passing its start basket_lead_in after).
             start, velocity = np.asarray(spec.basket_xy), np.asarray(spec.basket_velocity)
             travel = basket_lead_in
             while (
@@ -448,7 +453,7 @@ class SimRunner:
             ):
                 travel *= 0.9
             spec.basket_xy = tuple(float(c) for c in start - velocity * travel)
-            self.basket_delay = basket_lead_in - travel
+            self.basket_delay = basket_lead_in - travel if basket_late_start else 0.0
             spec.basket_motion_start = math.inf if basket_motion == "on_trigger" else 0.0
             if basket_motion == "straight":
                 spec.basket_motion_start = self.basket_delay
