@@ -39,7 +39,7 @@ from throw_sim.env import sample_episode
 from throw_sim.world import EpisodeSpec, ThrowWorld
 
 
-def true_scene(record, cfg, catalog, lead_in, draws=None):
+def true_scene(record, cfg, catalog, lead_in, draws=None, late_start=True):
     """(EpisodeSpec with world time 0 at the kernel's start, randomised objects, draws, the
     basket's (x, y, vx, vy) at the kernel's start) of a stack record: sim_node's on_trigger
     basket (sim_runner.start_episode) waits at start - v travel (travel = lead_in, shortened while
@@ -57,7 +57,8 @@ def true_scene(record, cfg, catalog, lead_in, draws=None):
     ):
         travel *= 0.9
     wait_at = start - v * travel
-    sets_off = (lead_in - travel) - record["aiming_to_kernel"]  # world time (kernel start 0)
+    delay = (lead_in - travel) if late_start else 0.0  # sim_node basket_late_start
+    sets_off = delay - record["aiming_to_kernel"]  # world time (kernel start 0)
     scene = EpisodeSpec(
         object_name=record["object"],
         basket_xy=(float(wait_at[0]), float(wait_at[1])),
@@ -106,6 +107,12 @@ def main(argv=None) -> int:
     ap.add_argument("--algo", default="sac")
     ap.add_argument("--json")
     ap.add_argument(
+        "--sets-off-at-trigger",
+        action="store_true",
+        help="sim_node basket_late_start false (runs from de84517 on): a basket waiting nearer "
+        "its start sets off at the trigger",
+    )
+    ap.add_argument(
         "--at-sampled-start",
         action="store_true",
         help="the env's own scene of each seed: the basket at its sampled start when the kernel "
@@ -130,7 +137,12 @@ def main(argv=None) -> int:
         if args.at_sampled_start:
             r = dict(r, aiming_to_kernel=args.lead_in)
         scene, objects, draws, x0 = true_scene(
-            r, cfg, catalog, args.lead_in, {} if args.no_randomization else None
+            r,
+            cfg,
+            catalog,
+            args.lead_in,
+            {} if args.no_randomization else None,
+            late_start=not args.sets_off_at_trigger,
         )
         shift = -scene.basket_motion_start
         latency = draws.get("open_latency", cfg["throw"]["gripper"]["open_latency"])
@@ -168,6 +180,11 @@ def main(argv=None) -> int:
                 "truth_at_kernel_start": x0.tolist(),
                 "implied_at_kernel_start": implied.tolist(),
                 "implied_residual": resid,
+                # the reconstruction against the record's own ground truth (runs from 7eb617f)
+                "reconstruction_error_mm": None
+                if "basket_truth" not in r
+                else 1000.0
+                * float(np.hypot(*np.subtract(x0[:2], r["basket_truth"]["at_kernel_start"]))),
                 "miss_env": env.miss_vector,
                 "miss_stack_params": stack.miss_vector,
             }
@@ -222,6 +239,14 @@ def main(argv=None) -> int:
                 )
                 + f" (resid {x['implied_residual']:.0e})"
             )
+    checked = [
+        x["reconstruction_error_mm"] for x in rows if x["reconstruction_error_mm"] is not None
+    ]
+    if checked:
+        print(
+            f"the scene's basket at the kernel's start against the record's basket_truth: median "
+            f"{np.median(checked):.1f} mm, max {max(checked):.1f} mm over {len(checked)}"
+        )
     good = [x for x in rows if x["implied_residual"] < 1e-3]
     err = np.array(
         [np.subtract(x["implied_at_kernel_start"], x["truth_at_kernel_start"]) for x in good]
