@@ -121,11 +121,15 @@ def _throw_into_a_static_basket(stack, sim, node):
     # the phases in order
     seen = [p for i, p in enumerate(phases) if i == 0 or p != phases[i - 1]]
     assert seen == ["planning", "grasping", "lifting", "aiming", "throwing", "returning"]
-    # the wind-up and the kernel as one trajectory, started when stamped: the kernel at decision +
-    # lead time
+    # the wind-up and the kernel as one trajectory, started when stamped
     throw = [r for r in stack["received"] if r[1] is not None]
     assert len(throw) == 1 and throw[0][0] <= throw[0][1] + 1e-9, (t, stack["received"])
-    assert t["kernel_start"] == pytest.approx(t["decision"] + node.lead_time)
+    # the kernel at decision + lead time less the advance a basket at rest allows (PlanThrow
+    # start_slack): as soon as this throw's shortest wind-up does
+    advance = t["kernel_advance"]
+    assert 0.0 < advance <= node.lead_time + 1e-9, t
+    assert t["kernel_start"] == pytest.approx(t["decision"] + node.lead_time - advance)
+    assert t["kernel_start"] > t["trajectory_start"]
     assert to_seconds(result.release_commanded) == pytest.approx(t["release_sent"])
     latency, measured, step = (
         sim.runner.gripper_latency,

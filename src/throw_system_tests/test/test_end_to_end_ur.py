@@ -90,7 +90,12 @@ def _throw_into_a_static_basket(stack, sim, node):
     assert to_seconds(stamped[0].trajectory.header.stamp) == pytest.approx(
         t["trajectory_start"], abs=1e-6
     )
-    assert t["kernel_start"] == pytest.approx(t["decision"] + node.lead_time)
+    # the kernel at decision + lead time less the advance a basket at rest allows (PlanThrow
+    # start_slack): as soon as this throw's shortest wind-up does
+    advance = t["kernel_advance"]
+    assert 0.0 < advance <= node.lead_time + 1e-9, t
+    assert t["kernel_start"] == pytest.approx(t["decision"] + node.lead_time - advance)
+    assert t["kernel_start"] > t["trajectory_start"]
     # the release: the open goal SENT at planned - measured (release_commanded = when it was
     # sent; release_send_delay = how late against the moment, on the executor's clock map)
     latency, measured = sim.runner.gripper_latency, result.gripper_latency_measured
