@@ -121,6 +121,35 @@ def label_scene(env, controller, seed, rng, copies_n, local, random, std, rule="
     return obs, first, best, first_score, best_score, throws
 
 
+def source_env(task: int, cfg: dict, randomization: str | None = None) -> ThrowEnv:
+    """The object-aware training env of SOURCE_ALGO (its objects, and its randomisation unless
+    another profile is named): the scenes the labellers throw."""
+    return ThrowEnv(
+        task=task,
+        objects=DEFAULT_OBJECTS[SOURCE_ALGO],
+        cfg=cfg,
+        randomization=randomization or DEFAULT_RANDOMIZATION[SOURCE_ALGO],
+        object_aware=True,
+    )
+
+
+def load_rows(path: Path, keys) -> dict[str, list]:
+    """A labeller's rows (one list per key), resumed from ``path`` (an .npz) when it exists."""
+    if not path.is_file():
+        return {k: [] for k in keys}
+    saved = np.load(path)
+    return {k: list(saved[k]) for k in keys}
+
+
+def save_rows(path: Path, rows: dict[str, list]) -> None:
+    """Write the rows to ``path`` whole or not at all (a partial file, then a rename): a killed
+    run resumes from its last checkpoint."""
+    partial = path.with_suffix(".partial")
+    with partial.open("wb") as file:
+        np.savez(file, **{k: np.asarray(v) for k, v in rows.items()})
+    partial.replace(path)
+
+
 def label(
     task: int,
     scenes: int,
@@ -137,20 +166,11 @@ def label(
 ) -> dict:
     """Label ``scenes`` training scenes of ``task`` into ``out``/labels.npz (resuming)."""
     cfg = load_config()
-    env = ThrowEnv(
-        task=task,
-        objects=DEFAULT_OBJECTS[SOURCE_ALGO],
-        cfg=cfg,
-        randomization=DEFAULT_RANDOMIZATION[SOURCE_ALGO],
-        object_aware=True,
-    )
+    env = source_env(task, cfg)
     controller = load_controller(SOURCE_ALGO, cfg, env.kernel, model_dir, task)
     out.mkdir(parents=True, exist_ok=True)
     path = out / "labels.npz"
-    rows = {k: [] for k in ("obs", "first", "label", "first_score", "label_score", "throws")}
-    if path.is_file():
-        saved = np.load(path)
-        rows = {k: list(saved[k]) for k in rows}
+    rows = load_rows(path, ("obs", "first", "label", "first_score", "label_score", "throws"))
     done = len(rows["obs"])
     rng = np.random.default_rng([seed_base, task, done])  # a resumed run draws on
     bar = tqdm(
@@ -166,11 +186,8 @@ def label(
         for key, value in zip(rows, found):
             rows[key].append(value)
         bar.update()
-        if (i + 1) % checkpoint == 0 or i + 1 == scenes:  # whole or not at all: a kill resumes
-            partial = path.with_suffix(".partial")
-            with partial.open("wb") as file:
-                np.savez(file, **{k: np.asarray(v) for k, v in rows.items()})
-            partial.replace(path)
+        if (i + 1) % checkpoint == 0 or i + 1 == scenes:
+            save_rows(path, rows)
     bar.close()
     env.close()
     first_score, label_score = np.asarray(rows["first_score"]), np.asarray(rows["label_score"])

@@ -316,26 +316,15 @@ def label(
     measured features, so that what lands given the state is not biased, only which states."""
     from tqdm import tqdm
 
-    from throw_sim.env import ThrowEnv
-
     from .agents import DEFAULT_OBJECTS, DEFAULT_RANDOMIZATION, load_controller
+    from .distill import load_rows, save_rows, source_env
 
     cfg = load_config()
-    env = ThrowEnv(
-        task=task,
-        objects=DEFAULT_OBJECTS[SOURCE_ALGO],
-        cfg=cfg,
-        randomization=randomization or DEFAULT_RANDOMIZATION[SOURCE_ALGO],
-        object_aware=True,
-    )
+    env = source_env(task, cfg, randomization)
     actor = load_controller(SOURCE_ALGO, cfg, env.kernel, model_dir, task).model.policy.actor
     out.mkdir(parents=True, exist_ok=True)
     path = out / "throws.npz"
-    keys = ("obs", "action", "landed", "reward", "scene")
-    rows = {k: [] for k in keys}
-    if path.is_file():
-        saved = np.load(path)
-        rows = {k: list(saved[k]) for k in keys}
+    rows = load_rows(path, ("obs", "action", "landed", "reward", "scene"))
     done = len(set(rows["scene"]))
     rng = np.random.default_rng([seed_base, task, done])  # a resumed run draws on
     bar = tqdm(total=scenes, initial=done, desc=f"label task {task}", disable=not progress)
@@ -365,11 +354,8 @@ def label(
         bar.update()
         i += 1
         done += 1
-        if done % checkpoint == 0 or done == scenes:  # whole or not at all: a kill resumes
-            partial = path.with_suffix(".partial")
-            with partial.open("wb") as file:
-                np.savez(file, **{k: np.asarray(v) for k, v in rows.items()})
-            partial.replace(path)
+        if done % checkpoint == 0 or done == scenes:
+            save_rows(path, rows)
     bar.close()
     env.close()
     landed, scene = np.asarray(rows["landed"]), np.asarray(rows["scene"])
