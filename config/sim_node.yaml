@@ -57,7 +57,8 @@ sim_node:
     # decides, so that the decision saw it standing: 9 of the 17 Task 2 misses of results/stack
     # (results/task2_gap).
     basket_late_start: false
-    # --- the UR driver's and the Robotiq gripper controller's interfaces (ur_driver.py) ---
+    # --- the UR driver's interfaces (ur_driver.py; the gripper controller is its own process,
+    # config/robotiq_gripper_controller.yaml) ---
     # The speed slider (0..1). A throw needs 1.0; a test lowers it. Published x 100 (percent) on
     # /speed_scaling_state_broadcaster/speed_scaling, as ur_controllers' broadcaster does.
     speed_scaling: 1.0
@@ -75,11 +76,6 @@ sim_node:
     # torque precision 0.2 N m (accuracy 0.3 N m); a precision as the noise's standard deviation.
     force_noise_std: 3.5            # N
     torque_noise_std: 0.2           # N m
-    # ros2_controllers' GripperActionController: stall_velocity_threshold 0.001, stall_timeout
-    # 1.0 s (its goal_tolerance, 0.01 in joint units, is 1 cm here: 2 mm taken instead).
-    gripper_goal_tolerance: 0.002   # m of pad opening
-    gripper_stall_velocity: 0.001   # m/s
-    gripper_stall_timeout: 1.0      # s
     # Evaluation only: a file each release appends a JSON line to (the held object's pose in the
     # TCP frame, the arm's joint states before the release, the release velocities); "" = off
     held_object_log: ""

@@ -25,6 +25,7 @@ setup(
             'throw_bench = throw_sim.bench:main',
             'throw_demo = throw_sim.demo:main',
             'sim_node = throw_sim.sim_node:main',
+            'gripper_controller = throw_sim.gripper_controller:main',
         ],
     },
 )

@@ -1,5 +1,6 @@
-"""Start the four nodes as processes (what `ros2 launch throw_bringup throw_stack.launch.py` does
-on a full ROS 2 install), wait until their services are up, and stop them again.
+"""Start the four nodes (and the sim's gripper controller) as processes (what `ros2 launch
+throw_bringup throw_stack.launch.py` does on a full ROS 2 install), wait until their services
+are up, and stop them again.
 
     ros2 run throw_bringup bringup [--no-executor] [--sim-arg NAME:=VALUE ...]
         (Ctrl-C stops them)
@@ -25,6 +26,8 @@ from throw_core.config import config_dir
 
 NODES = (  # package, executable, parameters file
     ("throw_sim", "sim_node", "sim_node.yaml"),
+    # the sim's Robotiq gripper controller, a process of its own as a real cell's driver is
+    ("throw_sim", "gripper_controller", "robotiq_gripper_controller.yaml"),
     ("throw_perception", "perception_node", "perception_node.yaml"),
     ("throw_policy", "policy_node", "policy_node.yaml"),
     ("throw_executor", "executor_node", "executor_node.yaml"),
@@ -159,7 +162,7 @@ def main(argv=None) -> int:
     )
     for _, executable, _ in NODES:
         parser.add_argument(
-            f"--{executable.replace('_node', '')}-arg",
+            f"--{executable.replace('_node', '').replace('_', '-')}-arg",
             action="append",
             default=[],
             metavar="NAME:=VALUE",

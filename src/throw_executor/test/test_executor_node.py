@@ -23,7 +23,8 @@ from trajectory_msgs.msg import JointTrajectory
 from throw_core.config import load_config
 from throw_core.parameters import node_defaults
 from throw_core.ros_time import to_seconds, to_time
-from throw_executor.executor_node import SPECS, WRENCH_TOPIC, ExecutorNode
+from throw_core.ur_cell import WRENCH_TOPIC
+from throw_executor.executor_node import SPECS, ExecutorNode
 from throw_executor.sequence import ObjectMeasurement
 from throw_interfaces.action import ThrowObject
 from throw_interfaces.msg import GripperCommand, TrackedObject

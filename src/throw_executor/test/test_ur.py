@@ -13,14 +13,12 @@ import pytest
 
 from test_sequence import FakeRobot, decision, run
 from throw_core.reasons import REASONS, Failure
+from throw_core.ur_cell import ClockMap, FingerMap, SteadyClockMap
 from throw_executor.ur import (
     FJT_ERRORS,
-    ClockMap,
-    FingerMap,
     LateCommand,
     ReleaseScheduler,
     raise_thread_priority,
-    SteadyClockMap,
     speed_scaling_failure,
     trajectory_failure,
 )
@@ -349,6 +347,10 @@ def test_the_clock_map_follows_the_least_delayed_ticks_of_a_starved_process(seed
     error = ticks.to_wall(moment) - (moment - c) / rate
     assert ticks.rate() == pytest.approx(rate, rel=0.005)
     assert abs(error) < 0.003, error  # a least-squares fit was 15 ms off here
+    # the other way (the gripper controller's stamp of a goal's arrival): the inverse map
+    arrival = (moment - c) / rate
+    assert ticks.to_sim(arrival) == pytest.approx(moment, abs=0.003 * rate)
+    assert ticks.to_wall(ticks.to_sim(arrival)) == pytest.approx(arrival, abs=1e-9)
 
 
 def test_the_clock_map_restarts_with_a_restarted_sim_and_knows_a_standing_clock():
@@ -362,6 +364,7 @@ def test_the_clock_map_restarts_with_a_restarted_sim_and_knows_a_standing_clock(
     for i in range(20):
         standing.add(7.0, 10.0 + i * 0.01)
     assert standing.to_wall(7.5) is None
+    assert standing.to_sim(10.5) is None and ClockMap().to_sim(1.0) is None
 
 
 # --- FollowJointTrajectory codes, speed scaling, fingers ---------------------------------------

@@ -28,7 +28,7 @@ from throw_core.kernel import ThrowKernel
 from throw_core.ros_time import to_seconds, to_time
 from throw_executor.executor_node import ExecutorNode
 from throw_executor.planning import Trajectory
-from throw_executor.ur_robot import GRIPPER_ACTION, SPEED_SCALING_TOPIC, TRAJECTORY_ACTION
+from throw_core.ur_cell import GRIPPER_ACTION, SPEED_SCALING_TOPIC, TRAJECTORY_ACTION
 from throw_interfaces.action import ThrowObject
 from throw_interfaces.msg import TrackedObject
 from throw_interfaces.srv import GetWorldModel

@@ -54,6 +54,7 @@ from throw_core.config import load_config
 from throw_core.parameters import Spec, declare_all
 from throw_core.reasons import Failure
 from throw_core.ros_time import to_duration, to_seconds, to_time
+from throw_core.ur_cell import WRENCH_TOPIC, FingerMap
 
 from .planning import Trajectory
 from .sequence import (
@@ -66,11 +67,10 @@ from .sequence import (
     Track,
     World,
 )
-from .ur import FingerMap
+
 from .wrench import WrenchRecord
 
 # The wrist F/T sensor of a UR (ur_robot_driver's force_torque_sensor_broadcaster) and sim_node.
-WRENCH_TOPIC = "/force_torque_sensor_broadcaster/wrench"
 # tool0 = the DH flange frame; the real driver says tool0_controller, the same frame while the
 # pendant's TCP offset is zero (docs/interfaces.md). Another frame's forces are not used.
 WRENCH_FRAMES = ("tool0", "tool0_controller")

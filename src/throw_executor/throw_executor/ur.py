@@ -3,12 +3,6 @@
 A real cell offers no future-stamped gripper command: a GripperCommand goal acts when it arrives,
 the gripper's latency later. So the ``ur`` profile times the release itself:
 
-- ``ClockMap`` maps sim time to this host's monotonic clock from the /clock stream. Every tick
-  arrives late by a delay >= 0 (transit, a process waiting for the CPU), so the map follows the
-  LEAST delayed ticks of the last ``window`` wall seconds: the rate through the least delayed
-  tick of each half, the offset of the least delayed one (the largest sim - rate x wall). A
-  starved process's late ticks do not drag it.
-  ``SteadyClockMap`` is the same off sim time (ROS time = the system clock, rate 1).
 - ``ReleaseScheduler`` sends a command at a sim moment: a dedicated thread sleeps until
   ``remap_lead`` (20 ms) before the moment's wall time, maps the moment again (the newest ticks),
   sleeps to ``wake_early`` (1 ms) before it, then spins on the monotonic clock and calls ``fire``
@@ -17,8 +11,9 @@ the gripper's latency later. So the ``ur`` profile times the release itself:
   a moment already past is refused (``LateCommand``). An earlier design released from the /clock
   callback at the nearest tick and landed -3 ... +85 ms off under load (README, Measured).
 
-Also: FollowJointTrajectory error codes to throw_core.reasons codes, the speed-scaling refusal,
-and the map between the finger joints of /joint_states and the opening between the pads.
+Also: FollowJointTrajectory error codes to throw_core.reasons codes and the speed-scaling refusal.
+The interface names, the finger map and the sim-to-wall clock maps (``ClockMap``) are the cell's
+facts the sim shares: throw_core.ur_cell.
 """
 
 from __future__ import annotations
@@ -28,11 +23,11 @@ import math
 import os
 import threading
 import time
-from collections import deque
 from dataclasses import dataclass, field
-from typing import Callable, Protocol, Sequence
+from typing import Callable
 
 from throw_core.reasons import Failure
+from throw_core.ur_cell import WallMap
 
 # --- FollowJointTrajectory results ------------------------------------------------------------
 # control_msgs/action/FollowJointTrajectory.Result.error_code -> (reason code, what it means).
@@ -93,121 +88,6 @@ def speed_scaling_failure(value: float | None, full: float, strict: bool) -> Fai
             f"reduced mode",
         )
     return None
-
-
-# --- fingers ----------------------------------------------------------------------------------
-@dataclass(frozen=True)
-class FingerMap:
-    """Opening between the pads (m) = ``offset`` + ``scale`` x the sum of the ``joints``'
-    positions; a GripperCommand's position is that sum (the joint's units)."""
-
-    joints: tuple[str, ...]
-    offset: float = 0.0
-    scale: float = 1.0
-
-    def opening(self, names: Sequence[str], positions: Sequence[float]) -> float | None:
-        """The opening from a joint state's names and positions; None without the finger joints."""
-        if not self.joints or not all(j in names for j in self.joints):
-            return None
-        total = sum(float(positions[list(names).index(j)]) for j in self.joints)
-        return self.offset + self.scale * total
-
-    def command_position(self, opening: float) -> float:
-        """The GripperCommand position that asks for ``opening`` m between the pads."""
-        return (opening - self.offset) / self.scale
-
-
-# --- clocks -----------------------------------------------------------------------------------
-class WallMap(Protocol):
-    """A map from sim (or ROS) time to the monotonic clock."""
-
-    def to_wall(self, sim: float) -> float | None:
-        """Monotonic s at which the clock reads ``sim``; None when it cannot tell."""
-
-    def rate(self) -> float:
-        """Sim s per monotonic s."""
-
-
-class ClockMap:
-    """Sim time to monotonic time from the /clock ticks and the monotonic times they arrived."""
-
-    def __init__(self, window: float = 2.0, min_span: float = 0.05, recent: float = 0.0):
-        """``window``: wall s of ticks kept; ``min_span``: wall s of ticks before a rate is fitted
-        (until then the rate is 1); ``recent``: wall s of the newest ticks the offset is taken
-        from (0: the whole window). A sim that cannot keep its real-time factor lags its line and
-        then races to catch up (sim_node, up to 0.5 sim s): the offset of the whole window's
-        least delayed tick then maps sim moments hundreds of ms too early; the recent ticks' one
-        follows the lag. ``on_tick()`` (set by the user) hears every tick."""
-        self.window, self.min_span = float(window), float(min_span)
-        self.recent = float(recent)
-        self.on_tick: Callable[[], None] | None = None
-        self.ticks: deque[tuple[float, float]] = deque()  # (sim, wall)
-        self.lock = threading.Lock()
-
-    def add(self, sim: float, wall: float) -> None:
-        """One tick: its sim time and the monotonic time it arrived."""
-        with self.lock:
-            if self.ticks and sim < self.ticks[-1][0]:
-                self.ticks.clear()  # the sim clock went back: a restarted sim
-            self.ticks.append((float(sim), float(wall)))
-            while self.ticks and self.ticks[0][1] < wall - self.window:
-                self.ticks.popleft()
-        if self.on_tick is not None:
-            self.on_tick()
-
-    def _fit(self) -> tuple[float, float] | None:
-        """(rate, offset) with sim = offset + rate x wall, or None without ticks."""
-        with self.lock:
-            ticks = list(self.ticks)
-        if not ticks:
-            return None
-        rate = 1.0
-        if ticks[-1][1] - ticks[0][1] >= self.min_span and len(ticks) >= 4:
-            ms = sum(s for s, _ in ticks) / len(ticks)
-            mw = sum(w for _, w in ticks) / len(ticks)
-            sww = sum((w - mw) ** 2 for _, w in ticks)
-            rate = sum((s - ms) * (w - mw) for s, w in ticks) / sww  # a first guess
-            # The delays scatter a least-squares slope (1% with 0-140 ms delays over 2 s: 15 ms
-            # a second ahead); the line through the least delayed tick of each half does not.
-            half = len(ticks) // 2
-            for _ in range(4):
-                if rate <= 1e-3:
-                    break
-                a = max(ticks[:half], key=lambda t: t[0] - rate * t[1])
-                b = max(ticks[half:], key=lambda t: t[0] - rate * t[1])
-                if b[1] - a[1] < self.min_span / 2:
-                    break
-                rate = (b[0] - a[0]) / (b[1] - a[1])
-        if rate <= 1e-3:
-            return None  # the sim clock stands: no wall time reaches a later sim time
-        if self.recent > 0.0:
-            ticks = [t for t in ticks if t[1] >= ticks[-1][1] - self.recent]
-        return rate, max(s - rate * w for s, w in ticks)
-
-    def to_wall(self, sim: float) -> float | None:
-        """Monotonic s at which the sim clock reads ``sim`` (None: no ticks, or it stands)."""
-        fit = self._fit()
-        return None if fit is None else (sim - fit[1]) / fit[0]
-
-    def rate(self) -> float:
-        """Sim s per wall s (1 until fitted)."""
-        fit = self._fit()
-        return 1.0 if fit is None else fit[0]
-
-
-class SteadyClockMap:
-    """Off sim time: ROS time (``now()``, the system clock) against the monotonic clock."""
-
-    def __init__(self, now: Callable[[], float], monotonic: Callable[[], float] = time.monotonic):
-        self.now, self.monotonic = now, monotonic
-
-    def to_wall(self, sim: float) -> float | None:
-        """Monotonic s at which ROS time reads ``sim``."""
-        return self.monotonic() + (sim - self.now())
-
-    def rate(self) -> float:
-        """1: both are wall clocks."""
-        return 1.0
 
 
 # --- the release ------------------------------------------------------------------------------

@@ -12,12 +12,12 @@ Only what ur_robot_driver and a Robotiq gripper controller offer:
   protective stop: the controller is never left on the old goal, and the hold -- not the
   controller's hard stop on a cancel -- brings the arm to rest);
 - the gripper is control_msgs/action/GripperCommand goals to
-  ``/robotiq_gripper_controller/gripper_cmd`` (command.position in the finger joints' units, see
-  ur.FingerMap; max_effort in N). No gripper acts on a future stamp, so a command for a later
-  moment (the release; the grasp's close, which measures the latency) goes out from
-  ur.ReleaseScheduler's thread at that moment on this host's monotonic clock, mapped from the
-  /clock stream (ur.ClockMap) or from ROS time off sim time; ``gripper_sent_at`` is when it
-  actually went out;
+  ``/robotiq_gripper_controller/gripper_cmd`` (command.position in the finger joints' units,
+  see throw_core.ur_cell.FingerMap; max_effort in N). No gripper acts on a future stamp, so a
+  command for a later moment (the release; the grasp's close, which measures the latency) goes
+  out from ur.ReleaseScheduler's thread at that moment on this host's monotonic clock, mapped
+  from the /clock stream (throw_core.ur_cell.ClockMap) or from ROS time off sim time;
+  ``gripper_sent_at`` is when it actually went out;
 - ``/speed_scaling_state_broadcaster/speed_scaling`` (std_msgs/Float64): ``check_throw`` refuses
   below ``speed_scaling_full`` (reason ``speed_scaling``).
 
@@ -43,22 +43,19 @@ from throw_core.reasons import Failure
 from throw_core.ros_time import to_duration, to_time
 
 from .planning import Trajectory
-from .ur import (
+from throw_core.ur_cell import (
+    GRIPPER_ACTION,
+    SPEED_SCALING_TOPIC,
+    TRAJECTORY_ACTION,
     ClockMap,
-    LateCommand,
-    ReleaseScheduler,
-    Sent,
     SteadyClockMap,
-    speed_scaling_failure,
-    trajectory_failure,
 )
+
+from .ur import LateCommand, ReleaseScheduler, Sent, speed_scaling_failure, trajectory_failure
 
 if TYPE_CHECKING:
     from .executor_node import ExecutorNode
 
-TRAJECTORY_ACTION = "/scaled_joint_trajectory_controller/follow_joint_trajectory"
-GRIPPER_ACTION = "/robotiq_gripper_controller/gripper_cmd"
-SPEED_SCALING_TOPIC = "/speed_scaling_state_broadcaster/speed_scaling"
 STATUS = {
     GoalStatus.STATUS_SUCCEEDED: "succeeded",
     GoalStatus.STATUS_CANCELED: "canceled",

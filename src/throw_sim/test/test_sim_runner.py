@@ -126,6 +126,25 @@ def test_a_stamped_gripper_command_acts_at_its_stamp_and_a_stop_calls_it_off(cfg
         r.close()
 
 
+def test_a_command_stamped_a_moment_past_still_acts_its_latency_after_the_stamp(cfg):
+    # the gripper controller stamps a goal with its arrival; sim_node takes it in a few ms later
+    r = SimRunner(cfg, gripper_latency=0.05)
+    try:
+        r.start_episode(task=1, object_name="apple", seed=0)
+        for _ in range(10):
+            r.step()
+        received = r.time - 0.03  # 30 ms before this step, within the 50 ms latency
+        r.command_gripper(0.0, at=received)
+        assert r.pending_gripper[0][0] == pytest.approx(received + 0.05)
+        late = r.time - 0.08  # its latency already past: at once, not later still
+        r.command_gripper(0.0, at=late)
+        assert r.pending_gripper[0][0] == pytest.approx(r.time)
+        r.command_gripper(0.0)  # unstamped: on arrival, then the latency
+        assert r.pending_gripper[0][0] == pytest.approx(r.time + 0.05)
+    finally:
+        r.close()
+
+
 def pick(runner, truth=None):
     """Top-down grasp of the object on the table with the DH IK (test's own planner), at
     ``truth`` (default: the object's centre of mass)."""

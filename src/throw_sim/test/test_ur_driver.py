@@ -1,4 +1,5 @@
-"""sim_node as a UR5e + Robotiq 2F-140 cell: the driver's actions and topics (throw_sim.ur_driver).
+"""sim_node as a UR5e + Robotiq 2F-140 cell: the driver's actions and topics (throw_sim.ur_driver)
+and the gripper controller's action (throw_sim.gripper_controller, in this process here).
 
 Run under the shared DDS lock: flock /tmp/ros-dds.lock python -m pytest -q test/test_ur_driver.py
 """
@@ -31,7 +32,14 @@ from throw_core.objects import grasp_point
 from throw_core.ros_time import to_seconds, to_time
 from throw_sim import jtc
 from throw_sim.sim_node import SimNode
-from throw_sim.ur_driver import CONTROLLER_STATE, FJT_ACTION, GRIPPER_ACTION, SPEED_SCALING, WRENCH
+from throw_core.ur_cell import (
+    CONTROLLER_STATE,
+    GRIPPER_ACTION,
+    SPEED_SCALING_TOPIC,
+    TRAJECTORY_ACTION,
+    WRENCH_TOPIC,
+)
+from throw_sim.gripper_controller import GripperController
 
 DOMAIN_ID = 195
 os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
@@ -64,9 +72,11 @@ def ros():
             Parameter("start_task", value=1),
         ],
     )
+    controller = GripperController(context=context)
     probe = rclpy.create_node("probe", context=context)
     executor = SingleThreadedExecutor(context=context)
     executor.add_node(sim)
+    executor.add_node(controller)
     executor.add_node(probe)
     inbox = {
         k: [] for k in ("joints", "state", "scaling", "wrench", "tf", "tf_static", "description")
@@ -75,19 +85,20 @@ def ros():
     probe.create_subscription(
         JointTrajectoryControllerState, CONTROLLER_STATE, inbox["state"].append, 10
     )
-    probe.create_subscription(Float64, SPEED_SCALING, inbox["scaling"].append, 10)
-    probe.create_subscription(WrenchStamped, WRENCH, inbox["wrench"].append, 100)
+    probe.create_subscription(Float64, SPEED_SCALING_TOPIC, inbox["scaling"].append, 10)
+    probe.create_subscription(WrenchStamped, WRENCH_TOPIC, inbox["wrench"].append, 100)
     probe.create_subscription(TFMessage, "/tf", inbox["tf"].append, 100)
     probe.create_subscription(TFMessage, "/tf_static", inbox["tf_static"].append, LATCHED)
     probe.create_subscription(String, "/robot_description", inbox["description"].append, LATCHED)
-    arm = ActionClient(probe, FollowJointTrajectory, FJT_ACTION)
+    arm = ActionClient(probe, FollowJointTrajectory, TRAJECTORY_ACTION)
     gripper = ActionClient(probe, GripperCommand, GRIPPER_ACTION)
     assert arm.wait_for_server(timeout_sec=10.0) and gripper.wait_for_server(timeout_sec=10.0)
-    yield sim, executor, inbox, arm, gripper
+    yield sim, executor, inbox, arm, gripper, controller
     arm.destroy()
     gripper.destroy()
     executor.shutdown()
     probe.destroy_node()
+    controller.destroy_node()
     sim.destroy_node()
     rclpy.try_shutdown(context=context)
 
@@ -157,7 +168,7 @@ def _move(sim, offsets, seconds=1.0):
     ],
 )
 def test_bad_goals_are_rejected_with_their_code_and_the_arm_stays(ros, case, code):
-    sim, executor, _, arm, _ = ros
+    sim, executor, _, arm, _, _ = ros
     spin_sim(sim, executor, 0.05)
     q0 = sim.runner.arm_positions()
     q1 = q0 + 0.1
@@ -192,7 +203,7 @@ def test_bad_goals_are_rejected_with_their_code_and_the_arm_stays(ros, case, cod
 
 
 def test_a_good_trajectory_ends_successful_at_its_end_point_with_feedback(ros, monkeypatch):
-    sim, executor, inbox, arm, _ = ros
+    sim, executor, inbox, arm, _, _ = ros
     q0, q1, seconds = _move(sim, [0.3, -0.2, 0.25, 0.1, -0.1, 0.2])
     # the rate is asserted on what the driver publishes (recorded at the goal handle), not on
     # what crosses DDS: at real_time_factor 0 a burst can overrun the feedback topic's queue
@@ -233,7 +244,7 @@ def test_a_good_trajectory_ends_successful_at_its_end_point_with_feedback(ros, m
 
 
 def test_controller_state_and_speed_scaling_come_at_100_hz_of_sim_time(ros):
-    sim, executor, inbox, _, _ = ros
+    sim, executor, inbox, _, _, _ = ros
     sim.set_parameters([Parameter("real_time_factor", value=1.0)])  # no bursts to overrun
     try:
         spin_sim(sim, executor, 0.1)
@@ -249,7 +260,7 @@ def test_controller_state_and_speed_scaling_come_at_100_hz_of_sim_time(ros):
 
 
 def test_a_new_goal_replaces_the_running_one_which_aborts_with_invalid_goal(ros):
-    sim, executor, _, arm, _ = ros
+    sim, executor, _, arm, _, _ = ros
     q0, q1, _ = _move(sim, [0.4, 0.0, 0.0, 0.0, 0.0, 0.0])
     first = send(executor, arm, _goal(JOINTS, [(3.0, q1, None)]))
     spin_sim(sim, executor, 0.5)
@@ -266,7 +277,7 @@ def test_a_new_goal_replaces_the_running_one_which_aborts_with_invalid_goal(ros)
 
 
 def test_cancel_holds_the_arm_where_it_is(ros):
-    sim, executor, _, arm, _ = ros
+    sim, executor, _, arm, _, _ = ros
     q0, q1, _ = _move(sim, [-0.5, 0.0, 0.0, 0.0, 0.3, 0.0])
     handle = send(executor, arm, _goal(JOINTS, [(2.0, q1, None)]))
     spin_sim(sim, executor, 0.8)
@@ -282,7 +293,7 @@ def test_cancel_holds_the_arm_where_it_is(ros):
 
 
 def test_outside_the_goal_tolerance_after_the_goal_time_aborts_goal_tolerance_violated(ros):
-    sim, executor, _, arm, _ = ros
+    sim, executor, _, arm, _, _ = ros
     q0, q1, seconds = _move(sim, [0.1, 0.0, 0.0, 0.0, 0.0, 0.0], 0.5)
     handle = send(
         executor, arm, _goal(JOINTS, [(seconds, q1, None)], goal_tolerance=1e-9, goal_time=0.2)
@@ -294,7 +305,7 @@ def test_outside_the_goal_tolerance_after_the_goal_time_aborts_goal_tolerance_vi
 
 
 def test_a_future_stamp_starts_the_trajectory_then(ros):
-    sim, executor, _, arm, _ = ros
+    sim, executor, _, arm, _, _ = ros
     # in real time here: as fast as it can, the sim would run past the start in one tick
     sim.set_parameters([Parameter("real_time_factor", value=1.0)])
     try:
@@ -313,7 +324,7 @@ def test_a_future_stamp_starts_the_trajectory_then(ros):
 
 
 def test_speed_scaling_is_published_in_percent_and_slows_the_trajectory(ros):
-    sim, executor, inbox, arm, _ = ros
+    sim, executor, inbox, arm, _, _ = ros
     spin_sim(sim, executor, 0.1)
     assert inbox["scaling"] and inbox["scaling"][-1].data == pytest.approx(100.0)
     try:
@@ -345,10 +356,10 @@ def _gripper_goal(position, effort=50.0):
 
 @pytest.mark.parametrize("position", [math.nan, -0.01, 0.2])
 def test_gripper_goals_out_of_range_are_rejected(ros, position):
-    sim, executor, _, _, gripper = ros
+    sim, executor, _, _, gripper, controller = ros
     handle = send(executor, gripper, _gripper_goal(position))
     assert not handle.accepted
-    assert "gripper position must lie in" in sim.ur.last_refusal
+    assert "gripper position must lie in" in controller.last_refusal
 
 
 def _wrench_mean(sim, executor, inbox, samples=480):
@@ -360,7 +371,7 @@ def _wrench_mean(sim, executor, inbox, samples=480):
 
 
 def test_empty_close_reaches_its_goal_and_the_wrench_has_no_load(ros):
-    sim, executor, inbox, _, gripper = ros
+    sim, executor, inbox, _, gripper, _ = ros
     handle = send(executor, gripper, _gripper_goal(0.0))
     assert handle.accepted
     start = sim.runner.time
@@ -377,7 +388,7 @@ def test_empty_close_reaches_its_goal_and_the_wrench_has_no_load(ros):
 
 
 def test_closing_on_an_object_stalls_and_the_wrench_is_its_weight_in_tool0(ros):
-    sim, executor, inbox, _, gripper = ros
+    sim, executor, inbox, _, gripper, _ = ros
     runner = sim.runner
     runner.start_episode(1, object_name="mustard_bottle", seed=3)
     open_goal = send(executor, gripper, _gripper_goal(0.14))
@@ -441,7 +452,7 @@ def _compose(edges, child):
 
 
 def test_tf_equals_the_dh_kinematics_at_several_joint_states(ros):
-    sim, executor, inbox, _, _ = ros
+    sim, executor, inbox, _, _, _ = ros
     assert spin_until(executor, lambda: inbox["tf_static"])
     static = _transforms(inbox["tf_static"])
     rng = np.random.default_rng(5)
@@ -498,7 +509,7 @@ def test_tf_equals_the_dh_kinematics_at_several_joint_states(ros):
 
 
 def test_robot_description_parses_and_names_the_ur_joints_and_frames(ros):
-    sim, executor, inbox, _, _ = ros
+    sim, executor, inbox, _, _, _ = ros
     assert spin_until(executor, lambda: inbox["description"])
     text = inbox["description"][-1].data
     assert text == sim.runner.world.urdf_path.read_text()  # the file PyBullet loaded

@@ -4,19 +4,21 @@ Publishes /clock (sim time), the camera's colour (rgb8) and depth (32FC1, metres
 images with CameraInfo, /joint_states, and each throw's ground-truth outcome on
 /sim/throw_outcome (for evaluation only). Follows trajectory_msgs/JointTrajectory on
 /arm/joint_trajectory (refusing, with a logged error and no motion, anything beyond the UR5e's
-limits), takes gripper commands on /gripper/command, and starts episodes on /sim/start_episode.
+limits), takes the fingers' commands on /gripper/command (stamped: the sim profile's executor
+and the gripper controller's process, throw_sim/gripper_controller.py), and starts episodes on
+/sim/start_episode.
 Counts what it took and refused since it started on /diagnostics (diagnostic_msgs, once a sim
 second). It also presents itself as a real cell does (throw_sim/ur_driver.py, always on): the
 scaled_joint_trajectory_controller's FollowJointTrajectory action and controller state, speed
-scaling, the flange F/T sensor's wrench, the Robotiq gripper's GripperCommand action, and /tf,
+scaling, the flange F/T sensor's wrench, and /tf,
 /tf_static and /robot_description from the committed URDF (docs/interfaces.md).
 The camera renders in a worker process of its own (throw_sim/render_worker.py, ``camera_worker``):
 at each camera moment the node hands it a snapshot of the scene and steps on, and publishes the
 frame when it is back, stamped with its capture time, as a real camera delivers a frame some ms
 after its exposure; a frame whose moment comes while the worker still renders the last one is
 dropped and counted (/diagnostics, "sim_node: camera"). In sim_node's own thread a render held the
-physics and every callback (a gripper goal, the UR driver's) for ~15-35 ms: pybullet holds the GIL
-through it. At real_time_factor 0 the node waits for the worker instead of dropping.
+physics and every callback (a gripper command, the UR driver's goals) for ~15-35 ms: pybullet
+holds the GIL through it. At real_time_factor 0 the node waits for the worker instead of dropping.
 Parameters: SPECS below says what each is; their defaults are config/sim_node.yaml, read also
 when the node starts without --params-file.
 """
@@ -122,7 +124,7 @@ SPECS = {
         "the robot) sets off that much later, passing its start basket_lead_in after the "
         "trigger; false: it sets off at once and passes its start sooner"
     ),
-    # The UR driver's and the gripper controller's interfaces (throw_sim/ur_driver.py)
+    # The UR driver's interfaces (throw_sim/ur_driver.py)
     "speed_scaling": Spec(
         "the speed slider: the trajectory clock runs at this share of sim time "
         "(published x 100 on /speed_scaling_state_broadcaster/speed_scaling)",
@@ -149,11 +151,6 @@ SPECS = {
     ),
     "force_noise_std": Spec("N, standard deviation of the F/T sensor's force noise", 0.0, 50.0),
     "torque_noise_std": Spec("N m, standard deviation of its torque noise", 0.0, 10.0),
-    "gripper_goal_tolerance": Spec(
-        "m of opening: a gripper goal within this is reached", 1e-5, 0.14
-    ),
-    "gripper_stall_velocity": Spec("m/s: fingers slower than this are not moving", 0.0, 1.0),
-    "gripper_stall_timeout": Spec("s not moving short of the goal: stalled", 0.0, 10.0),
     "held_object_log": Spec(
         "evaluation only: a file each release appends one JSON line to (the held object's "
         "pose in the TCP frame from the grasp to the release, the arm's joint states before "
@@ -246,8 +243,6 @@ class SimNode(Node):
                     "outcomes",
                     "trajectory_goals",
                     "trajectory_goals_rejected",
-                    "gripper_goals",
-                    "gripper_goals_rejected",
                 )
             }
         )
@@ -266,7 +261,7 @@ class SimNode(Node):
         self.object_name = ""
         self.wall_origin, self.sim_origin = time.monotonic(), self.runner.time
         self.last_step_wall = self.wall_origin
-        # ur_robot_driver's and the Robotiq gripper controller's interfaces, always on
+        # ur_robot_driver's interfaces, always on
         self.ur = URDriver(self, self.runner, self._param, self.counts, self.arrival_time)
         self.ur.set_speed_scaling(self._param("speed_scaling"))
         if self._param("start_task"):
@@ -628,7 +623,6 @@ class SimNode(Node):
                 "trajectories_refused",
                 "gripper_commands_refused",
                 "trajectory_goals_rejected",
-                "gripper_goals_rejected",
             )
         )
         status = DiagnosticStatus(

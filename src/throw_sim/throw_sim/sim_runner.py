@@ -579,14 +579,16 @@ class SimRunner:
     def command_gripper(
         self, position: float, max_effort: float | None = None, at: float | None = None
     ):
-        """Opening between the pads (0 .. stroke), acted on at sim time ``at`` (None or past: now)
-        and applied ``gripper_latency`` after that. It replaces any command not acted on yet."""
+        """Opening between the pads (0 .. stroke), taken in by the gripper at sim time ``at``
+        (None: now) and applied ``gripper_latency`` after that, or now if that is past: a
+        command that reached the gripper a moment before this step (its controller's stamp)
+        still acts on time. It replaces any command not acted on yet."""
         self.check_gripper_command(position, max_effort)
         if at is not None and not math.isfinite(at):
             raise CommandError(f"gripper command time must be finite, got {at}")
-        start = self.time if at is None else max(self.time, float(at))
+        start = self.time if at is None else float(at)
         self.pending_gripper.clear()
-        self.pending_gripper.append((start + self.gripper_latency, position / 2))
+        self.pending_gripper.append((max(self.time, start + self.gripper_latency), position / 2))
 
     def check_gripper_command(self, position: float, max_effort: float | None = None):
         """Raise CommandError unless ``position`` is an opening within the stroke and

@@ -1,4 +1,5 @@
-"""sim_node's face of a real cell: what ur_robot_driver and a Robotiq gripper controller serve.
+"""sim_node's face of a real cell: what ur_robot_driver serves (the Robotiq gripper controller is
+a process of its own, throw_sim.gripper_controller, as on a real cell).
 
 ``URDriver`` adds to sim_node (always on; names as on a UR5e + 2F-140 running Jazzy):
 
@@ -14,8 +15,6 @@
   PERCENT as ur_controllers' broadcaster publishes it (factor x 100: 100.0 at full speed).
 - ``/force_torque_sensor_broadcaster/wrench`` (geometry_msgs/WrenchStamped, frame tool0) with
   the joint states: the held object's weight and inertial force, plus Gaussian noise.
-- ``/robotiq_gripper_controller/gripper_cmd`` (control_msgs/action/GripperCommand): position =
-  pad opening in m (0 closed .. 0.14 open), acted on after the gripper latency.
 - ``/tf`` (moving joints, with the joint states), ``/tf_static`` and ``/robot_description``
   (transient local) from the committed URDF PyBullet loads.
 
@@ -31,7 +30,7 @@ import math
 
 import numpy as np
 import rclpy.task
-from control_msgs.action import FollowJointTrajectory, GripperCommand
+from control_msgs.action import FollowJointTrajectory
 from control_msgs.msg import JointTrajectoryControllerState
 from geometry_msgs.msg import TransformStamped, WrenchStamped
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
@@ -42,17 +41,17 @@ from tf2_msgs.msg import TFMessage
 from trajectory_msgs.msg import JointTrajectoryPoint
 
 from throw_core.ros_time import to_time as stamp
+from throw_core.ur_cell import (
+    CONTROLLER_STATE,
+    SPEED_SCALING_TOPIC,
+    TRAJECTORY_ACTION,
+    WRENCH_FRAME,
+    WRENCH_TOPIC,
+)
 
 from . import jtc
 from .description import Description
-from .sim_runner import CommandError
 
-FJT_ACTION = "/scaled_joint_trajectory_controller/follow_joint_trajectory"
-CONTROLLER_STATE = "/scaled_joint_trajectory_controller/controller_state"
-SPEED_SCALING = "/speed_scaling_state_broadcaster/speed_scaling"
-WRENCH = "/force_torque_sensor_broadcaster/wrench"
-GRIPPER_ACTION = "/robotiq_gripper_controller/gripper_cmd"
-WRENCH_FRAME = "tool0"
 PREEMPTED = "Current goal preempted by new incoming action."
 
 
@@ -93,20 +92,8 @@ class _ArmGoal:
         self.next_feedback = start
 
 
-class _GripperGoal:
-    """An accepted GripperCommand goal."""
-
-    def __init__(self, handle, position: float, max_effort: float, now: float):
-        self.handle = handle
-        self.position = position
-        self.max_effort = max_effort
-        self.last_movement = now
-        self.future = rclpy.task.Future()
-        self.next_feedback = now
-
-
 class URDriver:
-    """The UR driver's and the gripper controller's interfaces over sim_node's SimRunner."""
+    """The UR driver's interfaces over sim_node's SimRunner."""
 
     def __init__(self, node, runner, param, counts, arrival_time=None):
         """``param(name)``: the node's parameter value; ``counts``: its diagnostics counter;
@@ -129,37 +116,26 @@ class URDriver:
         self.state_pub = node.create_publisher(
             JointTrajectoryControllerState, CONTROLLER_STATE, 10
         )
-        self.scaling_pub = node.create_publisher(Float64, SPEED_SCALING, 10)
-        self.wrench_pub = node.create_publisher(WrenchStamped, WRENCH, 10)
+        self.scaling_pub = node.create_publisher(Float64, SPEED_SCALING_TOPIC, 10)
+        self.wrench_pub = node.create_publisher(WrenchStamped, WRENCH_TOPIC, 10)
         self.tf_pub = node.create_publisher(TFMessage, "/tf", 100)
         self.tf_static_pub = node.create_publisher(TFMessage, "/tf_static", latched)
         self.description_pub = node.create_publisher(String, "/robot_description", latched)
         self.arm_goal: _ArmGoal | None = None
         self.arm_finished_at: float | None = None  # sim time the last arm goal ended
-        self.gripper_goal: _GripperGoal | None = None
         # id of an accepted goal request -> its checked points, from the goal callback to the
         # accepted callback
         self._checked: dict[int, list] = {}
-        # goal id -> its _ArmGoal / _GripperGoal: a goal may end before its execute runs
+        # goal id -> its _ArmGoal: a goal may end before its execute runs
         self._goals: dict[bytes, object] = {}
         self.arm_server = ActionServer(
             node,
             FollowJointTrajectory,
-            FJT_ACTION,
+            TRAJECTORY_ACTION,
             execute_callback=self._arm_execute,
             goal_callback=self._arm_goal_callback,
             cancel_callback=self._arm_cancel,
             handle_accepted_callback=self._arm_accepted,
-            callback_group=group,
-        )
-        self.gripper_server = ActionServer(
-            node,
-            GripperCommand,
-            GRIPPER_ACTION,
-            execute_callback=self._gripper_execute,
-            goal_callback=self._gripper_goal_callback,
-            cancel_callback=self._gripper_cancel,
-            handle_accepted_callback=self._gripper_accepted,
             callback_group=group,
         )
         self.next_state = 0.0
@@ -175,7 +151,6 @@ class URDriver:
     def destroy(self):
         """Take the action servers down (before the node goes)."""
         self.arm_server.destroy()
-        self.gripper_server.destroy()
 
     # --- latched description -----------------------------------------------------------------
     def publish_latched(self):
@@ -322,83 +297,11 @@ class URDriver:
             follower.stop(q)  # the controller holds where the arm is
         self._finish_arm(code, message)
 
-    # --- GripperCommand ----------------------------------------------------------------------
-    def _gripper_goal_callback(self, goal) -> GoalResponse:
-        try:
-            self.runner.check_gripper_command(goal.command.position, goal.command.max_effort)
-        except CommandError as exc:
-            return self._refuse("gripper", exc)
-        return GoalResponse.ACCEPT
-
-    def _gripper_accepted(self, handle):
-        if self.gripper_goal is not None:
-            self._finish_gripper("aborted")  # preempted (rclpy cannot cancel an executing goal)
-        command = handle.request.command
-        # acted on when it reached the robot, not at the last physics step before (up to a
-        # pacing chunk earlier): the latency a real gripper adds runs from its arrival
-        self.runner.command_gripper(command.position, command.max_effort, at=self.arrival_time())
-        self.counts["gripper_goals"] += 1
-        self.gripper_goal = _GripperGoal(
-            handle, float(command.position), float(command.max_effort), self.runner.time
-        )
-        self._goals[bytes(handle.goal_id.uuid)] = self.gripper_goal
-        handle.execute()
-
-    def _gripper_cancel(self, handle) -> CancelResponse:
-        goal = self.gripper_goal
-        if goal is None or goal.handle is not handle:
-            return CancelResponse.REJECT
-        self.runner.hold_fingers()
-        self._finish_gripper("canceled")
-        return CancelResponse.ACCEPT
-
-    def _gripper_result(self, stalled: bool, reached: bool) -> GripperCommand.Result:
-        opening, _, effort = self.runner.finger_state()
-        return GripperCommand.Result(
-            position=opening, effort=effort, stalled=stalled, reached_goal=reached
-        )
-
-    def _finish_gripper(self, kind: str, stalled: bool = False, reached: bool = False):
-        goal, self.gripper_goal = self.gripper_goal, None
-        goal.future.set_result((kind, self._gripper_result(stalled, reached)))
-
-    async def _gripper_execute(self, handle):
-        kind, result = await self._goals.pop(bytes(handle.goal_id.uuid)).future
-        if kind == "succeeded":
-            handle.succeed()
-        elif kind == "canceled" and handle.is_cancel_requested:
-            handle.canceled()
-        else:
-            handle.abort()
-        return result
-
-    def _gripper_step(self, now: float):
-        goal = self.gripper_goal
-        if self.runner.gripper_command_pending:
-            return  # the latency: the fingers have not been told yet
-        opening, rate, effort = self.runner.finger_state()
-        if now + 1e-9 >= goal.next_feedback:
-            goal.next_feedback += 1.0 / self.param("action_monitor_rate")
-            goal.handle.publish_feedback(
-                GripperCommand.Feedback(
-                    position=opening, effort=effort, stalled=False, reached_goal=False
-                )
-            )
-        if abs(opening - goal.position) < self.param("gripper_goal_tolerance"):
-            self._finish_gripper("succeeded", reached=True)
-        elif abs(rate) > self.param("gripper_stall_velocity"):
-            goal.last_movement = now
-        elif now - goal.last_movement > self.param("gripper_stall_timeout"):
-            # stalled short of the goal (closed on an object): succeeded with stalled set
-            self._finish_gripper("succeeded", stalled=True)
-
     # --- every physics step ------------------------------------------------------------------
     def on_step(self, now: float):
         """Goals, controller state and speed scaling after the physics step ending at ``now``."""
         if self.arm_goal is not None:
             self._arm_step(now)
-        if self.gripper_goal is not None:
-            self._gripper_step(now)
         if now + 1e-9 >= self.next_state:
             self.next_state += 1.0 / self.param("controller_state_rate")
             self._publish_state(now)

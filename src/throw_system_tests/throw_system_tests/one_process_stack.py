@@ -1,7 +1,7 @@
 """The node suite in one process, for the end-to-end tests of both hardware profiles: sim_node at
-half real time with a 320 x 240 camera, perception_node, policy_node with the analytic controller
-and executor_node, each spun in its own thread (as if in its own process, but for the GIL), plus
-a probe node; and the helpers the tests drive it with."""
+half real time with a 320 x 240 camera and its gripper controller, perception_node, policy_node
+with the analytic controller and executor_node, each spun in its own thread (as if in its own
+process, but for the GIL), plus a probe node; and the helpers the tests drive it with."""
 
 import math
 import os
@@ -35,7 +35,7 @@ START_MARGIN = 0.2
 
 
 def one_process_stack(domain_id: int, executor_overrides: list) -> Iterator[dict]:
-    """The five nodes in this process on ``domain_id``, each spun in its own thread; the
+    """The six nodes in this process on ``domain_id``, each spun in its own thread; the
     executor with ``executor_overrides`` on top of sim time. Yields what the tests use."""
     # Hand the GIL over every 1 ms instead of 5: the executor's clock callback waits less behind
     # the sim's stepping and perception's image processing (the release timing depends on it).
@@ -43,6 +43,7 @@ def one_process_stack(domain_id: int, executor_overrides: list) -> Iterator[dict
     sys.setswitchinterval(0.001)
     from throw_perception.perception_node import PerceptionNode
     from throw_policy.policy_node import PolicyNode
+    from throw_sim.gripper_controller import GripperController
     from throw_sim.sim_node import SimNode
 
     context = rclpy.Context()
@@ -64,6 +65,7 @@ def one_process_stack(domain_id: int, executor_overrides: list) -> Iterator[dict
             Parameter("max_wall_per_tick", value=0.02),
         ],
     )
+    gripper = GripperController(context=context, parameter_overrides=sim_time)
     perception = PerceptionNode(context=context, parameter_overrides=sim_time)
     policy = PolicyNode(
         context=context, parameter_overrides=sim_time + [Parameter("algo", value="analytic")]
@@ -92,8 +94,9 @@ def one_process_stack(domain_id: int, executor_overrides: list) -> Iterator[dict
 
     sim.runner.command_trajectory = recording
     # Each node spins in its own thread, as if in its own process (but for the GIL).
-    nodes = (sim, perception, policy, executor_node, probe)
+    nodes = (sim, gripper, perception, policy, executor_node, probe)
     spinners = [
+        SingleThreadedExecutor(context=context),
         SingleThreadedExecutor(context=context),
         SingleThreadedExecutor(context=context),
         MultiThreadedExecutor(num_threads=2, context=context),
