@@ -29,3 +29,14 @@ profiles:
     basket_speed_scale: [0.8, 1.2]
     depth_noise_std: [0.0, 0.005]     # m: the Xtion's ~1.5 mm at 1 m grows with depth squared
     rgb_noise_std: [0.0, 6.0]         # 0..255 grey levels
+  # The full-stack evaluation as the stack's executor meets it: it measures the gripper latency at
+  # every grasp and stamps the release by it (release deviation p95 3-4 ms, docs/results.md), so
+  # the drawn open latency does not reach the release; the other draws do. The env's model of
+  # what the stack's policy faces (full_stack releases at t_r + the drawn latency, uncorrected).
+  full_stack_calibrated:
+    mass_scale: [0.8, 1.2]
+    friction_scale: [0.7, 1.3]
+    restitution_add: [0.0, 0.2]
+    basket_speed_scale: [0.8, 1.2]
+    depth_noise_std: [0.0, 0.005]
+    rgb_noise_std: [0.0, 6.0]
