@@ -20,3 +20,8 @@ robotiq_gripper_controller:
     # the executor's (config/executor_node.yaml clock_map_recent): sim_node lags its real-time
     # factor under load and then catches up.
     clock_map_recent: 0.25
+    # The process's threads at real-time priority (SCHED_FIFO, as ur_robot_driver's control loop
+    # and the executor's release thread run): a goal is taken in when it arrives, not when the
+    # two shared cores have a turn free. Without the permission: the nice value instead.
+    process_priority: 50
+    process_nice: -10

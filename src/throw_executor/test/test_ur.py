@@ -13,12 +13,12 @@ import pytest
 
 from test_sequence import FakeRobot, decision, run
 from throw_core.reasons import REASONS, Failure
+from throw_core.realtime import raise_thread_priority
 from throw_core.ur_cell import ClockMap, FingerMap, SteadyClockMap
 from throw_executor.ur import (
     FJT_ERRORS,
     LateCommand,
     ReleaseScheduler,
-    raise_thread_priority,
     speed_scaling_failure,
     trajectory_failure,
 )

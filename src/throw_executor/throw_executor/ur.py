@@ -20,13 +20,13 @@ from __future__ import annotations
 
 import gc
 import math
-import os
 import threading
 import time
 from dataclasses import dataclass, field
 from typing import Callable
 
 from throw_core.reasons import Failure
+from throw_core.realtime import raise_thread_priority
 from throw_core.ur_cell import WallMap
 
 # --- FollowJointTrajectory results ------------------------------------------------------------
@@ -99,26 +99,6 @@ def runqueue_wait() -> float:
             return int(f.read().split()[1]) * 1e-9
     except (OSError, IndexError, ValueError):
         return math.nan
-
-
-def raise_thread_priority(priority: int, nice: int) -> str | None:
-    """Give the calling thread the real-time policy SCHED_FIFO at ``priority`` (1-99; 0: skip),
-    else (not permitted: no root, no CAP_SYS_NICE, no rtprio limit) a ``nice`` value (-20..19;
-    0: skip). None when done (or nothing asked), else what could not be done (a warning)."""
-    failed = []
-    if priority > 0:
-        try:
-            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(int(priority)))
-            return None
-        except (OSError, AttributeError, ValueError) as exc:
-            failed.append(f"SCHED_FIFO priority {priority}: {exc}")
-    if nice != 0:
-        try:
-            os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), int(nice))
-            return None if not failed else f"{failed[0]}; nice {nice} instead"
-        except (OSError, AttributeError, ValueError) as exc:
-            failed.append(f"nice {nice}: {exc}")
-    return "; ".join(failed) or None
 
 
 class LateCommand(ValueError):

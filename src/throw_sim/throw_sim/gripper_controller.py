@@ -14,7 +14,9 @@ ticks, ``throw_core.ur_cell.ClockMap``) and hands it to the simulated fingers on
 Why a process: a real gripper's driver takes a goal in within a millisecond, whatever the arm's
 driver is doing. Served from sim_node's thread, a goal waited for the physics tick and for the
 CPU the sim's process was waiting for: the ``ur`` profile's release deviated by p95 53-96 ms
-(results/stack_ur_column, results/stack_render_worker). This process does nothing else.
+(results/stack_ur_column, results/stack_render_worker). This process does nothing else, and its
+threads (the middleware's receive threads too) run at real-time priority where permitted
+(``process_priority``), as a real cell's drivers do.
 """
 
 from __future__ import annotations
@@ -36,6 +38,7 @@ from throw_interfaces.msg import GripperCommand as FingerCommand
 
 from throw_core.config import ConfigError, load_config
 from throw_core.parameters import Spec, declare_all, declare_builtins
+from throw_core.realtime import raise_process_priority
 from throw_core.ros_time import to_seconds, to_time
 from throw_core.ur_cell import GRIPPER_CONTROLLER, ClockMap, FingerMap
 
@@ -52,6 +55,21 @@ SPECS = {
     "goal_tolerance": Spec("m of opening: a goal within this is reached", 1e-5, 0.14),
     "stall_velocity": Spec("m/s: fingers slower than this are not moving", 0.0, 1.0),
     "stall_timeout": Spec("s not moving short of the goal: stalled", 0.0, 10.0),
+    "process_priority": Spec(
+        "SCHED_FIFO priority (1-99) of the process's threads at start, as a real-time driver's; "
+        "0: the normal scheduler",
+        0,
+        99,
+        read_only=True,
+        integer=True,
+    ),
+    "process_nice": Spec(
+        "nice value instead when SCHED_FIFO is not permitted (0: leave)",
+        -20,
+        19,
+        read_only=True,
+        integer=True,
+    ),
     "clock_map_recent": Spec(
         "wall s of the newest /clock ticks the sim-time map's offset comes from (0: all)",
         0.0,
@@ -114,6 +132,9 @@ class GripperController(Node):
             handle_accepted_callback=self._on_accepted,
             callback_group=group,
         )
+        problem = raise_process_priority(param("process_priority"), param("process_nice"))
+        if problem:
+            self.get_logger().warning(f"gripper controller priority: {problem}")
 
     def destroy_node(self):
         """Take the action server down with the node."""

@@ -238,6 +238,7 @@ class SimNode(Node):
                     "trajectories_refused",
                     "gripper_commands",
                     "gripper_commands_refused",
+                    "gripper_commands_late",
                     "episodes",
                     "episodes_refused",
                     "outcomes",
@@ -363,6 +364,14 @@ class SimNode(Node):
             self.get_logger().error(f"gripper command refused: {exc}")
             return
         self.counts["gripper_commands"] += 1
+        late = self.runner.time - (at + self.runner.gripper_latency)
+        if at > 0 and late > 0:  # taken in after it was due: the fingers act that much late
+            self.counts["gripper_commands_late"] += 1
+            self.get_logger().warning(
+                f"gripper command stamped {at:.4f} s taken in at {self.runner.time:.4f} s, "
+                f"{1000 * late:.1f} ms after its latency ({1000 * self.runner.gripper_latency:.0f}"
+                " ms) was up: the fingers act late by that"
+            )
 
     def _on_start_episode(self, request, response):
         try:
