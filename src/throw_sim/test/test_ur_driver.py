@@ -72,7 +72,13 @@ def ros():
             Parameter("start_task", value=1),
         ],
     )
-    controller = GripperController(context=context)
+    controller = GripperController(  # the normal scheduler: this process is the test's
+        context=context,
+        parameter_overrides=[
+            Parameter("process_priority", value=0),
+            Parameter("process_nice", value=0),
+        ],
+    )
     probe = rclpy.create_node("probe", context=context)
     executor = SingleThreadedExecutor(context=context)
     executor.add_node(sim)

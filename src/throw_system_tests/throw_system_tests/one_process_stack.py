@@ -65,7 +65,9 @@ def one_process_stack(domain_id: int, executor_overrides: list) -> Iterator[dict
             Parameter("max_wall_per_tick", value=0.02),
         ],
     )
-    gripper = GripperController(context=context, parameter_overrides=sim_time)
+    # not at real-time priority: that would be every thread of this process, the sim's too
+    in_process = [Parameter("process_priority", value=0), Parameter("process_nice", value=0)]
+    gripper = GripperController(context=context, parameter_overrides=sim_time + in_process)
     perception = PerceptionNode(context=context, parameter_overrides=sim_time)
     policy = PolicyNode(
         context=context, parameter_overrides=sim_time + [Parameter("algo", value="analytic")]
