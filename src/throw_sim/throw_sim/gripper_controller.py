@@ -43,6 +43,7 @@ from throw_core.ros_time import to_seconds, to_time
 from throw_core.ur_cell import GRIPPER_CONTROLLER, ClockMap, FingerMap
 
 from .gripper import GripperGoalMonitor, GripperRules
+from .ur_driver import end_goal
 
 FINGER_COMMAND_TOPIC = "/gripper/command"  # sim_node's simulated fingers (stamped)
 
@@ -202,12 +203,7 @@ class GripperController(Node):
 
     async def _execute(self, handle):
         kind, result = await self._goals.pop(bytes(handle.goal_id.uuid)).future
-        if kind == "succeeded":
-            handle.succeed()
-        elif kind == "canceled" and handle.is_cancel_requested:
-            handle.canceled()
-        else:
-            handle.abort()
+        end_goal(handle, kind)
         return result
 
     # --- the fingers ----------------------------------------------------------------------------

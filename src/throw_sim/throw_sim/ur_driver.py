@@ -68,6 +68,17 @@ def _point(positions, velocities=None, t: float | None = None) -> JointTrajector
     return p
 
 
+def end_goal(handle, kind: str) -> None:
+    """Set an executing goal's terminal status from how it ended: ``succeeded``, ``canceled``
+    (only if a cancel was asked for) or else aborted."""
+    if kind == "succeeded":
+        handle.succeed()
+    elif kind == "canceled" and handle.is_cancel_requested:
+        handle.canceled()
+    else:
+        handle.abort()
+
+
 def _transform(joint, q: float, when) -> TransformStamped:
     """The joint's parent-to-child transform at ``q``, stamped."""
     t = TransformStamped()
@@ -253,12 +264,7 @@ class URDriver:
         goal = self._goals.pop(bytes(handle.goal_id.uuid))
         kind, code, message = await goal.future
         result = FollowJointTrajectory.Result(error_code=code, error_string=message)
-        if kind == "succeeded":
-            handle.succeed()
-        elif kind == "canceled" and handle.is_cancel_requested:
-            handle.canceled()
-        else:
-            handle.abort()
+        end_goal(handle, kind)
         if code != jtc.SUCCESSFUL:
             self.log.warning(f"trajectory goal {jtc.CODE_NAMES[code]}: {message}")
         return result
