@@ -40,7 +40,8 @@ def test_stack_starts_answers_and_stops(tmp_path):
     try:
         stack.start()
         processes = [p for _, p in stack.processes]
-        assert len(processes) == 3
+        names = [name for name, _ in stack.processes]
+        assert names == ["sim_node", "gripper_controller", "perception_node", "policy_node"]
         world = call(node, executor, GetWorldModel, "/world_model")
         assert world is not None
         end = time.monotonic() + 30
