@@ -708,6 +708,26 @@ def test_an_unpredictable_basket_is_waited_for_up_to_predictable_wait():
     assert outcome.reason == "unpredictable_basket" and len(robot.plan_requests) == 1
 
 
+def test_each_refusal_gets_its_own_wait_from_its_first_answer():
+    # seconds of waiting for a predictable basket, then a stale world model (the camera late by a
+    # frame): the stale refusal is asked again for its own transient_wait, not refused at once
+    # (the demo lost 2 of 10 Task 2 throws so)
+    robot = FakeRobot()
+    robot.decisions = (
+        [refusal("unpredictable_basket")] * 12 + [refusal("stale_world_model")] * 2 + [decision()]
+    )
+    outcome, _, _ = run(robot, predictable_wait=7.0, transient_wait=0.5)
+    assert outcome.success and len(robot.plan_requests) == 15, outcome.message
+    assert robot.plan_requests[12] - robot.plan_requests[0] > 0.5  # past transient_wait by then
+    # and a refusal that goes on is still bounded by its own wait
+    robot = FakeRobot()
+    robot.decisions = [refusal("unpredictable_basket")] * 12 + [refusal("stale_world_model")]
+    outcome, _, _ = run(robot, predictable_wait=7.0, transient_wait=0.5)
+    assert outcome.reason == "stale_world_model", outcome.message
+    stale = robot.plan_requests[12:]
+    assert 0.5 - 0.2 < stale[-1] - stale[0] < 0.5 + 0.2
+
+
 def test_a_transient_refusal_beyond_transient_wait_fails_with_its_code():
     robot = FakeRobot()
     robot.decisions = [refusal("basket_not_tracked")]

@@ -850,9 +850,10 @@ class ThrowSequence:
     async def _decide(self, goal: Goal) -> tuple[Decision, float, float, float]:
         """Ask the policy; a refusal time may lift (RETRIED_BY: a transient one for
         ``transient_wait``, a basket outside the envelope for ``envelope_wait`` s) is asked again
-        every ``decision_retry_wait``. Returns (plan, request time, answer time, wall seconds of
-        the call)."""
-        first = self.robot.now()
+        every ``decision_retry_wait``. Each code's time runs from its first answer: a stale world
+        model after seconds of waiting for a predictable basket gets its own ``transient_wait``.
+        Returns (plan, request time, answer time, wall seconds of the call)."""
+        first: dict[str, float] = {}  # reason code -> when the policy first answered it
         while True:
             t_request, wall = self.robot.now(), self.wall_clock()
             plan = await self.robot.plan_throw(
@@ -862,7 +863,8 @@ class ThrowSequence:
             if plan.success:
                 return plan, t_request, t_answer, wall
             wait = RETRIED_BY.get(plan.reason)
-            if wait is None or t_answer - first >= self.param(wait):
+            since = first.setdefault(plan.reason, t_request)
+            if wait is None or t_answer - since >= self.param(wait):
                 break
             self.log("info", f"policy refused ({plan.message}): asking again")
             await self._sleep(self.param("decision_retry_wait"))
