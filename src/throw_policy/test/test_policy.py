@@ -156,6 +156,37 @@ def test_missing_or_misshapen_models_are_refused(tmp_path, cfg_kernel):
         load_controller("sac", cfg, kernel, tmp_path / "wrong")
 
 
+def test_sac_robust_goes_on_from_a_trained_sac_with_the_stack_randomisation(tmp_path):
+    """sac_robust: a 19-D SAC that starts from another SAC's model (here a straight Task 2
+    smoke run) and trains on with its default randomisation, the full stack's training twin."""
+    source = tmp_path / "sac_task2"
+    first = train("sac", 2, 120, 0, source, 1, progress_bar=False, overrides=SMOKE)
+    out = tmp_path / "sac_robust_task2"
+    card = train(
+        "sac_robust", 2, 180, 1, out, 1, progress_bar=False, overrides=SMOKE, init_from=source
+    )
+    assert card["algorithm"] == "sac_robust" and card["randomization"] == "stack"
+    assert card["basket_motion"] == "straight" and card["state_size"] == 19
+    assert card["throws_trained"] == 180
+    assert card["init_from"] == {
+        "model": source.name,
+        "model_sha256": first["model_sha256"],
+        "task": 2,
+    }
+    # the randomisation is not part of the env hash: the straight basket's, as sac's
+    assert card["env_config_hash"] == env_hash_for("sac_robust") == config_hash(load_config())
+    cfg = load_config()
+    env = ThrowEnv(task=2, cfg=cfg)
+    try:
+        controller = load_controller("sac_robust", cfg, env.kernel, out)
+        assert controller.name == "sac_robust" and not controller.object_aware
+        obs, _ = env.reset(seed=3)
+        action = controller.act(obs)
+        assert action.shape == (4,) and np.all(np.abs(action) <= 1)
+    finally:
+        env.close()
+
+
 @pytest.fixture(scope="module")
 def cfg_kernel():
     cfg = load_config()

@@ -26,6 +26,7 @@ LEARNED = (
     "sac_objects_distilled",
     "sac_objects_select",
     "sac_motion",
+    "sac_robust",
 )
 ALGOS = LEARNED + ("analytic",)
 SB3_CLASS = {
@@ -39,10 +40,14 @@ SB3_CLASS = {
     "sac_objects_distilled": SAC,
     "sac_objects_select": SAC,
     "sac_motion": SAC,
+    "sac_robust": SAC,
 }
 # sac_dr: SAC trained with the "objects" domain randomisation (config/randomization.yaml);
 # sac_objects: SAC on the object-aware state, trained with what the full stack varies ("stack").
-DEFAULT_RANDOMIZATION = {"sac_dr": "objects", "sac_objects": "stack"}
+# sac_robust: SAC on the paper's state, warm-started from a trained Task 2 policy (--init-from)
+# and trained on with the "stack" randomisation, the training twin of the full-stack evaluation's
+# full_stack (issue 13: a straight-basket policy that holds up under that randomisation).
+DEFAULT_RANDOMIZATION = {"sac_dr": "objects", "sac_objects": "stack", "sac_robust": "stack"}
 # sac_objects_distilled: sac_objects' actor regressed on the throws a search found where it
 # missed (throw_policy.distill); made by distill, not train.
 # the object-aware state (throw_core.state.OBJECT_AWARE_STATE_SIZE); the others read the paper's

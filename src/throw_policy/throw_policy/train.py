@@ -359,11 +359,22 @@ def main(argv=None) -> int:
     parser.add_argument(
         "--algo",
         required=True,
-        choices=("sac", "sac_dr", "ddpg", "residual", "multitask", "sac_objects", "sac_motion"),
+        choices=(
+            "sac",
+            "sac_dr",
+            "ddpg",
+            "residual",
+            "multitask",
+            "sac_objects",
+            "sac_motion",
+            "sac_robust",
+        ),
         help="multitask = SAC on --task all (one policy for Tasks 1-3); "
         "sac_dr = SAC with the 'objects' randomisation; sac_objects = SAC on the object-aware "
         "state (default objects procedural+seen, randomisation stack); sac_motion = SAC on the "
-        "paper's state with the basket motion models (default --basket-motion mixed)",
+        "paper's state with the basket motion models (default --basket-motion mixed); "
+        "sac_robust = SAC on the paper's state with the 'stack' randomisation, meant to go on "
+        "from a trained policy (--init-from)",
     )
     parser.add_argument(
         "--randomization", help="domain randomisation profile (config/randomization.yaml)"
