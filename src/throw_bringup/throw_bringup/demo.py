@@ -33,7 +33,7 @@ from rclpy.executors import SingleThreadedExecutor
 
 from throw_core.config import ConfigError, load_config, object_set_argument, select_objects
 
-from .bag_recorder import start_recorder, stop_recorder
+from .bag_recorder import start_recorder, stop_recorder, wait_subscribed
 from .bringup import Stack
 from .commander import ThrowCommander
 
@@ -130,6 +130,8 @@ def main(argv=None) -> int:
         if args.bag:
             log_dir = Path.cwd() / "log" / "stack"
             recorder = start_recorder(Path(args.bag), log_dir, stack.env if stack else None)
+            if not wait_subscribed(log_dir / "bag_record.log"):
+                print("demo: the recorder has not subscribed to the camera yet; throwing anyway")
         commander = ThrowCommander(node, executor)
         # the straight basket sets off as the arm aims (sim: on_trigger); the others move already
         commander.trigger_basket = args.basket_motion == "straight"
