@@ -9,7 +9,9 @@ executor_node:
     #        /scaled_joint_trajectory_controller/follow_joint_trajectory, GripperCommand goals to
     #        /robotiq_gripper_controller/gripper_cmd (the release goal sent by this node at the
     #        moment, on its own thread), /speed_scaling_state_broadcaster/speed_scaling.
-    # sim stays the default until the ur path is measured end to end.
+    # Measured end to end: the U-R column lands 94 / 85 / 90 under ur, release p95 5.0 ms
+    # (results/stack_ur_gripper_process), 93 / 81 / 92 under sim. sim stays the default for now:
+    # the sim-profile tests, the fault runs and the soak are written against it.
     hardware: sim
     # The finger joints of /joint_states: opening between the pads (m) = finger_opening_offset +
     # finger_opening_scale x the sum of their positions, and a GripperCommand goal's position (ur)
