@@ -37,20 +37,27 @@ def start_recorder(bag: Path, log_dir: Path, env: dict | None = None) -> subproc
 
 
 def wait_subscribed(
-    log: Path, topics=IMAGE_TOPICS, timeout: float = 30.0, settle: float = 1.0, poll: float = 0.2
+    log: Path,
+    topics=IMAGE_TOPICS,
+    timeout: float = 30.0,
+    settle: float = 1.0,
+    poll: float = 0.2,
+    clock=time.monotonic,
+    sleep=time.sleep,
 ) -> bool:
     """Wait until the recorder's log (its newest start in ``log``) says it subscribed to every
-    one of ``topics``, then ``settle`` s more; False after ``timeout`` s. The recorder's start
-    (discovery, a subscription per topic) takes the CPU for a few seconds: a throw sent meanwhile
-    met a world model 0.3 s old, over the policy's limit, in the demo's first throw."""
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
+    one of ``topics``, then ``settle`` s more; False after ``timeout`` s (of ``clock``; ``sleep``
+    waits on it). The recorder's start (discovery, a subscription per topic) takes the CPU for a
+    few seconds: a throw sent meanwhile met a world model 0.3 s old, over the policy's limit, in
+    the demo's first throw."""
+    end = clock() + timeout
+    while clock() < end:
         text = log.read_text() if log.is_file() else ""
         newest = text.rsplit("=== ", 1)[-1]
         if all(f"Subscribed to topic '{t}'" in newest for t in topics):
-            time.sleep(settle)
+            sleep(settle)
             return True
-        time.sleep(poll)
+        sleep(poll)
     return False
 
 
