@@ -47,6 +47,24 @@ class FingerMap:
         total = sum(float(positions[list(names).index(j)]) for j in self.joints)
         return self.offset + self.scale * total
 
+    def state(
+        self,
+        names: Sequence[str],
+        positions: Sequence[float],
+        velocities: Sequence[float],
+        efforts: Sequence[float],
+    ) -> tuple[float, float, float] | None:
+        """(opening m, its rate m/s, the fingers' mean |effort|) from one joint state; rate and
+        effort 0 where the message has none; None without the finger joints."""
+        opening = self.opening(names, positions)
+        if opening is None:
+            return None
+        index = [list(names).index(j) for j in self.joints]
+        n = len(names)
+        rate = self.scale * sum(velocities[i] for i in index) if len(velocities) == n else 0.0
+        effort = sum(abs(efforts[i]) for i in index) / len(index) if len(efforts) == n else 0.0
+        return opening, float(rate), float(effort)
+
     def command_position(self, opening: float) -> float:
         """The GripperCommand position that asks for ``opening`` m between the pads."""
         return (opening - self.offset) / self.scale

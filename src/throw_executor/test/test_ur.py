@@ -413,6 +413,11 @@ def test_the_finger_map_reads_the_sim_and_a_2f_140():
     assert sim.opening(names, [0.3, 0.03, 0.033]) == pytest.approx(0.063)
     assert sim.command_position(0.14) == pytest.approx(0.14)
     assert sim.opening(["shoulder_pan_joint"], [0.3]) is None
+    # with the rates and efforts (the gripper controller's feedback): sums and a mean of |effort|
+    state = sim.state(names, [0.3, 0.03, 0.033], [1.0, -0.1, -0.15], [5.0, -20.0, 30.0])
+    assert state == pytest.approx((0.063, -0.25, 25.0))
+    assert sim.state(names, [0.3, 0.03, 0.033], [], []) == pytest.approx((0.063, 0.0, 0.0))
+    assert sim.state(["shoulder_pan_joint"], [0.3], [0.0], [0.0]) is None
     robotiq = FingerMap(("finger_joint",), 0.14, -0.14 / 0.695)
     assert robotiq.opening(["finger_joint"], [0.0]) == pytest.approx(0.14)
     assert robotiq.opening(["finger_joint"], [0.695]) == pytest.approx(0.0)

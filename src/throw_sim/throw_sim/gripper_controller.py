@@ -208,21 +208,10 @@ class GripperController(Node):
 
     # --- the fingers ----------------------------------------------------------------------------
     def _on_joint_state(self, msg: JointState):
-        opening = self.fingers.opening(msg.name, msg.position)
-        if opening is None:
+        state = self.fingers.state(msg.name, msg.position, msg.velocity, msg.effort)
+        if state is None:
             return
-        names = list(msg.name)
-        index = [names.index(j) for j in self.fingers.joints]
-        rate = (
-            self.fingers.scale * sum(msg.velocity[i] for i in index)
-            if len(msg.velocity) == len(names)
-            else 0.0
-        )
-        effort = (
-            sum(abs(msg.effort[i]) for i in index) / len(index)
-            if len(msg.effort) == len(names)
-            else 0.0
-        )
+        opening, rate, effort = state
         now = to_seconds(msg.header.stamp)
         self.state = (now, opening, rate, effort)
         goal = self.goal
