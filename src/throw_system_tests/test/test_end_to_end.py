@@ -23,6 +23,7 @@ from throw_system_tests.one_process_stack import (
     START_MARGIN,
     WALL_TIMEOUT,
     assert_arm_still_and_object_held,
+    describe_world,
     goal_until_aiming,
     in_sim,
     one_process_stack,
@@ -75,7 +76,7 @@ def test_a_generated_object_perception_does_not_know_is_picked_and_thrown(stack)
         basket_position=(1.2, 0.1),
     )
     assert wait_for(lambda: scene_seen(stack, "unknown"), SCENE_TIMEOUT), (
-        "perception never saw the box, unknown, on the table"
+        f"perception never saw the box, unknown, on the table: {describe_world(stack)}"
     )
     stack["outcomes"].clear()
     phases = []
@@ -91,8 +92,8 @@ def test_a_generated_object_perception_does_not_know_is_picked_and_thrown(stack)
 
 def _throw_into_a_static_basket(stack, sim, node):
     start_episode(stack, task=1, object_name="coke_can", seed=2, basket_position=(1.2, 0.1))
-    scene = wait_for(lambda: scene_seen(stack), SCENE_TIMEOUT)
-    assert scene, "perception never saw the basket and the can"
+    scene = wait_for(lambda: scene_seen(stack, "coke_can"), SCENE_TIMEOUT)
+    assert scene, f"perception never saw the basket and the can: {describe_world(stack)}"
     stack["outcomes"].clear()
     stack["received"].clear()
     phases = []

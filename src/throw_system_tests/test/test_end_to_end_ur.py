@@ -23,6 +23,7 @@ from throw_system_tests.one_process_stack import (
     START_MARGIN,
     WALL_TIMEOUT,
     assert_arm_still_and_object_held,
+    describe_world,
     goal_until_aiming,
     one_process_stack,
     result_of,
@@ -67,8 +68,8 @@ def test_one_throw_lands_in_a_static_basket(stack):
 
 def _throw_into_a_static_basket(stack, sim, node):
     start_episode(stack, task=1, object_name="coke_can", seed=2, basket_position=(1.2, 0.1))
-    scene = wait_for(lambda: scene_seen(stack), SCENE_TIMEOUT)
-    assert scene, "perception never saw the basket and the can"
+    scene = wait_for(lambda: scene_seen(stack, "coke_can"), SCENE_TIMEOUT)
+    assert scene, f"perception never saw the basket and the can: {describe_world(stack)}"
     stack["outcomes"].clear()
     phases = []
     wall = time.monotonic()

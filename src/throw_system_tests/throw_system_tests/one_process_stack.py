@@ -174,18 +174,37 @@ def world_model(stack):
     return future.result()
 
 
-REACH = 0.85  # m from the base: an object on the table's pick area, not one in the basket
+# m (xy) from where the sim placed the object: perception's box centre, not the body's origin
+PLACED_TOLERANCE = 0.05
 
 
 def scene_seen(stack, label: str | None = None):
-    """The basket and an object on the table (``label``'s, if given) are both tracked now. An
-    earlier throw's object may still be tracked in the basket, out of reach: it does not count."""
+    """The basket is tracked, and so is an object (``label``, if given) where the sim placed this
+    episode's object. Not any object: an earlier throw's object may still be tracked in the
+    basket, and on a loaded machine the first world model after a new scene can still carry
+    tracks of the arm seen moving before it (``unknown``, tracked on a frame taken before the
+    scene was laid out; a CI run sent its goal on one and the executor rightly found nothing
+    graspable)."""
+    placed = stack["sim"].runner.placed_pose
+    if placed is None:
+        return False
     response = world_model(stack)
     return response.basket_tracked and any(
         o.label not in ("basket", "obstacle")
         and (label is None or o.label == label)
         and o.tracked
-        and math.hypot(o.pose.position.x, o.pose.position.y) < REACH
+        and math.hypot(o.pose.position.x - placed[0][0], o.pose.position.y - placed[0][1])
+        < PLACED_TOLERANCE
+        for o in response.objects
+    )
+
+
+def describe_world(stack) -> str:
+    """The world model in one line, for a failed wait's message."""
+    response = world_model(stack)
+    return f"basket tracked {response.basket_tracked}; " + "; ".join(
+        f"{o.label} {o.id} {'tracked' if o.tracked else 'lost'} at "
+        f"({o.pose.position.x:.2f}, {o.pose.position.y:.2f}, {o.pose.position.z:.2f})"
         for o in response.objects
     )
 
@@ -215,7 +234,7 @@ def goal_until_aiming(stack, seed, basket_position):
     start_episode(
         stack, task=1, object_name="coke_can", seed=seed, basket_position=basket_position
     )
-    assert wait_for(lambda: scene_seen(stack), 30.0)
+    assert wait_for(lambda: scene_seen(stack, "coke_can"), SCENE_TIMEOUT), describe_world(stack)
     phases = []
     handle = send_goal(stack, phases, object_id=0, target_id=0)
     assert wait_for(lambda: "aiming" in phases, WALL_TIMEOUT), phases
