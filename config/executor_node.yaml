@@ -3,16 +3,18 @@ executor_node:
   ros__parameters:
     use_sim_time: true            # every wait, the release and the trajectory stamps run on /clock
     # Which robot interfaces the executor speaks (read-only: fixed at start).
-    #   sim: this project's simulator topics: /arm/joint_trajectory and /gripper/command, whose
-    #        stamp the sim's gripper acts on (only the sim offers a future-stamped gripper command).
     #   ur:  only what a real UR5e + Robotiq cell offers: FollowJointTrajectory goals to
     #        /scaled_joint_trajectory_controller/follow_joint_trajectory, GripperCommand goals to
     #        /robotiq_gripper_controller/gripper_cmd (the release goal sent by this node at the
     #        moment, on its own thread), /speed_scaling_state_broadcaster/speed_scaling.
+    #        sim_node and its gripper controller answer them as the drivers do, so what is tested
+    #        here is what would drive a real cell.
+    #   sim: this project's simulator topics: /arm/joint_trajectory and /gripper/command, whose
+    #        stamp the sim's gripper acts on (only the sim offers a future-stamped gripper
+    #        command); kept for comparison and for the runs recorded under it.
     # Measured end to end: the U-R column lands 94 / 85 / 90 under ur, release p95 5.0 ms
-    # (results/stack_ur_gripper_process), 93 / 81 / 92 under sim. sim stays the default for now:
-    # the sim-profile tests, the fault runs and the soak are written against it.
-    hardware: sim
+    # (results/stack_ur_gripper_process), 93 / 81 / 92 under sim (results/stack_cycle_soonest).
+    hardware: ur
     # The finger joints of /joint_states: opening between the pads (m) = finger_opening_offset +
     # finger_opening_scale x the sum of their positions, and a GripperCommand goal's position (ur)
     # is that sum. The sim: two prismatic joints, half the opening each. A real 2F-140 under

@@ -72,7 +72,9 @@ from rclpy.executors import SingleThreadedExecutor
 from throw_core import reasons
 from throw_core.basket_motion import MOTIONS, HandMotion
 from throw_core.config import ConfigError, load_config, object_set_argument, select_objects
+from throw_core.parameters import node_defaults
 from throw_core.ros_time import to_seconds
+from throw_executor.executor_node import SPECS as EXECUTOR_SPECS
 from throw_sim.world import basket_travel
 
 from .bringup import Stack
@@ -539,9 +541,12 @@ def parse_args(argv=None, settings: dict | None = None):
     parser.add_argument(
         "--hardware",
         choices=("sim", "ur"),
-        default="sim",
-        help="the executor's hardware profile: sim (stamped gripper command) or ur (the UR "
-        "driver's and the gripper controller's actions only, the release timed by the executor)",
+        # the executor's own default (config/executor_node.yaml), so the evaluation runs what a
+        # user's bringup runs
+        default=node_defaults("executor_node", EXECUTOR_SPECS)["hardware"],
+        help="the executor's hardware profile: ur (the UR driver's and the gripper controller's "
+        "actions only, the release timed by the executor) or sim (stamped gripper command); "
+        "default: config/executor_node.yaml's",
     )
     parser.add_argument(
         "--no-latency-calibration",

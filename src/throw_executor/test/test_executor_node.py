@@ -45,6 +45,8 @@ def wired():
     node = ExecutorNode(
         context=context,
         parameter_overrides=[
+            # the sim profile's topics, which this fake sim answers (test_ur_robot.py: ur's)
+            Parameter("hardware", value="sim"),
             Parameter("use_sim_time", value=True),
             Parameter("service_timeout", value=1.0),
         ],
@@ -129,11 +131,9 @@ def test_the_declared_parameters_are_the_yaml_defaults_and_bad_values_are_refuse
     node = wired["node"]
     defaults = node_defaults("executor_node", SPECS)
     assert set(defaults) == set(SPECS)
+    overridden = {"service_timeout": 1.0, "hardware": "sim"}  # by the fixture
     for name, value in defaults.items():
-        if name == "service_timeout":
-            continue  # overridden by the fixture
-        assert node.get_parameter(name).value == value, name
-    assert node.get_parameter("service_timeout").value == 1.0
+        assert node.get_parameter(name).value == overridden.get(name, value), name
     # outside its range: refused with the reason, the value kept
     answer = node.set_parameters([Parameter("start_margin", value=0.9)])[0]
     assert not answer.successful and "start_margin" in answer.reason
