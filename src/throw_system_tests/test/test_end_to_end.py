@@ -1,13 +1,13 @@
-"""The node suite end to end, all in one process on its own domain: sim_node (half real time,
-320 x 240 camera), perception_node, the real policy_node with the analytic controller, and
-executor_node under ``hardware: sim`` (the sim's stamped gripper command; the default ur profile
-is test_end_to_end_ur.py's). One /throw_object goal picks the coke can and throws it into a
-static basket at (1.2, 0.1); the sim's ground truth (/sim/throw_outcome) must say it landed, and what the
+"""The node suite end to end, all in one process on its own domain: sim_node (half real time, 320 x
+240 camera), perception_node, the real policy_node with the analytic controller, and executor_node
+under ``hardware: sim`` (the sim's stamped gripper command; the default ur profile is
+test_end_to_end_ur.py's). One /throw_object goal picks the coke can and throws it into a static
+basket at (1.2, 0.1); the sim's ground truth (/sim/throw_outcome) must say it landed, and what the
 executor measured of the can (perceived size, grasp width, held mass from the wrist F/T: the
-object-aware policy's features) must match the sim's truth. Also: a goal with
-nothing to pick is refused with its reason code, a cancelled goal (and a protective stop) stops
-the arm with the object still in the hand, and the next goal throws it without a pick. (Moved from
-throw_executor's test_executor_node.py, which now tests the executor's ROS wiring alone.)"""
+object-aware policy's features) must match the sim's truth. Also: a goal with nothing to pick is
+refused with its reason code, a cancelled goal (and a protective stop) stops the arm with the
+object still in the hand, and the next goal throws it without a pick. (Moved from throw_executor's
+test_executor_node.py, which now tests the executor's ROS wiring alone.)"""
 
 import os
 import time
