@@ -16,6 +16,15 @@ rule:
   min_age: 0.3            # s steady before the velocity is trusted (9 samples: ~1 cm/s)
   early_max: 0.6          # s: "early in a cruise" (hand: every cruise lasts 0.6 s at least)
   early_after: 1          # completed moving cruises seen before "early" throws (0: the first after a start)
+  # s: "early" throws only when the landing is at most this far ahead (the env's 1.2 s at decision
+  # lead 0; the stack's ~2.3 s outlasts many a cruise and every run of a fast to-and-fro basket)
+  early_horizon_max: 1.3
+  # a basket moving (or manoeuvring) within confined_span m per axis for confined_window s: aimed
+  # at where it stays, at rest (a to-and-fro path shortened to a few cm; basket radius 0.14 m)
+  confined_window: 3.0    # s: a basket going one way at 0.02 m/s (standing) or more leaves the span
+  confined_span: 0.06     # m
+  # runs shorter than the horizon: throw early in one (true) or wait for the path (false)
+  periodic_early: false
   steady_age: 3.0         # s steady: longer than any hand cruise, taken as a straight basket
   stand_speed: 0.02       # m/s: slower is standing
   period_tolerance: 0.15  # share two completed cruises may differ by and count as a fixed run

@@ -6,7 +6,13 @@ import numpy as np
 import pytest
 
 from throw_core.basket_motion import basket_travel
-from throw_core.basket_wait import BasketWatch, decide, effective_target, load_wait_settings
+from throw_core.basket_wait import (
+    BasketWatch,
+    Cruise,
+    decide,
+    effective_target,
+    load_wait_settings,
+)
 
 RATE = 30.0
 NOISE = 0.003  # m per axis: perception's basket
@@ -26,8 +32,17 @@ def watch_track(settings, track, until, seed=0, start=0.0):
     return watch
 
 
+def confined_of(settings, watch):
+    rule = settings["rule"]
+    return watch.confined(rule["confined_window"], rule["confined_span"])
+
+
 def answer(settings, watch, horizon=1.2, waited=0.0):
-    return decide(watch.cruise(), horizon, waited, settings, watch.to_and_fro())
+    """The rule's answer as the policy node and the env ask it: the path and where a confined
+    basket stays, both from the watch."""
+    return decide(
+        watch.cruise(), horizon, waited, settings, watch.to_and_fro(), confined_of(settings, watch)
+    )
 
 
 def straight(t):
@@ -112,6 +127,68 @@ def test_a_basket_going_to_and_fro_is_predicted_through_its_reversals(settings):
     start, velocity = effective_target(path, 8.0, 1.0)
     assert np.linalg.norm(start - to_and_fro(8.0)) < 0.025
     assert np.linalg.norm(start + velocity * 1.0 - to_and_fro(9.0)) < 0.025
+
+
+def test_a_basket_going_to_and_fro_over_a_few_cm_is_aimed_at_where_it_stays(settings):
+    # a to-and-fro path shortened to +-2 cm (sample_episode keeps the basket in the envelope):
+    # at 0.15 m/s it turns every 0.27 s, no cruise lasts; the mean of the last 3 s is where it is
+    def jitter(t):
+        return to_and_fro(t, speed=0.15, half=0.02)
+
+    window = settings["rule"]["confined_window"]
+    early = watch_track(settings, jitter, window - 0.2)  # watched too briefly to tell
+    assert confined_of(settings, early) is None
+    watch = watch_track(settings, jitter, 5.0)
+    centre = confined_of(settings, watch)
+    truth = np.mean([jitter(t) for t in np.arange(5.0 - window, 5.0, 0.01)], axis=0)
+    assert centre is not None and np.linalg.norm(centre - truth) < 0.005
+    d = answer(settings, watch, horizon=2.3)
+    assert d.throw and d.code == "confined"
+
+
+def test_a_basket_going_one_way_or_standing_is_not_taken_as_confined(settings):
+    going = watch_track(settings, straight, 5.0)
+    assert confined_of(settings, going) is None
+    assert answer(settings, going).code == "steady"
+    slow = watch_track(settings, lambda t: np.array([1.0, 0.0]) + np.array([0.03, 0.0]) * t, 5.0)
+    assert confined_of(settings, slow) is None  # 9 cm in 3 s: over the 6 cm span
+    # standing: within the span, but a basket at rest is the static rule's (its own target)
+    standing = watch_track(settings, lambda t: np.array([1.2, 0.1]), 5.0)
+    assert confined_of(settings, standing) is not None
+    assert answer(settings, standing).code == "static"
+
+
+def test_early_throws_only_when_the_landing_is_near_and_short_runs_are_waited_out(settings):
+    rule = settings["rule"]
+    # young in a cruise after one completed moving cruise: early for the env's horizon only
+    cruise = Cruise(
+        now=10.0,
+        start=9.7,
+        velocity=np.array([0.2, 0.0]),
+        previous=(1.4, 0.9),
+        manoeuvres=2,
+        observed=10.0,
+        previous_speeds=(0.0, 0.15),
+    )
+    near = decide(cruise, rule["early_horizon_max"], 0.0, settings)
+    assert near.throw and near.code == "early"
+    far = decide(cruise, rule["early_horizon_max"] + 1.0, 0.0, settings)
+    assert not far.throw and far.code == "late"
+    # runs of 2 s, shorter than a 2.5 s horizon: wait for the path (periodic_early false)
+    periodic = Cruise(
+        now=10.0,
+        start=9.6,
+        velocity=np.array([0.2, 0.0]),
+        previous=(2.0, 2.0),
+        manoeuvres=2,
+        observed=10.0,
+        previous_speeds=(0.2, 0.2),
+    )
+    d = decide(periodic, 2.5, 0.0, settings)
+    assert not d.throw and d.code == "turns_soon"
+    old_rule = copy.deepcopy(settings)
+    old_rule["rule"]["periodic_early"] = True
+    assert decide(periodic, 2.5, 0.0, old_rule).code == "periodic_early"
 
 
 def test_the_wait_is_bounded(settings):

@@ -101,6 +101,8 @@ class BasketWatch:
         self.breaks: deque[float] = deque()
         self.cruises: deque[tuple[float, float]] = deque()  # (start, end) of completed ones
         self.lines: deque[Line] = deque()  # their fitted lines, the same order
+        # every position of the last ``memory`` s (t, xy), stretches or not: ``confined``
+        self.history: deque[tuple[float, np.ndarray]] = deque()
         self._velocity = np.zeros(2)
 
     def observe(self, t: float, xy: Sequence[float] | np.ndarray) -> None:
@@ -119,6 +121,9 @@ class BasketWatch:
             self.first = t
         self.t.append(t)
         self.xy.append(p)
+        self.history.append((t, p))
+        while self.history[0][0] < t - self.memory:
+            self.history.popleft()
         self._check_break()
         while self.breaks and self.breaks[0] < t - self.memory:
             self.breaks.popleft()
@@ -164,6 +169,22 @@ class BasketWatch:
         if len(self.t) < 2:
             return None
         return fit_line(self.t, self.xy)
+
+    def confined(self, window: float, span: float) -> np.ndarray | None:
+        """Where the basket is when it has stayed within ``span`` m (per axis, max - min) for the
+        last ``window`` s: the mean of those positions (x, y). None when it has been watched
+        for less than ``window`` s or went further. A basket pushed to and fro over a path
+        shortened to a few cm turns every few tenths of a second, too often for any cruise or
+        path to be seen; it is best aimed at where it stays, as if at rest."""
+        if self.first is None or not self.history:
+            return None
+        last = self.history[-1][0]
+        if last - self.first < window:
+            return None
+        recent = np.array([p for t, p in self.history if t >= last - window])
+        if len(recent) < 2 or float((recent.max(axis=0) - recent.min(axis=0)).max()) > span:
+            return None
+        return recent.mean(axis=0)
 
     def to_and_fro(self, tolerance: float = 0.15, parallel: float = 0.95) -> "ToAndFro | None":
         """The basket's path when it is seen going to and fro: its two completed cruises before
@@ -303,6 +324,7 @@ def decide(
     waited: float,
     settings: dict,
     path: ToAndFro | None = None,
+    confined: np.ndarray | None = None,
 ) -> Decision:
     """Throw now, or wait for a more predictable moment (see the module text).
 
@@ -312,6 +334,8 @@ def decide(
     - waited ``wait_max`` or more: throw (``at_bound: throw``) or refuse (``refuse``);
     - its to-and-fro ``path`` is known (BasketWatch.to_and_fro): throw (the prediction follows it
       through its reversals: effective_target);
+    - ``confined`` (BasketWatch.confined: it stays within a few cm) while moving or manoeuvring:
+      throw, aimed at where it stays, at rest (the caller's target; ``confined``);
     - not observed for ``min_observed`` s, or in a stretch younger than ``min_age`` (it is
       manoeuvring, or the fit has too few samples): wait;
     - standing (slower than ``stand_speed``) and never seen to move: throw (a static basket);
@@ -343,6 +367,13 @@ def decide(
     if cruise is None or cruise.observed < float(r["min_observed"]):
         return Decision(False, "unseen", "the basket has not been watched long enough")
     age, speed = cruise.age, cruise.speed
+    if confined is not None and (age < float(r["min_age"]) or speed >= float(r["stand_speed"])):
+        return Decision(
+            True,
+            "confined",
+            f"the basket moves within {float(r['confined_span']):.2f} m of "
+            f"({confined[0]:.2f}, {confined[1]:.2f}): aimed there, at rest",
+        )
     if age < float(r["min_age"]):
         return Decision(
             False,
@@ -368,7 +399,7 @@ def decide(
         remaining = run - age
         if remaining >= horizon:
             return Decision(True, "periodic", f"runs of {run:.2f} s: {remaining:.2f} s left")
-        if run < horizon and early:
+        if run < horizon and early and bool(r["periodic_early"]):
             return Decision(True, "periodic_early", f"runs of {run:.2f} s, thrown early in one")
         return Decision(
             False,
@@ -379,7 +410,11 @@ def decide(
     if age >= float(r["steady_age"]) or cruise.manoeuvres == 0:
         return Decision(True, "steady", f"steady for {age:.2f} s")
     moving_before = sum(v >= stand for v in cruise.previous_speeds)
-    if early and moving_before >= int(r["early_after"]):
+    if (
+        early
+        and moving_before >= int(r["early_after"])
+        and horizon <= float(r["early_horizon_max"])
+    ):
         return Decision(True, "early", f"early in a cruise ({age:.2f} s steady)")
     return Decision(
         False,

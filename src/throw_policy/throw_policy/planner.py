@@ -267,11 +267,14 @@ class ThrowPlanner:
         wait = None
         if self.watch is not None and wanted == world.basket_id:
             self.observe(world)
-            wait, path = self.check_wait(now, goal)
+            wait, path, confined = self.check_wait(now, goal)
             if path is not None:
                 xy, vxy = effective_target(path, kernel_start, self.aim_lead(goal))
                 goal = np.array([xy[0], xy[1], goal[2]])
                 velocity = np.array([vxy[0], vxy[1], 0.0])
+            elif confined is not None:  # where the basket stays, at rest
+                goal = np.array([confined[0], confined[1], goal[2]])
+                velocity = np.zeros(3)
         if not self.in_envelope(goal[:2], velocity[:2]):
             raise Refusal(
                 "outside_envelope",
@@ -310,18 +313,23 @@ class ThrowPlanner:
         return release + self.kernel.nominal_flight_time(math.hypot(goal[0], goal[1]))
 
     def check_wait(self, now: float, goal):
-        """The wait rule's answer for a decision at ``now`` (its code) and the to-and-fro path
-        seen (or None); raises Refusal unpredictable_basket when it says wait."""
-        path = self.watch.to_and_fro(float(self.wait_settings["rule"]["period_tolerance"]))
+        """The wait rule's answer for a decision at ``now`` (its code), the to-and-fro path seen
+        (or None) and, when it threw for a basket confined to a few cm, where it stays (or
+        None); raises Refusal unpredictable_basket when it says wait."""
+        rule = self.wait_settings["rule"]
+        path = self.watch.to_and_fro(float(rule["period_tolerance"]))
+        confined = self.watch.confined(
+            float(rule["confined_window"]), float(rule["confined_span"])
+        )
         horizon = self.lead_time + self.aim_lead(goal)
         waited = self.wait_clock.waited(now)
-        decision = decide(self.watch.cruise(), horizon, waited, self.wait_settings, path)
+        decision = decide(self.watch.cruise(), horizon, waited, self.wait_settings, path, confined)
         if not decision.throw:
             raise Refusal(
                 "unpredictable_basket", f"waiting for a predictable moment: {decision.why}"
             )
         self.wait_clock.last = None  # thrown: the next request is a new throw's
-        return decision.code, path
+        return decision.code, path, (confined if decision.code == "confined" else None)
 
     def check_predictable(self, basket: TrackView, goal, to_release: float) -> float | None:
         """The landing_sigma of the basket's track from the world model's stamp to the landing

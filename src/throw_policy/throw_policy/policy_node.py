@@ -221,9 +221,14 @@ class PolicyNode(Node):
             return self._refuse(response, exc)
         p = plan.params
         response.success = True
-        response.message = f"kernel start at {plan.kernel_start:.3f} s" + (
-            " (tau lengthened)" if p.tau_lengthened else ""
+        response.message = (
+            f"kernel start at {plan.kernel_start:.3f} s"
+            + (" (tau lengthened)" if p.tau_lengthened else "")
+            # which of the wait's rules let it throw (throw_core.basket_wait.decide's codes)
+            + (f"; basket_wait: {plan.wait}" if plan.wait else "")
         )
+        if plan.wait:  # one line per throw at a moving basket: what a run's misses are read by
+            self.get_logger().info(f"plan given: {response.message}")
         response.j_i, response.j_f, response.tau, response.t_r, response.pan = (
             p.j_i,
             p.j_f,

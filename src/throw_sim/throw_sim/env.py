@@ -282,6 +282,11 @@ class ThrowEnv(gym.Env):
             xy, vxy = effective_target(path, self.waited + lead, self._aim_lead(goal))
             goal = np.array([xy[0], xy[1], goal[2]])
             velocity = np.array([vxy[0], vxy[1], 0.0])
+        elif self.wait_decision is not None and self.wait_decision.code == "confined":
+            # where the basket stays, at rest (in the watch's times: world time 0 is the kernel's
+            # start, and the watch's positions are the basket's own)
+            goal = np.array([self._confined[0], self._confined[1], goal[2]])
+            velocity = np.zeros(3)
         self._aim = (goal, velocity)
         obs = pre_throw_state(
             self.kernel,
@@ -337,9 +342,12 @@ class ThrowEnv(gym.Env):
                 xy = world.basket_centre(t)[:2] + rng.normal(0.0, std, 2)
                 watch.observe(t, xy)
                 t += dt
-            path = watch.to_and_fro(float(settings["rule"]["period_tolerance"]))
-            decision = decide(watch.cruise(), horizon, waited, settings, path)
+            rule = settings["rule"]
+            path = watch.to_and_fro(float(rule["period_tolerance"]))
+            confined = watch.confined(float(rule["confined_window"]), float(rule["confined_span"]))
+            decision = decide(watch.cruise(), horizon, waited, settings, path, confined)
             if decision.throw:
+                self._confined = confined if decision.code == "confined" else None
                 return waited, decision, path
             waited += period
 
