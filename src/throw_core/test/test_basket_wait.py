@@ -158,32 +158,30 @@ def test_a_basket_going_one_way_or_standing_is_not_taken_as_confined(settings):
     assert answer(settings, standing).code == "static"
 
 
+def cruise_at_10_s(age, previous, previous_speeds):
+    """A basket at 0.2 m/s along x, ``age`` s into its cruise at t = 10 s, watched since 0, after
+    the completed cruises ``previous`` (s) at ``previous_speeds`` (m/s)."""
+    return Cruise(
+        now=10.0,
+        start=10.0 - age,
+        velocity=np.array([0.2, 0.0]),
+        previous=previous,
+        manoeuvres=len(previous),
+        observed=10.0,
+        previous_speeds=previous_speeds,
+    )
+
+
 def test_early_throws_only_when_the_landing_is_near_and_short_runs_are_waited_out(settings):
     rule = settings["rule"]
     # young in a cruise after one completed moving cruise: early for the env's horizon only
-    cruise = Cruise(
-        now=10.0,
-        start=9.7,
-        velocity=np.array([0.2, 0.0]),
-        previous=(1.4, 0.9),
-        manoeuvres=2,
-        observed=10.0,
-        previous_speeds=(0.0, 0.15),
-    )
+    cruise = cruise_at_10_s(age=0.3, previous=(1.4, 0.9), previous_speeds=(0.0, 0.15))
     near = decide(cruise, rule["early_horizon_max"], 0.0, settings)
     assert near.throw and near.code == "early"
     far = decide(cruise, rule["early_horizon_max"] + 1.0, 0.0, settings)
     assert not far.throw and far.code == "late"
     # runs of 2 s, shorter than a 2.5 s horizon: wait for the path (periodic_early false)
-    periodic = Cruise(
-        now=10.0,
-        start=9.6,
-        velocity=np.array([0.2, 0.0]),
-        previous=(2.0, 2.0),
-        manoeuvres=2,
-        observed=10.0,
-        previous_speeds=(0.2, 0.2),
-    )
+    periodic = cruise_at_10_s(age=0.4, previous=(2.0, 2.0), previous_speeds=(0.2, 0.2))
     d = decide(periodic, 2.5, 0.0, settings)
     assert not d.throw and d.code == "turns_soon"
     old_rule = copy.deepcopy(settings)
