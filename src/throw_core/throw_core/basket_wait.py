@@ -176,11 +176,9 @@ class BasketWatch:
         for less than ``window`` s or went further. A basket pushed to and fro over a path
         shortened to a few cm turns every few tenths of a second, too often for any cruise or
         path to be seen; it is best aimed at where it stays, as if at rest."""
-        if self.first is None or not self.history:
+        if not self.history or self.history[-1][0] - self.history[0][0] < window:
             return None
         last = self.history[-1][0]
-        if last - self.first < window:
-            return None
         recent = np.array([p for t, p in self.history if t >= last - window])
         if len(recent) < 2 or float((recent.max(axis=0) - recent.min(axis=0)).max()) > span:
             return None
@@ -305,6 +303,24 @@ def effective_target(
     start, _ = model.state(kernel_start)
     later, _ = model.state(kernel_start + lead)
     return start, (later - start) / max(lead, 1e-6)
+
+
+def wait_target(
+    decision: Decision,
+    path: ToAndFro | None,
+    confined: np.ndarray | None,
+    kernel_start: float,
+    lead: float,
+) -> tuple[np.ndarray, np.ndarray] | None:
+    """The basket for the decision when the watch knows better than constant velocity: along its
+    to-and-fro ``path`` (effective_target), or, when ``decision`` threw for a ``confined`` basket,
+    where it stays, at rest. None: the caller's constant-velocity prediction stands. The env and
+    the policy node both build their target with it."""
+    if path is not None:
+        return effective_target(path, kernel_start, lead)
+    if decision.code == "confined" and confined is not None:
+        return np.asarray(confined, dtype=float), np.zeros(2)
+    return None
 
 
 def periodic_run(previous: tuple[float, ...], tolerance: float) -> float | None:

@@ -31,8 +31,6 @@ import time
 from typing import Callable
 
 import numpy as np
-import rclpy
-from rclpy.executors import ExternalShutdownException
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
@@ -50,6 +48,7 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 from throw_interfaces.action import ThrowObject
 from throw_interfaces.msg import GripperCommand
 from throw_interfaces.srv import GetWorldModel, PlanThrow
+from throw_core.node_main import run_node
 from throw_core.config import load_config
 from throw_core.parameters import Spec, declare_all
 from throw_core.reasons import Failure
@@ -748,20 +747,10 @@ __all__ = ["ExecutorNode", "SPECS", "PHASES", "main", "to_seconds"]
 
 
 def main(args=None):
-    """Run the node until Ctrl-C or an external shutdown; always destroy it and shut down."""
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = ExecutorNode()
-        rclpy.spin(
-            node
-        )  # every wait is a coroutine: one thread (the MultiThreadedExecutor ~3x CPU)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    """Run the node until Ctrl-C or an external shutdown; always destroy it and shut down
+    (throw_core.node_main: a bad configuration ends it with its message and exit code 1)."""
+    # every wait is a coroutine: one thread (rclpy.spin; the MultiThreadedExecutor ~3x CPU)
+    return run_node(ExecutorNode, "executor_node", args)
 
 
 if __name__ == "__main__":

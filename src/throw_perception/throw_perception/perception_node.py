@@ -15,8 +15,6 @@ from collections import deque
 
 import numpy as np
 from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
-import rclpy
-from rclpy.executors import ExternalShutdownException
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
@@ -27,6 +25,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 from throw_interfaces.msg import TrackedObject
 from throw_interfaces.msg import WorldModel as WorldModelMsg
 from throw_interfaces.srv import GetWorldModel
+from throw_core.node_main import run_node
 from throw_core.parameters import Spec, declare_all, declare_builtins
 from throw_core.ros_time import to_duration, to_seconds
 from throw_core.ros_time import to_time as to_stamp
@@ -298,18 +297,9 @@ class PerceptionNode(Node):
 
 
 def main(args=None):
-    """Run the node until Ctrl-C or an external shutdown; always destroy it and shut down."""
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = PerceptionNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    """Run the node until Ctrl-C or an external shutdown; always destroy it and shut down
+    (throw_core.node_main: a bad configuration ends it with its message and exit code 1)."""
+    return run_node(PerceptionNode, "perception_node", args)
 
 
 if __name__ == "__main__":

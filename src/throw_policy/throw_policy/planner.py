@@ -36,7 +36,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from throw_core import reasons
-from throw_core.basket_wait import BasketWatch, WaitClock, decide, effective_target
+from throw_core.basket_wait import BasketWatch, WaitClock, decide, wait_target
 from throw_core.envelope import Envelope
 from throw_core.kernel import KernelParams, ThrowKernel
 from throw_core.state import object_features, pre_throw_state
@@ -267,14 +267,13 @@ class ThrowPlanner:
         wait = None
         if self.watch is not None and wanted == world.basket_id:
             self.observe(world)
-            wait, path, confined = self.check_wait(now, goal)
-            if path is not None:
-                xy, vxy = effective_target(path, kernel_start, self.aim_lead(goal))
+            decision, path, confined = self.check_wait(now, goal)
+            wait = decision.code
+            target = wait_target(decision, path, confined, kernel_start, self.aim_lead(goal))
+            if target is not None:
+                xy, vxy = target
                 goal = np.array([xy[0], xy[1], goal[2]])
                 velocity = np.array([vxy[0], vxy[1], 0.0])
-            elif confined is not None:  # where the basket stays, at rest
-                goal = np.array([confined[0], confined[1], goal[2]])
-                velocity = np.zeros(3)
         if not self.in_envelope(goal[:2], velocity[:2]):
             raise Refusal(
                 "outside_envelope",
@@ -313,9 +312,9 @@ class ThrowPlanner:
         return release + self.kernel.nominal_flight_time(math.hypot(goal[0], goal[1]))
 
     def check_wait(self, now: float, goal):
-        """The wait rule's answer for a decision at ``now`` (its code), the to-and-fro path seen
-        (or None) and, when it threw for a basket confined to a few cm, where it stays (or
-        None); raises Refusal unpredictable_basket when it says wait."""
+        """The wait rule's answer for a decision at ``now``, the to-and-fro path seen and where a
+        basket confined to a few cm stays (each or None); raises Refusal unpredictable_basket
+        when it says wait."""
         rule = self.wait_settings["rule"]
         path = self.watch.to_and_fro(float(rule["period_tolerance"]))
         confined = self.watch.confined(
@@ -329,7 +328,7 @@ class ThrowPlanner:
                 "unpredictable_basket", f"waiting for a predictable moment: {decision.why}"
             )
         self.wait_clock.last = None  # thrown: the next request is a new throw's
-        return decision.code, path, (confined if decision.code == "confined" else None)
+        return decision, path, confined
 
     def check_predictable(self, basket: TrackView, goal, to_release: float) -> float | None:
         """The landing_sigma of the basket's track from the world model's stamp to the landing

@@ -18,9 +18,7 @@ on this node's clock (sim time, config/policy_node.yaml use_sim_time).
 from __future__ import annotations
 
 import numpy as np
-import rclpy
 import torch
-from rclpy.executors import ExternalShutdownException
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.clock import Clock as RosClock
@@ -29,6 +27,7 @@ from rclpy.node import Node
 
 from throw_interfaces.msg import WorldModel
 from throw_interfaces.srv import GetWorldModel, PlanThrow
+from throw_core.node_main import run_node
 from throw_core.basket_wait import load_wait_settings
 from throw_core.config import load_config
 from throw_core.kernel import ThrowKernel
@@ -270,18 +269,10 @@ class PolicyNode(Node):
 
 
 def main(args=None):
-    """Run the node until Ctrl-C or an external shutdown; always destroy it and shut down."""
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = PolicyNode()
-        rclpy.spin(node)  # its one coroutine callback may await /world_model: one thread is enough
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    """Run the node until Ctrl-C or an external shutdown; always destroy it and shut down
+    (throw_core.node_main: a bad configuration ends it with its message and exit code 1)."""
+    # its one coroutine callback may await /world_model: one thread (rclpy.spin) is enough
+    return run_node(PolicyNode, "policy_node", args)
 
 
 if __name__ == "__main__":

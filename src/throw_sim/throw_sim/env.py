@@ -34,7 +34,7 @@ from throw_core.basket_motion import (
     load_motion_settings,
     mixed_shares,
 )
-from throw_core.basket_wait import BasketWatch, decide, effective_target, load_wait_settings
+from throw_core.basket_wait import BasketWatch, decide, load_wait_settings, wait_target
 from throw_core.config import (
     load_config,
     load_randomization,
@@ -257,9 +257,9 @@ class ThrowEnv(gym.Env):
         moving = episode.basket_motion != "straight" and (
             any(episode.basket_velocity) or episode.hand_seed is not None
         )
-        path = None
+        path = confined = None
         if moving and self.wait_settings is not None:
-            self.waited, self.wait_decision, path = self.wait_for_moment(episode)
+            self.waited, self.wait_decision, path, confined = self.wait_for_moment(episode)
         if moving:  # the kernel starts after the wait and the lead; world time 0 is its start
             episode.basket_motion_start -= self.waited + self.decision_lead
         objects = self.objects
@@ -278,15 +278,19 @@ class ThrowEnv(gym.Env):
         lead = self.decision_lead if moving else 0.0  # straight: the prediction is exact
         velocity = self.world.basket_velocity(-lead)
         goal = self.world.basket_centre(-lead) + velocity * lead
-        if path is not None:  # the to-and-fro path the watch saw, through its reversals
-            xy, vxy = effective_target(path, self.waited + lead, self._aim_lead(goal))
+        # the to-and-fro path the watch saw, through its reversals, or where a confined basket
+        # stays (the watch's positions are the basket's own; world time 0 is the kernel's start)
+        target = (
+            None
+            if self.wait_decision is None
+            else wait_target(
+                self.wait_decision, path, confined, self.waited + lead, self._aim_lead(goal)
+            )
+        )
+        if target is not None:
+            xy, vxy = target
             goal = np.array([xy[0], xy[1], goal[2]])
             velocity = np.array([vxy[0], vxy[1], 0.0])
-        elif self.wait_decision is not None and self.wait_decision.code == "confined":
-            # where the basket stays, at rest (in the watch's times: world time 0 is the kernel's
-            # start, and the watch's positions are the basket's own)
-            goal = np.array([self._confined[0], self._confined[1], goal[2]])
-            velocity = np.zeros(3)
         self._aim = (goal, velocity)
         obs = pre_throw_state(
             self.kernel,
@@ -313,12 +317,13 @@ class ThrowEnv(gym.Env):
         release = float(self.wait_settings["rule"]["release_time"])
         return release + self.kernel.nominal_flight_time(float(np.hypot(goal[0], goal[1])))
 
-    def wait_for_moment(self, episode) -> tuple[float, object, object]:
+    def wait_for_moment(self, episode) -> tuple[float, object, object, object]:
         """How long the decision waits (s after the arm is ready) and the rule's last answer: the
         basket's positions (the sim's, with perception's noise; basket_wait.yaml ``env``) go to
         throw_core.basket_wait's BasketWatch, and its ``decide`` is asked every decision period,
-        as the policy node does with its world model's basket track. Third: the to-and-fro path
-        the watch saw (BasketWatch.to_and_fro), or None."""
+        as the policy node does with its world model's basket track. Third and fourth: the
+        to-and-fro path the watch saw (BasketWatch.to_and_fro) and where the basket stayed when
+        confined (BasketWatch.confined), each or None."""
         settings = self.wait_settings
         env = settings["env"]
         world = self.world
@@ -347,8 +352,7 @@ class ThrowEnv(gym.Env):
             confined = watch.confined(float(rule["confined_window"]), float(rule["confined_span"]))
             decision = decide(watch.cruise(), horizon, waited, settings, path, confined)
             if decision.throw:
-                self._confined = confined if decision.code == "confined" else None
-                return waited, decision, path
+                return waited, decision, path, confined
             waited += period
 
     def step(self, action):

@@ -29,14 +29,14 @@ import rclpy.task
 from control_msgs.action import GripperCommand
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, QoSReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from throw_interfaces.msg import GripperCommand as FingerCommand
 
-from throw_core.config import ConfigError, load_config
+from throw_core.node_main import run_node
+from throw_core.config import load_config
 from throw_core.parameters import Spec, declare_all, declare_builtins
 from throw_core.realtime import raise_process_priority
 from throw_core.ros_time import to_seconds, to_time
@@ -229,21 +229,9 @@ class GripperController(Node):
 
 
 def main(args=None):
-    """Run the node until Ctrl-C or an external shutdown; always destroy it and shut down."""
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = GripperController()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except ConfigError as exc:
-        print(f"gripper_controller: {exc}", file=sys.stderr)
-        return 1
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    """Run the node until Ctrl-C or an external shutdown; always destroy it and shut down
+    (throw_core.node_main: a bad configuration ends it with its message and exit code 1)."""
+    return run_node(GripperController, "gripper_controller", args)
 
 
 if __name__ == "__main__":

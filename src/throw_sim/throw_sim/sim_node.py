@@ -34,8 +34,6 @@ import time
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-import rclpy
-from rclpy.executors import ExternalShutdownException
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 from rclpy.qos import (
@@ -52,6 +50,7 @@ from trajectory_msgs.msg import JointTrajectory
 from throw_interfaces.msg import GripperCommand, ThrowOutcome
 from throw_interfaces.srv import StartEpisode
 
+from throw_core.node_main import run_node
 from throw_core.config import ConfigError, load_config, load_randomization, resolve_object_set
 from throw_core.parameters import Spec, declare_all
 from throw_core.ros_time import to_time as stamp
@@ -688,22 +687,9 @@ class SimNode(Node):
 
 
 def main(args=None):
-    """Run the node until Ctrl-C or an external shutdown; always destroy it and shut down. A bad
-    parameter or configuration file (ConfigError) ends it with its message and exit code 1."""
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = SimNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except ConfigError as exc:  # a bad parameter or configuration file: say which, and why
-        print(f"sim_node: {exc}", file=sys.stderr)
-        return 1
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    """Run the node until Ctrl-C or an external shutdown; always destroy it and shut down
+    (throw_core.node_main: a bad configuration ends it with its message and exit code 1)."""
+    return run_node(SimNode, "sim_node", args)
 
 
 if __name__ == "__main__":
