@@ -144,6 +144,16 @@ executor_node:
     # wind-ups (the shoulder's 70 deg at 7 rad/s^2); a wider one is decided again at the ready
     # pose with the whole lead. Saves this on every other throw. 0: decided at the ready pose.
     decide_before_ready: 0.2      # s of sim time
+    # A moving basket (the answer's start_slack under the whole lead): the first decision only
+    # sets the throw's start pose (pan, j_i); the arm moves there (time-optimal) and the policy
+    # is asked again, refine_ask_ahead before it arrives, with refine_lead: s from that request
+    # to the kernel's start, covering the answer, start_margin and a correction wind-up of
+    # ~0.2 s. The basket is predicted over refine_lead + release + flight (~1.3 s) instead of
+    # ~2.3 s. A correction too wide for it moves the arm to the new start and asks again,
+    # refine_attempts in all. 0: off (one decision, the whole lead). results/refine/README.md.
+    refine_lead: 0.4              # s
+    refine_ask_ahead: 0.05        # s of sim time
+    refine_attempts: 3
     decision_retries: 5           # times an answer that left too little of the lead time for the wind-up is asked again
     decision_retry_wait: 0.1      # s of sim time between the tries
     # A moving basket predicted outside the throwing envelope (near the end of its path, before it

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from throw_core.config import load_config
-from throw_core.kernel import ThrowKernel
+from throw_core.kernel import KernelParams, ThrowKernel
 from throw_core.kinematics import forward_kinematics, tool_pose
 from throw_core.state import held_mass
 from throw_core.parameters import node_defaults
@@ -32,7 +32,10 @@ from throw_executor.sequence import (
 from throw_executor.wrench import WrenchRecord
 
 CFG = load_config()
-DEFAULTS = node_defaults("executor_node", SPECS)
+# One decision per throw (refine_lead 0): the refining decision's tests below turn it on.
+DEFAULTS = dict(node_defaults("executor_node", SPECS), refine_lead=0.0)
+# the refining tests' lead: the YAML's, or 0.4 s where the YAML turns refining off
+REFINE = node_defaults("executor_node", SPECS)["refine_lead"] or 0.4
 KERNEL = ThrowKernel(CFG["robot"], CFG["throw"])
 LEAD = CFG["throw"]["stack"]["wind_up_time"]
 TRAINED = CFG["throw"]["gripper"]["open_latency"]
@@ -112,6 +115,7 @@ class FakeRobot:
         self.decisions: list[Decision] = []
         self.decision_time = 0.02  # sim s the policy takes to answer
         self.plan_requests: list[float] = []
+        self.plan_leads: list[float] = []  # each request's lead_time (0: the whole lead)
         self.plan_measured: list[ObjectMeasurement] = []  # what each plan request carried
         self.recording: WrenchRecord | None = None
         self.events: list = []  # (condition(robot), action(robot)), each run once
@@ -170,8 +174,9 @@ class FakeRobot:
         self.world.stamp = self.t - self.world_age
         return self.world
 
-    async def plan_throw(self, object_id, target_id, measured, wall_timeout) -> Decision:
+    async def plan_throw(self, object_id, target_id, measured, wall_timeout, lead_time=0.0):
         self.plan_requests.append(self.t)
+        self.plan_leads.append(lead_time)
         self.plan_measured.append(copy.deepcopy(measured))
         for _ in range(round(self.decision_time / DT)):
             self.step()
@@ -1009,3 +1014,73 @@ def test_an_object_kept_in_the_hand_keeps_its_measurements():
     samples = seq.timing["wrench_samples"]
     assert measured.held_mass == pytest.approx(0.5, abs=4 * _mass_sigma(samples))
     assert measured.grasp_width == pytest.approx(CAN_WIDTH)
+
+
+# --- the refining decision (refine_lead) ---------------------------------------------------------
+def refined_throw(*decisions, **params):
+    """A throw with refine_lead on (the YAML's, or ``params``) and the policy's answers in
+    order; returns (robot, outcome, sequence)."""
+    robot = FakeRobot()
+    robot.decisions = list(decisions)
+    params.setdefault("refine_lead", REFINE)
+    outcome, seq, _ = run(robot, **params)
+    return robot, outcome, seq
+
+
+def test_a_moving_basket_is_decided_again_at_the_throws_start_with_the_short_lead():
+    """The first answer (a moving basket: start_slack 0) sets the throw's start pose; the arm
+    goes there, the policy is asked again refine_ask_ahead before it arrives with refine_lead,
+    and the throw plays that second answer, its kernel refine_lead after the second request."""
+    first = decision()
+    pan = first.pan + math.radians(3.0)
+    second = decision(j_i=math.radians(-147.0), j_f=math.radians(-62.0), pan=pan)
+    robot, outcome, seq = refined_throw(first, second)
+    assert outcome.success, outcome.message
+    lead = REFINE
+    assert robot.plan_leads == [0.0, pytest.approx(lead)]
+    assert robot.sent()[-3:] == ["to_throw_start", "wind-up+kernel", "home"]
+    sent, _, to_start = robot.trajectories[-3]
+    # the move ends at the first answer's kernel start posture (pan, j_i)
+    pose, _ = KERNEL.sample(KernelParams(first.j_i, first.j_f, first.tau, first.t_r), first.pan, 0)
+    assert to_start.end == pytest.approx(pose)
+    second_request = robot.plan_requests[1]
+    ahead = DEFAULTS["refine_ask_ahead"]
+    assert second_request >= sent + to_start.duration - ahead - 1e-9
+    assert seq.timing["kernel_start"] == pytest.approx(second_request + lead)
+    assert seq.timing["decision"] == pytest.approx(second_request)
+    # the second answer is the one thrown, from where the first left the arm
+    assert (outcome.j_i, outcome.j_f, outcome.pan) == pytest.approx(
+        (second.j_i, second.j_f, second.pan)
+    )
+    throw = robot.trajectories[-2][2]
+    assert throw.positions[0] == pytest.approx(pose, abs=DEFAULTS["position_tolerance"])
+    assert seq.timing["refine_attempts"] == 1
+
+
+def test_a_basket_at_rest_is_decided_once_whatever_refine_lead():
+    """start_slack of the whole lead: a target at rest is where it was at any start, nothing to
+    refine: one request, the throw straight from the ready pose."""
+    robot, outcome, seq = refined_throw(decision(start_slack=LEAD))
+    assert outcome.success, outcome.message
+    assert robot.plan_leads == [0.0]
+    assert "to_throw_start" not in robot.sent()
+
+
+def test_a_refined_correction_too_wide_for_the_lead_moves_there_and_asks_again():
+    """A second answer whose start is too far for refine_lead (the basket turned: 30 deg more
+    wind-up) is not thrown: the arm goes to that answer's start and asks again; the third,
+    near it, is thrown. With refine_attempts 2 and every answer far, the throw is refused
+    too_fast, the object kept in the hand."""
+    first = decision()
+    far = decision(j_i=math.radians(-120.0), j_f=math.radians(-40.0))
+    robot, outcome, seq = refined_throw(first, far, far)
+    assert outcome.success, outcome.message
+    assert len(robot.plan_requests) == 3 and robot.plan_leads[1:] == [pytest.approx(REFINE)] * 2
+    assert robot.sent()[-4:] == ["to_throw_start", "to_throw_start", "wind-up+kernel", "home"]
+    assert seq.timing["refine_attempts"] == 2
+    # every answer far from where the last one left the arm
+    farther = decision(j_i=math.radians(-175.0), j_f=math.radians(-90.0), tau=1.5)
+    robot, outcome, _ = refined_throw(first, far, farther, refine_attempts=2)
+    assert not outcome.success and outcome.reason == "too_fast", outcome.message
+    assert "wind-up+kernel" not in robot.sent()
+    assert len(robot.plan_requests) == 3

@@ -230,6 +230,26 @@ SPECS: dict[str, Spec] = {
         0.0,
         1.0,
     ),
+    "refine_lead": Spec(
+        "s from the refining decision to the kernel's start (a moving basket: the first decision "
+        "sets the throw's start pose, the arm goes there, the policy is asked again with this "
+        "lead); 0: off, one decision with the whole lead",
+        0.0,
+        1.0,
+    ),
+    "refine_ask_ahead": Spec(
+        "s before the move to the throw's start pose is planned to end that the refining "
+        "decision is asked",
+        0.0,
+        0.5,
+    ),
+    "refine_attempts": Spec(
+        "refining decisions per throw: one whose correction does not fit refine_lead moves the "
+        "arm to its own start pose and asks again, this many times in all",
+        1,
+        20,
+        integer=True,
+    ),
     "decision_retries": Spec(
         "times an answer too late for the wind-up is asked again", 0, 100, integer=True
     ),
@@ -534,10 +554,17 @@ class ExecutorNode(Node):
         )
 
     async def plan_throw(
-        self, object_id: int, target_id: int, measured: ObjectMeasurement, wall_timeout: float
+        self,
+        object_id: int,
+        target_id: int,
+        measured: ObjectMeasurement,
+        wall_timeout: float,
+        lead_time: float = 0.0,
     ) -> Decision:
-        """/plan_throw with the held object as measured, as a sequence.Decision."""
+        """/plan_throw with the held object as measured, as a sequence.Decision; ``lead_time``:
+        s from the request to the kernel's start (0: the policy's default, the whole lead)."""
         request = plan_request(object_id, target_id, measured)
+        request.lead_time = float(lead_time)
         plan = await self._call(self.plan_client, request, "/plan_throw", wall_timeout)
         return Decision(
             bool(plan.success),

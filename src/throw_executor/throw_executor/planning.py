@@ -804,6 +804,8 @@ class MotionPlanner:
         delta = np.abs(np.asarray(k_start, dtype=float) - np.asarray(q_from, dtype=float))
         allowed = self.settings.windup_speed_fraction * self.velocity_limit
         widest = float(np.max(delta / allowed))  # s at the allowed speed throughout
+        if widest <= 0.0:  # already there (a refined decision at its own start pose)
+            return 2 * self.dt
         if self.acceleration_limit is None:
             return max(CUBIC_PEAK * widest * (1 + SHORTEST_WINDUP_MARGIN), 2 * self.dt)
 

@@ -275,9 +275,15 @@ class Robot(Protocol):
         """The world model; raises Failure('service_unavailable') without an answer in time."""
 
     def plan_throw(
-        self, object_id: int, target_id: int, measured: ObjectMeasurement, wall_timeout: float
+        self,
+        object_id: int,
+        target_id: int,
+        measured: ObjectMeasurement,
+        wall_timeout: float,
+        lead_time: float = 0.0,
     ) -> Awaitable[Decision]:
-        """The policy's decision for the held object as ``measured``; raises
+        """The policy's decision for the held object as ``measured``, the kernel to start
+        ``lead_time`` s after the request (0: the policy's default, the whole lead); raises
         Failure('service_unavailable') without an answer."""
 
 
@@ -551,6 +557,16 @@ class ThrowSequence:
                 self.log(
                     "warning", f"decision took {t_answer - t_request:.3f} s: {exc}; deciding again"
                 )
+        refine = float(self.param("refine_lead"))
+        if refine > 0 and slack < self.lead_time:
+            # A moving target: this decision only sets where the throw starts. From there, the
+            # arm at rest, the policy decides again with refine_lead, a basket predicted over
+            # ~1 s less of its motion (a person's turns and stops: results/refine/README.md).
+            plan, params, asked, planned = await self._refined(
+                goal, planner, plan, params, obstacle, refine
+            )
+            (t_request, t_answer, wall), (throw, start, kernel_start) = asked, planned
+            planned_start = t_request + refine
         # s the kernel starts before the lead time's end (a target at rest)
         advance = planned_start - kernel_start
         timing.update(decision=t_request, answer=t_answer, kernel_advance=advance)
@@ -774,6 +790,69 @@ class ThrowSequence:
 
         return decide
 
+    async def _refined(
+        self,
+        goal: Goal,
+        planner: MotionPlanner,
+        plan: Decision,
+        params: KernelParams,
+        obstacle: Box | None,
+        lead: float,
+    ):
+        """The throw of a refining decision: the arm moves to the kernel's start posture of the
+        latest decision (pan, j_i), the policy is asked again ``refine_ask_ahead`` before it
+        arrives with ``lead``, and the throw is its correction move (the wind-up) and kernel.
+        A correction too wide for the lead moves the arm to that decision's start and asks
+        again (``refine_attempts`` in all; then too_fast). Returns (plan, params, (request,
+        answer, wall s), (throw, its start, kernel start))."""
+        ahead = float(self.param("refine_ask_ahead"))
+        attempts = int(self.param("refine_attempts"))
+        for attempt in range(attempts):
+            q_now, _ = self._arm()
+            pose, _ = self.kernel.sample(params, plan.pan, 0.0)
+            traj = self._checked(
+                planner.move,
+                "the move to the throw's start",
+                "to_throw_start",
+                q_now,
+                pose,
+                held=self.held,
+                obstacle=obstacle,
+            )
+
+            async def decide(end: float):
+                at = end - ahead
+                await self._wait(
+                    lambda: self.robot.now() >= at or self.robot.trajectory_failure() is not None,
+                    math.inf,
+                    self._wall_timeout(max(0.0, at - self.robot.now())),
+                )
+                if self.robot.trajectory_failure() is not None:
+                    return None  # raised by _run's arrival wait
+                return await self._decide(goal, lead)
+
+            answer = await self._run(traj, before_end=decide)
+            plan, t_request, t_answer, wall = answer
+            params = KernelParams(plan.j_i, plan.j_f, plan.tau, plan.t_r)
+            slack = plan.start_slack if math.isfinite(plan.start_slack) else 0.0
+            try:
+                throw, start, kernel_start = self._throw_trajectory(
+                    planner,
+                    params,
+                    plan.pan,
+                    t_request + lead,
+                    obstacle,
+                    min(max(slack, 0.0), lead),
+                )
+            except PlanError as exc:
+                if exc.reason != "too_fast" or attempt == attempts - 1:
+                    raise Failure(exc.reason, f"throw refused ({exc.reason}): {exc}") from None
+                self.log("info", f"the refined decision's correction: {exc}; moving there")
+                continue
+            self.timing["refine_attempts"] = attempt + 1
+            return plan, params, (t_request, t_answer, wall), (throw, start, kernel_start)
+        raise AssertionError("unreachable")  # the last attempt returns or raises
+
     def _estimate_mass(self, record, start: float):
         return estimate_held_mass(
             record,
@@ -847,8 +926,11 @@ class ThrowSequence:
                 return throw, start, chosen
         raise PlanError("too_fast", "could not get the throw out within its start margin")
 
-    async def _decide(self, goal: Goal) -> tuple[Decision, float, float, float]:
-        """Ask the policy; a refusal time may lift (RETRIED_BY: a transient one for
+    async def _decide(
+        self, goal: Goal, lead: float | None = None
+    ) -> tuple[Decision, float, float, float]:
+        """Ask the policy, the kernel to start ``lead`` s after the request (None: the whole lead
+        time, the policy's default); a refusal time may lift (RETRIED_BY: a transient one for
         ``transient_wait``, a basket outside the envelope for ``envelope_wait`` s) is asked again
         every ``decision_retry_wait``. Each code's time runs from its first answer: a stale world
         model after seconds of waiting for a predictable basket gets its own ``transient_wait``.
@@ -857,7 +939,11 @@ class ThrowSequence:
         while True:
             t_request, wall = self.robot.now(), self.wall_clock()
             plan = await self.robot.plan_throw(
-                goal.object_id, goal.target_id, self.measured, self.param("service_timeout")
+                goal.object_id,
+                goal.target_id,
+                self.measured,
+                self.param("service_timeout"),
+                0.0 if lead is None else lead,
             )
             t_answer, wall = self.robot.now(), self.wall_clock() - wall
             if plan.success:

@@ -112,6 +112,21 @@ def test_a_moving_basket_is_predicted_to_the_kernel_start(setup):
     assert np.allclose(
         plan.goal_at_start[:2], expected[:2]
     ) and plan.kernel_start == pytest.approx(11.55)
+    # a request's own lead (the executor's refining decision): predicted that far, no farther,
+    # and a target at rest gets all of that lead as its slack
+    short = planner.plan(view, now=10.05, lead_time=0.4)
+    expected = view.tracks[0].position + view.tracks[0].velocity * 0.45
+    assert np.allclose(short.goal_at_start[:2], expected[:2])
+    assert short.kernel_start == pytest.approx(10.45)
+    tolerant = ThrowPlanner(
+        cfg, kernel, controller, 0.2, lead_time=1.15, envelope_margin=0.05, shift_tolerance=0.005
+    )
+    envs[1].reset(seed=0)
+    assert tolerant.plan(view_of(envs[1]), now=10.0, lead_time=0.4).start_slack == 0.4
+    for bad in (-0.1, float("nan"), float("inf")):
+        with pytest.raises(Refusal) as refused:
+            planner.plan(view, now=10.05, lead_time=bad)
+        assert refused.value.reason == "bad_input" and "lead time" in str(refused.value)
 
 
 def test_refusals_each_say_why(setup):

@@ -226,13 +226,19 @@ class ThrowPlanner:
         now: float,
         target_id: int = 0,
         measured: ObjectMeasurement | None = None,
+        lead_time: float | None = None,
     ) -> ThrowPlan:
         """Plan a throw at the basket (or track ``target_id``) predicted to the kernel's start,
-        ``lead_time`` after ``now``, with the held object's ``measured`` features when the
-        controller is object-aware; raises Refusal when the inputs do not allow one."""
+        ``lead_time`` after ``now`` (None: this planner's whole lead, a decision at the ready
+        pose), with the held object's ``measured`` features when the controller is
+        object-aware; raises Refusal when the inputs do not allow one."""
         started = time.perf_counter()
         if self.controller is None:
             raise Refusal("model_not_loaded", "no policy model is loaded")
+        lead = self.lead_time if lead_time is None else lead_time
+        if not (isinstance(lead, (int, float)) and math.isfinite(lead) and lead >= 0.0):
+            raise Refusal("bad_input", f"the lead time must be a number >= 0 s, got {lead!r}")
+        lead = float(lead)
         # first: a missing measurement stays missing however long the executor asks again
         features = self.features(measured)
         if not math.isfinite(now) or not math.isfinite(world.stamp):
@@ -258,7 +264,7 @@ class ThrowPlanner:
         position, velocity = np.asarray(basket.position, float), np.asarray(basket.velocity, float)
         if not (np.all(np.isfinite(position)) and np.all(np.isfinite(velocity))):
             raise Refusal("bad_input", "the basket's position or velocity is not finite")
-        kernel_start = now + self.lead_time
+        kernel_start = now + lead
         # Poses in the world model are predicted to its stamp (the latest frame), not to each
         # track's last measurement: extrapolate from there.
         goal = position + velocity * (kernel_start - world.stamp)
@@ -267,7 +273,7 @@ class ThrowPlanner:
         wait = None
         if self.watch is not None and wanted == world.basket_id:
             self.observe(world)
-            decision, path, confined = self.check_wait(now, goal)
+            decision, path, confined = self.check_wait(now, goal, lead)
             wait = decision.code
             target = wait_target(decision, path, confined, kernel_start, self.aim_lead(goal))
             if target is not None:
@@ -301,7 +307,7 @@ class ThrowPlanner:
             kernel_start,
             time.perf_counter() - started,
             sigma,
-            start_slack=start_slack(velocity, self.shift_tolerance, self.lead_time),
+            start_slack=start_slack(velocity, self.shift_tolerance, lead),
             wait=wait,
         )
 
@@ -311,16 +317,16 @@ class ThrowPlanner:
         release = float(self.wait_settings["rule"]["release_time"])
         return release + self.kernel.nominal_flight_time(math.hypot(goal[0], goal[1]))
 
-    def check_wait(self, now: float, goal):
-        """The wait rule's answer for a decision at ``now``, the to-and-fro path seen and where a
-        basket confined to a few cm stays (each or None); raises Refusal unpredictable_basket
-        when it says wait."""
+    def check_wait(self, now: float, goal, lead: float | None = None):
+        """The wait rule's answer for a decision at ``now`` whose kernel starts ``lead`` s later
+        (None: the whole lead), the to-and-fro path seen and where a basket confined to a few cm
+        stays (each or None); raises Refusal unpredictable_basket when it says wait."""
         rule = self.wait_settings["rule"]
         path = self.watch.to_and_fro(float(rule["period_tolerance"]))
         confined = self.watch.confined(
             float(rule["confined_window"]), float(rule["confined_span"])
         )
-        horizon = self.lead_time + self.aim_lead(goal)
+        horizon = (self.lead_time if lead is None else lead) + self.aim_lead(goal)
         waited = self.wait_clock.waited(now)
         decision = decide(self.watch.cruise(), horizon, waited, self.wait_settings, path, confined)
         if not decision.throw:

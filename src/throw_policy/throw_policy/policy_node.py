@@ -215,7 +215,15 @@ class PolicyNode(Node):
                 return response
             now = self.get_clock().now().nanoseconds * 1e-9
         try:
-            plan = self.planner.plan(world_view(world), now, int(request.target_id), measured)
+            # a request's lead of 0 is the default, the whole lead (PlanThrow.srv)
+            lead = float(request.lead_time)
+            plan = self.planner.plan(
+                world_view(world),
+                now,
+                int(request.target_id),
+                measured,
+                None if lead == 0.0 else lead,
+            )
         except Refusal as exc:
             return self._refuse(response, exc)
         p = plan.params
