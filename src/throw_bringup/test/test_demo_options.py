@@ -9,6 +9,16 @@ def test_the_demo_s_default_basket_turns_and_the_policy_waits_for_it():
     overrides = demo.stack_overrides(demo.parse_args(["--task", "2"]))
     assert "basket_motion:=back_and_forth" in overrides["sim_node"]
     assert "basket_wait:=true" in overrides["policy_node"]
+    # the model trained on baskets that turn; the YAML's for a basket that does not, or --algo
+    assert "algo:=sac_motion" in overrides["policy_node"]
+    straight_args = demo.parse_args(["--task", "2", "--basket-motion", "straight"])
+    straight = demo.stack_overrides(straight_args)
+    assert not any(a.startswith("algo:=") for a in straight["policy_node"])
+    task3 = demo.stack_overrides(demo.parse_args(["--task", "3"]))
+    assert not any(a.startswith("algo:=") for a in task3["policy_node"])
+    chosen = demo.stack_overrides(demo.parse_args(["--task", "2", "--algo", "sac_robust"]))
+    assert "algo:=sac_robust" in chosen["policy_node"]
+    assert "algo:=sac_motion" not in chosen["policy_node"]
 
 
 @pytest.mark.parametrize(

@@ -3,6 +3,7 @@ and a video of the first throw.
 
     ros2 run throw_bringup demo [--throws 6] [--task 2] [--objects unseen] [--seed 0]
                                 [--basket-motion back_and_forth|hand|straight] [--no-basket-wait]
+                                [--algo ALGO]
                                 [--video PATH]
                                 [--bag DIR]   (a rosbag2 folder of the run; --bag '' for none)
 
@@ -10,7 +11,9 @@ and a video of the first throw.
 default, as sim_node's own) and hand move from the episode's start; straight starts on a trigger
 as the arm aims, at a constant velocity, as in training. With a basket that turns the policy
 waits, bounded, for a predictable moment and aims a basket seen going to and fro along its path
-(policy_node basket_wait; --no-basket-wait: throw at once).
+(policy_node basket_wait; --no-basket-wait: throw at once), and the policy is the one trained on
+baskets that turn and stop (sac_motion) unless --algo says otherwise; every other throw is the
+policy node's own (config/policy_node.yaml algo).
 
 --objects: seen, unseen, all, procedural_test, names, or a path to an objects file (the schema of
 config/objects.yaml), e.g. config/objects_ur.yaml; sim_node draws the episodes from it (its
@@ -36,6 +39,9 @@ from throw_core.config import ConfigError, load_config, object_set_argument, sel
 from .bag_recorder import start_recorder, stop_recorder, wait_subscribed
 from .bringup import Stack
 from .commander import ThrowCommander
+
+
+TURNING_BASKET_ALGO = "sac_motion"  # trained on straight, to-and-fro and hand-pushed baskets
 
 
 def write_video(frames, path: Path, fps: float = 30.0) -> bool:
@@ -83,6 +89,12 @@ def parse_args(argv=None):
         action="store_true",
         help="with a basket that turns, throw at once (no policy_node basket_wait)",
     )
+    parser.add_argument(
+        "--algo",
+        default="",
+        help="the policy (policy_node algo); default: sac_motion for a Task 2 basket that turns, "
+        "else policy_node's own",
+    )
     parser.add_argument("--video", default="outputs/demo/throw.mp4")
     parser.add_argument("--no-bringup", action="store_true", help="the nodes are already running")
     parser.add_argument("--bag", default="outputs/demo/bag", help="record the run here ('': none)")
@@ -103,8 +115,12 @@ def stack_overrides(args) -> dict[str, list[str]]:
     turns = args.basket_motion != "straight"
     motion = args.basket_motion if turns else "on_trigger"
     wait = turns and not args.no_basket_wait
+    # a basket that turns: the model trained on such baskets (results/refine/README.md)
+    algo = args.algo or (TURNING_BASKET_ALGO if turns and args.task == 2 else "")
     return {
-        "policy_node": [f"task:={args.task}"] + (["basket_wait:=true"] if wait else []),
+        "policy_node": [f"task:={args.task}"]
+        + ([f"algo:={algo}"] if algo else [])
+        + (["basket_wait:=true"] if wait else []),
         "sim_node": [f"basket_motion:={motion}", f"object_set:={args.object_set}"],
     }
 

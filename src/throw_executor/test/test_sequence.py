@@ -1069,8 +1069,8 @@ def test_a_basket_at_rest_is_decided_once_whatever_refine_lead():
 def test_a_refined_correction_too_wide_for_the_lead_moves_there_and_asks_again():
     """A second answer whose start is too far for refine_lead (the basket turned: 30 deg more
     wind-up) is not thrown: the arm goes to that answer's start and asks again; the third,
-    near it, is thrown. With refine_attempts 2 and every answer far, the throw is refused
-    too_fast, the object kept in the hand."""
+    near it, is thrown. With refine_attempts 2 and every answer far, the throw is decided once
+    more with the whole lead, from where the arm is, and thrown."""
     first = decision()
     far = decision(j_i=math.radians(-120.0), j_f=math.radians(-40.0))
     robot, outcome, seq = refined_throw(first, far, far)
@@ -1080,7 +1080,11 @@ def test_a_refined_correction_too_wide_for_the_lead_moves_there_and_asks_again()
     assert seq.timing["refine_attempts"] == 2
     # every answer far from where the last one left the arm
     farther = decision(j_i=math.radians(-175.0), j_f=math.radians(-90.0), tau=1.5)
-    robot, outcome, _ = refined_throw(first, far, farther, refine_attempts=2)
-    assert not outcome.success and outcome.reason == "too_fast", outcome.message
-    assert "wind-up+kernel" not in robot.sent()
-    assert len(robot.plan_requests) == 3
+    assert seq.timing["refine_fell_back"] is False
+    robot, outcome, seq = refined_throw(first, far, farther, farther, refine_attempts=2)
+    assert outcome.success, outcome.message
+    assert robot.plan_leads == [0.0, pytest.approx(REFINE), pytest.approx(REFINE), 0.0]
+    assert robot.sent()[-4:] == ["to_throw_start", "to_throw_start", "wind-up+kernel", "home"]
+    assert seq.timing["refine_fell_back"] is True
+    assert seq.timing["kernel_start"] == pytest.approx(robot.plan_requests[-1] + LEAD)
+    assert outcome.j_i == pytest.approx(farther.j_i)

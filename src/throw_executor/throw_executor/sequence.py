@@ -562,11 +562,11 @@ class ThrowSequence:
             # A moving target: this decision only sets where the throw starts. From there, the
             # arm at rest, the policy decides again with refine_lead, a basket predicted over
             # ~1 s less of its motion (a person's turns and stops: results/refine/README.md).
-            plan, params, asked, planned = await self._refined(
+            plan, params, asked, planned, lead = await self._refined(
                 goal, planner, plan, params, obstacle, refine
             )
             (t_request, t_answer, wall), (throw, start, kernel_start) = asked, planned
-            planned_start = t_request + refine
+            planned_start = t_request + lead
         # s the kernel starts before the lead time's end (a target at rest)
         advance = planned_start - kernel_start
         timing.update(decision=t_request, answer=t_answer, kernel_advance=advance)
@@ -803,10 +803,13 @@ class ThrowSequence:
         latest decision (pan, j_i), the policy is asked again ``refine_ask_ahead`` before it
         arrives with ``lead``, and the throw is its correction move (the wind-up) and kernel.
         A correction too wide for the lead moves the arm to that decision's start and asks
-        again (``refine_attempts`` in all; then too_fast). Returns (plan, params, (request,
-        answer, wall s), (throw, its start, kernel start))."""
+        again, ``refine_attempts`` in all; after the last, the throw is decided once more with
+        the whole lead, from where the arm is (as without refining). Returns (plan, params,
+        (request, answer, wall s), (throw, its start, kernel start), the lead it was decided
+        with)."""
         ahead = float(self.param("refine_ask_ahead"))
         attempts = int(self.param("refine_attempts"))
+        self.timing["refine_fell_back"] = False
         for attempt in range(attempts):
             q_now, _ = self._arm()
             pose, _ = self.kernel.sample(params, plan.pan, 0.0)
@@ -845,13 +848,32 @@ class ThrowSequence:
                     min(max(slack, 0.0), lead),
                 )
             except PlanError as exc:
-                if exc.reason != "too_fast" or attempt == attempts - 1:
+                if exc.reason != "too_fast":
                     raise Failure(exc.reason, f"throw refused ({exc.reason}): {exc}") from None
-                self.log("info", f"the refined decision's correction: {exc}; moving there")
-                continue
+                if attempt < attempts - 1:
+                    self.log("info", f"the refined decision's correction: {exc}; moving there")
             self.timing["refine_attempts"] = attempt + 1
-            return plan, params, (t_request, t_answer, wall), (throw, start, kernel_start)
-        raise AssertionError("unreachable")  # the last attempt returns or raises
+            asked = (t_request, t_answer, wall)
+            return plan, params, asked, (throw, start, kernel_start), lead
+        # the basket kept moving the start farther than a short lead reaches: the whole lead
+        self.timing["refine_attempts"], self.timing["refine_fell_back"] = attempts, True
+        self.log("info", f"{attempts} refined decisions did not fit: decided with the whole lead")
+        plan, t_request, t_answer, wall = await self._decide(goal)
+        params = KernelParams(plan.j_i, plan.j_f, plan.tau, plan.t_r)
+        slack = plan.start_slack if math.isfinite(plan.start_slack) else 0.0
+        try:
+            throw, start, kernel_start = self._throw_trajectory(
+                planner,
+                params,
+                plan.pan,
+                t_request + self.lead_time,
+                obstacle,
+                min(max(slack, 0.0), self.lead_time),
+            )
+        except PlanError as exc:
+            raise Failure(exc.reason, f"throw refused ({exc.reason}): {exc}") from None
+        asked = (t_request, t_answer, wall)
+        return plan, params, asked, (throw, start, kernel_start), self.lead_time
 
     def _estimate_mass(self, record, start: float):
         return estimate_held_mass(
