@@ -852,6 +852,7 @@ class ThrowSequence:
                     raise Failure(exc.reason, f"throw refused ({exc.reason}): {exc}") from None
                 if attempt < attempts - 1:
                     self.log("info", f"the refined decision's correction: {exc}; moving there")
+                continue
             self.timing["refine_attempts"] = attempt + 1
             asked = (t_request, t_answer, wall)
             return plan, params, asked, (throw, start, kernel_start), lead
