@@ -516,10 +516,19 @@ class ThrowSequence:
             else:
                 last = traj
         early = None
+        # Refining on (refine_lead > 0): the first decision is asked with the short lead too, so
+        # that policy_node's wait for a predictable moment judges the horizon the throw will
+        # have; its answer for a moving target only sets where the throw starts (_refined). A
+        # target at rest (start_slack: all of the lead asked) is thrown from it, whenever the
+        # whole lead allows, as without refining.
+        refine = float(self.param("refine_lead"))
+        first_lead = refine if refine > 0 else None
+        asked_lead = refine if refine > 0 else self.lead_time
+        refining = False
         if last is not None:
             if blend is not None:  # "lifted": when the blend's move to the ready pose begins
                 timing["lifted"] = self.robot.now() + blend.blend_start
-            early = await self._run(last, before_end=self._early_decision(goal))
+            early = await self._run(last, before_end=self._early_decision(goal, first_lead))
         if self._weighing is not None or self._weigh_again is not None:
             await self._finish_weighing()  # arrived at the ready pose
         timing["ready"] = self.robot.now()
@@ -529,12 +538,17 @@ class ThrowSequence:
             if early is not None:
                 plan, t_request, t_answer, wall = early
             else:
-                plan, t_request, t_answer, wall = await self._decide(goal)
+                plan, t_request, t_answer, wall = await self._decide(goal, first_lead)
             params = KernelParams(plan.j_i, plan.j_f, plan.tau, plan.t_r)
             planned_start = t_request + self.lead_time
+            # a slack that is not a number, or beyond the lead time, is not taken
+            slack = plan.start_slack if math.isfinite(plan.start_slack) else 0.0
+            if refine > 0:
+                if slack < asked_lead * (1 - 1e-9):
+                    refining = True  # a moving target: decided again at the throw's start
+                    break
+                slack = self.lead_time  # at rest: where it is at any start
             try:
-                # a slack that is not a number, or beyond the lead time, is not taken
-                slack = plan.start_slack if math.isfinite(plan.start_slack) else 0.0
                 throw, start, kernel_start = self._throw_trajectory(
                     planner,
                     params,
@@ -557,9 +571,8 @@ class ThrowSequence:
                 self.log(
                     "warning", f"decision took {t_answer - t_request:.3f} s: {exc}; deciding again"
                 )
-        refine = float(self.param("refine_lead"))
-        if refine > 0 and slack < self.lead_time:
-            # A moving target: this decision only sets where the throw starts. From there, the
+        if refining:
+            # A moving target: the first answer only sets where the throw starts. From there, the
             # arm at rest, the policy decides again with refine_lead, a basket predicted over
             # ~1 s less of its motion (a person's turns and stops: results/refine/README.md).
             plan, params, asked, planned, lead = await self._refined(
@@ -759,7 +772,7 @@ class ThrowSequence:
         # s of the move its holes left without a sample (bridged: lost samples, not accuracy)
         self.timing["wrench_uncovered"] = estimate.uncovered
 
-    def _early_decision(self, goal: Goal):
+    def _early_decision(self, goal: Goal, lead: float | None = None):
         """The decision asked ``decide_before_ready`` s before the move to the ready pose is
         planned to end (and no sooner than ``min_weighing_time`` into the weighing window, which
         it ends), so that the answer is there when the arm arrives: a hook for ``_run``
@@ -786,7 +799,7 @@ class ThrowSequence:
                 return None  # raised by _run's arrival wait
             if self._weighing is not None and not self._end_weighing_window():
                 return None
-            return await self._decide(goal)
+            return await self._decide(goal, lead)
 
         return decide
 
@@ -811,6 +824,7 @@ class ThrowSequence:
         attempts = int(self.param("refine_attempts"))
         self.timing["refine_fell_back"] = False
         for attempt in range(attempts):
+            self._checked(planner.check_params, "the throw", params, plan.pan)
             q_now, _ = self._arm()
             pose, _ = self.kernel.sample(params, plan.pan, 0.0)
             traj = self._checked(

@@ -418,3 +418,48 @@ def test_a_moving_basket_is_thrown_at_wherever_the_env_trains_one_and_refused_be
             with pytest.raises(Refusal) as caught:
                 planner.plan(view, now=10.0)
             assert caught.value.reason == "outside_envelope"
+
+
+def test_a_wait_that_ends_in_a_refusal_goes_on_and_is_not_started_again(setup):
+    """A basket that keeps manoeuvring is waited for up to the wait's bound and then thrown at
+    as it is; when that throw is refused for another reason (here: the basket is beyond the
+    envelope), the next request is still at the bound -- the wait does not start again from 0,
+    which would refuse it as unpredictable for another whole wait (seen in the stack: the
+    executor's predictable_wait ran out first). A plan given ends the wait: the next request,
+    more than the clock's gap later, is a new throw's."""
+    from throw_core.basket_wait import load_wait_settings
+
+    cfg, _, kernel, controller = setup
+    settings = load_wait_settings(cfg)
+    bound = float(settings["rule"]["wait_max"])
+    planner = ThrowPlanner(
+        cfg,
+        kernel,
+        controller,
+        max_age=0.2,
+        lead_time=1.15,
+        envelope_margin=0.05,
+        wait_settings=settings,
+    )
+    rng = np.random.default_rng(3)
+    position, heading = np.array([2.6, 0.0, 0.1]), 0.0  # well beyond the envelope (1.45 m)
+    answers = []
+    for k in range(int((bound + 2.0) * 30)):
+        t = k / 30
+        if k % 7 == 0:  # a new heading every 0.23 s: never steady for min_age
+            heading = rng.uniform(-np.pi, np.pi)
+        velocity = 0.3 * np.array([np.cos(heading), np.sin(heading), 0.0])
+        position = position + velocity / 30
+        seen = position + np.r_[rng.normal(0, 0.003, 2), 0.0]
+        w = WorldView(t, [TrackView(1, "basket", seen, velocity, t)], 1, True)
+        planner.observe(w)
+        if k % 3 == 0 and t > 1.0:
+            try:
+                planner.plan(w, now=t)
+                answers.append((t, "given"))
+            except Refusal as exc:
+                answers.append((t, exc.reason))
+    waited = [reason for t, reason in answers if t < 1.0 + bound - 0.2]
+    assert waited and set(waited) == {"unpredictable_basket"}
+    after = [reason for t, reason in answers if t > 1.0 + bound + 0.2]
+    assert after and set(after) == {"outside_envelope"}

@@ -298,6 +298,11 @@ class ThrowPlanner:
         params = self.kernel.params_from_action(self.controller.act(state))
         aim, pan = self.kernel.aim_and_pan(goal, velocity, params.t_r)
         sigma = self.check_predictable(basket, goal, kernel_start + params.t_r - world.stamp)
+        if wait is not None:
+            # A plan given: the next request is a new throw's wait. Not when the wait said throw
+            # but a later check refused (a basket thrown at the bound predicted outside the
+            # envelope): that wait goes on, or it would start again from 0 and never end.
+            self.wait_clock.last = None
         return ThrowPlan(
             params,
             pan,
@@ -333,7 +338,6 @@ class ThrowPlanner:
             raise Refusal(
                 "unpredictable_basket", f"waiting for a predictable moment: {decision.why}"
             )
-        self.wait_clock.last = None  # thrown: the next request is a new throw's
         return decision, path, confined
 
     def check_predictable(self, basket: TrackView, goal, to_release: float) -> float | None:
