@@ -80,6 +80,10 @@ from throw_sim.world import basket_travel
 from .bringup import Stack
 from .commander import Attempt, ThrowCommander, load_section
 
+# The executor's refining decision (config/executor_node.yaml refine_lead, s; 0 = off), kept in
+# every record: the nodes run with their YAML, which the evaluation does not override here.
+REFINE_LEAD = float(node_defaults("executor_node", EXECUTOR_SPECS)["refine_lead"])
+
 # config/evaluation.yaml ``evaluate``: name -> type
 SETTINGS = {
     "tasks": list,
@@ -413,7 +417,7 @@ def summarise(records: list[dict], args) -> dict:
         protocol["hardware"] = sorted({r.get("hardware", "sim") for r in records})
     if any("basket_motion" in r for r in records):  # runs before the option: all straight
         protocol["basket_motion"] = sorted({r.get("basket_motion", "straight") for r in records})
-    for key in ("basket_filter", "predictable_sigma_max", "basket_wait"):  # only when given
+    for key in ("basket_filter", "predictable_sigma_max", "basket_wait", "refine_lead"):
         if any(key in r for r in records):
             protocol[key] = sorted({r.get(key) for r in records}, key=str)
     return {
@@ -691,6 +695,8 @@ class Suite:
             "latency_calibration": not args.no_latency_calibration,
             "hardware": args.hardware,
             "basket_motion": args.basket_motion,
+            # the executor's refining decision for a moving basket (its YAML: not overridden)
+            "refine_lead": REFINE_LEAD,
         }
         if getattr(args, "basket_filter", None):
             record["basket_filter"] = args.basket_filter

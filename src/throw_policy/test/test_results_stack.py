@@ -28,3 +28,28 @@ def test_a_summary_with_the_breakdown_shows_the_phases_median_and_p95(tmp_path):
     assert "| perceive_plan | 0.05 / 0.10 |" in lines
     assert "| approach | 2.00 / 2.50 |" in lines
     assert "| sum of the medians | 2.05 |" in lines
+
+
+def test_the_further_runs_say_how_the_task_2_basket_moved_waited_and_was_refined(tmp_path):
+    """The further runs' table names each run's basket: its motion, the wait and the executor's
+    refining lead when the records carry one; runs from before those options read straight."""
+    from throw_policy.results import full_stack_followups
+
+    summary = json.loads(SHIPPED.read_text())
+    for name, extra in (
+        ("stack_plain", {}),
+        ("stack_turning", {"basket_motion": ["hand"], "basket_wait": [True]}),
+        (
+            "stack_refined",
+            {"basket_motion": ["hand"], "basket_wait": [True], "refine_lead": [0.4]},
+        ),
+        ("stack_refine_off", {"refine_lead": [0.0]}),
+    ):
+        run = dict(summary, protocol=dict(summary["protocol"], **extra))
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "summary.json").write_text(json.dumps(run))
+    rows = {line.split(" | ")[0][2:]: line for line in full_stack_followups(tmp_path)[5:]}
+    assert " | straight | " in rows["stack_plain"]
+    assert " | hand + wait | " in rows["stack_turning"]
+    assert " | hand + wait + refine 0.4 s | " in rows["stack_refined"]
+    assert " | straight | " in rows["stack_refine_off"]

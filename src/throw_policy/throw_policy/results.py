@@ -338,18 +338,24 @@ def full_stack_followups(results: Path) -> list[str]:
                 "start + t_r + 20 ms).",
                 "",
                 "| run | policy | objects | hardware profile | real-time factor | latency "
-                "calibration | task | throws | success % | release deviation ms (median / p95) | "
-                "misses |",
-                "|---|---|---|---|---|---|---|---|---|---|---|",
+                "calibration | basket (Task 2) | task | throws | success % | release deviation "
+                "ms (median / p95) | misses |",
+                "|---|---|---|---|---|---|---|---|---|---|---|---|",
             ]
         calibrated = "yes" if proto.get("latency_calibration") == [True] else "no"
         hardware = ", ".join(proto.get("hardware", ["sim"]))
+        basket = ", ".join(proto.get("basket_motion", ["straight"]))
+        if proto.get("basket_wait") == [True]:
+            basket += " + wait"
+        refine = [lead for lead in proto.get("refine_lead", []) if lead]
+        if refine:  # the executor's refining decision (runs before it: none)
+            basket += " + refine " + "/".join(f"{lead:g}" for lead in refine) + " s"
         for task, row in sorted(summary["tasks"].items()):
             dev = row.get("release_deviation_ms")
             out.append(
                 f"| {path.parent.name} | {proto['algo']} | {proto.get('objects', 'unseen')} | "
                 f"{hardware} | "
-                f"{proto.get('real_time_factor', '—')} | {calibrated} | {task} | "
+                f"{proto.get('real_time_factor', '—')} | {calibrated} | {basket} | {task} | "
                 f"{row['throws']} | {100 * row['success_rate']:.1f} | "
                 + (f"{dev['median']:.1f} / {dev['p95']:.1f}" if dev else "—")
                 + " | "
