@@ -848,19 +848,11 @@ class ThrowSequence:
                     return None  # raised by _run's arrival wait
                 return await self._decide(goal, lead)
 
-            answer = await self._run(traj, before_end=decide)
-            plan, t_request, t_answer, wall = answer
+            plan, t_request, t_answer, wall = await self._run(traj, before_end=decide)
+            # this answer's start: the next move goes there when its correction does not fit
             params = KernelParams(plan.j_i, plan.j_f, plan.tau, plan.t_r)
-            slack = plan.start_slack if math.isfinite(plan.start_slack) else 0.0
             try:
-                throw, start, kernel_start = self._throw_trajectory(
-                    planner,
-                    params,
-                    plan.pan,
-                    t_request + lead,
-                    obstacle,
-                    min(max(slack, 0.0), lead),
-                )
+                params, planned = self._throw_of(planner, plan, t_request, lead, obstacle)
             except PlanError as exc:
                 if exc.reason != "too_fast":
                     raise Failure(exc.reason, f"throw refused ({exc.reason}): {exc}") from None
@@ -868,27 +860,27 @@ class ThrowSequence:
                     self.log("info", f"the refined decision's correction: {exc}; moving there")
                 continue
             self.timing["refine_attempts"] = attempt + 1
-            asked = (t_request, t_answer, wall)
-            return plan, params, asked, (throw, start, kernel_start), lead
+            return plan, params, (t_request, t_answer, wall), planned, lead
         # the basket kept moving the start farther than a short lead reaches: the whole lead
         self.timing["refine_attempts"], self.timing["refine_fell_back"] = attempts, True
         self.log("info", f"{attempts} refined decisions did not fit: decided with the whole lead")
         plan, t_request, t_answer, wall = await self._decide(goal)
+        params, planned = self._checked(
+            self._throw_of, "the throw", planner, plan, t_request, self.lead_time, obstacle
+        )
+        return plan, params, (t_request, t_answer, wall), planned, self.lead_time
+
+    def _throw_of(self, planner: MotionPlanner, plan: Decision, t_request: float, lead, obstacle):
+        """An answer's kernel parameters and its throw from where the arm is
+        (``_throw_trajectory``: the kernel ``lead`` s after the request, or up to the answer's
+        start_slack sooner, within that lead); raises PlanError."""
         params = KernelParams(plan.j_i, plan.j_f, plan.tau, plan.t_r)
+        # a slack that is not a number, or beyond the lead, is not taken
         slack = plan.start_slack if math.isfinite(plan.start_slack) else 0.0
-        try:
-            throw, start, kernel_start = self._throw_trajectory(
-                planner,
-                params,
-                plan.pan,
-                t_request + self.lead_time,
-                obstacle,
-                min(max(slack, 0.0), self.lead_time),
-            )
-        except PlanError as exc:
-            raise Failure(exc.reason, f"throw refused ({exc.reason}): {exc}") from None
-        asked = (t_request, t_answer, wall)
-        return plan, params, asked, (throw, start, kernel_start), self.lead_time
+        planned = self._throw_trajectory(
+            planner, params, plan.pan, t_request + lead, obstacle, min(max(slack, 0.0), lead)
+        )
+        return params, planned
 
     def _estimate_mass(self, record, start: float):
         return estimate_held_mass(

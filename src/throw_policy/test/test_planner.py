@@ -54,6 +54,23 @@ def setup():
         e.close()
 
 
+def waiting_planner(setup):
+    """A planner with the wait for a predictable moment (config/basket_wait.yaml) and the
+    stack's lead."""
+    from throw_core.basket_wait import load_wait_settings
+
+    cfg, _, kernel, controller = setup
+    return ThrowPlanner(
+        cfg,
+        kernel,
+        controller,
+        max_age=0.2,
+        lead_time=1.15,
+        envelope_margin=0.05,
+        wait_settings=load_wait_settings(cfg),
+    )
+
+
 def view_of(env, stamp=10.0):
     """The world model a perfect perception would give of the env's scene."""
     w = env.world
@@ -337,18 +354,9 @@ def test_the_wait_refuses_a_manoeuvring_basket_and_aims_a_to_and_fro_one_along_i
     (unpredictable_basket, saying why) until the rule of throw_core.basket_wait says throw; a
     basket seen going to and fro is aimed where its path takes it, past its reversal."""
     from throw_core.basket_motion import basket_travel
-    from throw_core.basket_wait import load_wait_settings
 
-    cfg, _, kernel, controller = setup
-    planner = ThrowPlanner(
-        cfg,
-        kernel,
-        controller,
-        max_age=0.2,
-        lead_time=1.15,
-        envelope_margin=0.05,
-        wait_settings=load_wait_settings(cfg),
-    )
+    planner = waiting_planner(setup)
+    cfg, _, kernel, _ = setup
     speed, half = 0.2, 0.3  # runs of 3 s; stands 1 s, then reverses at 2.5, 5.5, 8.5 s ...
 
     def world(t):
@@ -427,20 +435,8 @@ def test_a_wait_that_ends_in_a_refusal_goes_on_and_is_not_started_again(setup):
     which would refuse it as unpredictable for another whole wait (seen in the stack: the
     executor's predictable_wait ran out first). A plan given ends the wait: the next request,
     more than the clock's gap later, is a new throw's."""
-    from throw_core.basket_wait import load_wait_settings
-
-    cfg, _, kernel, controller = setup
-    settings = load_wait_settings(cfg)
-    bound = float(settings["rule"]["wait_max"])
-    planner = ThrowPlanner(
-        cfg,
-        kernel,
-        controller,
-        max_age=0.2,
-        lead_time=1.15,
-        envelope_margin=0.05,
-        wait_settings=settings,
-    )
+    planner = waiting_planner(setup)
+    bound = float(planner.wait_settings["rule"]["wait_max"])
     rng = np.random.default_rng(3)
     position, heading = np.array([2.6, 0.0, 0.1]), 0.0  # well beyond the envelope (1.45 m)
     answers = []
