@@ -11,6 +11,10 @@ watch:
   min_cruise: 0.4         # s: a shorter stretch is part of a manoeuvre, not a cruise
 rule:
   wait_max: 6.0           # s: the longest wait (hand: up to a 3 s cruise + a 2 s dwell + manoeuvres)
+  # s between two requests that makes the later one a new throw's, its wait from 0. One throw's
+  # requests come a retry (0.1 s) apart, its two decisions (executor refine_lead) under ~1 s
+  # apart: they share one wait; the next throw's first request follows a pick of 3 s or more.
+  new_throw_gap: 2.0
   at_bound: throw         # throw (as it is) | refuse (unpredictable_basket, saying why)
   min_observed: 1.0       # s watched before any decision
   min_age: 0.3            # s steady before the velocity is trusted (9 samples: ~1 cm/s)

@@ -205,3 +205,19 @@ def test_the_watch_forgets_a_clock_that_went_back(settings):
     watch = watch_track(settings, straight, 4.0)
     watch.observe(0.5, straight(0.5))
     assert watch.cruise().observed == 0.0
+
+
+def test_one_throws_requests_share_one_wait_and_a_pause_starts_a_new_one(settings):
+    """WaitClock: requests a retry apart, and the executor's second (refining) decision under a
+    second after its first, count from the throw's first request; one after a pause longer than
+    rule.new_throw_gap (the next throw's, after a pick) starts from 0."""
+    from throw_core.basket_wait import WaitClock
+
+    gap = float(settings["rule"]["new_throw_gap"])
+    clock = WaitClock(gap)
+    assert clock.waited(10.0) == 0.0
+    for k in range(1, 61):  # retries every 0.1 s keep it going
+        assert clock.waited(10.0 + 0.1 * k) == pytest.approx(0.1 * k)
+    assert clock.waited(16.0 + 0.9) == pytest.approx(6.9)  # the refining decision
+    assert clock.waited(16.9 + gap + 0.5) == 0.0  # the next throw, after a pick
+    assert clock.waited(16.9 + gap + 0.4) == 0.0  # a clock that went back: a new wait too

@@ -443,9 +443,11 @@ def decide(
 @dataclass
 class WaitClock:
     """How long the current throw has waited: the first request of a throw starts it, a request
-    more than ``gap`` s after the last one is a new throw's."""
+    more than ``gap`` s after the last one is a new throw's (config/basket_wait.yaml
+    rule.new_throw_gap). A plan given does not end it: the executor's two decisions of one
+    throw (refine_lead) share one wait, as the env's one decision has one."""
 
-    gap: float = 1.0
+    gap: float = 2.0
     first: float | None = None
     last: float | None = None
 

@@ -433,8 +433,7 @@ def test_a_wait_that_ends_in_a_refusal_goes_on_and_is_not_started_again(setup):
     as it is; when that throw is refused for another reason (here: the basket is beyond the
     envelope), the next request is still at the bound -- the wait does not start again from 0,
     which would refuse it as unpredictable for another whole wait (seen in the stack: the
-    executor's predictable_wait ran out first). A plan given ends the wait: the next request,
-    more than the clock's gap later, is a new throw's."""
+    executor's predictable_wait ran out first)."""
     planner = waiting_planner(setup)
     bound = float(planner.wait_settings["rule"]["wait_max"])
     rng = np.random.default_rng(3)

@@ -175,7 +175,8 @@ class ThrowPlanner:
         """Turn the wait on (with these settings, its watch starting afresh) or off (None)."""
         self.wait_settings = wait_settings
         self.watch = BasketWatch(wait_settings) if wait_settings else None
-        self.wait_clock = WaitClock()
+        gap = float(wait_settings["rule"]["new_throw_gap"]) if wait_settings else 2.0
+        self.wait_clock = WaitClock(gap)
 
     def observe(self, world: WorldView) -> None:
         """Feed the basket track of one world model to the wait's watch (no-op when off)."""
@@ -298,11 +299,6 @@ class ThrowPlanner:
         params = self.kernel.params_from_action(self.controller.act(state))
         aim, pan = self.kernel.aim_and_pan(goal, velocity, params.t_r)
         sigma = self.check_predictable(basket, goal, kernel_start + params.t_r - world.stamp)
-        if wait is not None:
-            # A plan given: the next request is a new throw's wait. Not when the wait said throw
-            # but a later check refused (a basket thrown at the bound predicted outside the
-            # envelope): that wait goes on, or it would start again from 0 and never end.
-            self.wait_clock.last = None
         return ThrowPlan(
             params,
             pan,
