@@ -53,3 +53,23 @@ def test_the_further_runs_say_how_the_task_2_basket_moved_waited_and_was_refined
     assert " | hand + wait | " in rows["stack_turning"]
     assert " | hand + wait + refine 0.4 s | " in rows["stack_refined"]
     assert " | straight | " in rows["stack_refine_off"]
+
+
+def test_the_moving_basket_table_has_a_column_per_lead_and_leaves_out_randomised_runs(tmp_path):
+    from throw_policy.results import moving_basket_section
+
+    def run(folder, name, lead, rate, **extra):
+        (tmp_path / folder).mkdir(exist_ok=True)
+        body = dict(algo="sac_motion", basket_motion="hand", decision_lead=lead, success_rate=rate)
+        (tmp_path / folder / name).write_text(json.dumps(dict(body, **extra)))
+
+    assert moving_basket_section(tmp_path) == []
+    run("refine", "env_hand_lead0.4.json", 0.4, 0.53, randomization="none")
+    run("refine", "env_hand_lead0.4_wait.json", 0.4, 0.66, wait={"mean_s": 5.4})
+    run("basket_wait", "env_hand_lead1.15.json", 1.15, 0.25)
+    run("refine", "env_hand_lead0.4_rand.json", 0.4, 0.10, randomization="full_stack")
+    lines = moving_basket_section(tmp_path)
+    assert "| basket | wait | policy | lead 0.4 s | lead 1.15 s |" in lines
+    assert "| hand | no | sac_motion | 53 | 25 |" in lines
+    assert "| hand | yes | sac_motion | 66 | — |" in lines
+    assert not any("| 10 |" in line for line in lines)

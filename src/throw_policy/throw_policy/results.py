@@ -299,6 +299,9 @@ def write_markdown(cells: dict, curves: dict, episodes: int, docs: Path):
             f"| {name} | {rows[-1]['throws']} | {'—' if at90 is None else at90} | "
             f"{'—' if at95 is None else at95} | {100 * float(rows[-1]['eval_success']):.0f}% |"
         )
+    moving = moving_basket_section(workspace() / "results")
+    if moving:
+        lines += ["", *moving]
     lines += ["", *full_stack_section(workspace() / "results" / "stack" / "summary.json")]
     followups = full_stack_followups(workspace() / "results")
     if followups:
@@ -320,6 +323,47 @@ STACK_FAILURES = (
     "no_outcome",
     "other",
 )
+
+
+def moving_basket_section(results: Path) -> list[str]:
+    """Task 2 in the env against how the basket moves, the wait and the decision's lead
+    (results/basket_wait/env_*.json, results/refine/env_*.json: 100 throws each, unseen objects,
+    no randomisation); the newest rules' rows only (the older ones are in their READMEs)."""
+    rows: dict[tuple, dict] = {}
+    for folder in ("basket_wait", "refine"):
+        for path in sorted((results / folder).glob("env_*.json")):
+            run = json.loads(path.read_text())
+            if run.get("randomization") not in (None, "none") or "early_horizon_max" in path.name:
+                continue
+            if run.get("wait") and "confined" not in path.name and folder == "basket_wait":
+                continue  # a wait before the confined rule
+            key = (run["basket_motion"], bool(run.get("wait")), run.get("algo"))
+            rows.setdefault(key, {})[float(run.get("decision_lead", 0.0))] = run
+    if not rows:
+        return []
+    leads = sorted({lead for by_lead in rows.values() for lead in by_lead})
+    out = [
+        "## Moving baskets (Task 2, env): success against the decision's lead",
+        "",
+        "Unseen objects, 100 throws per cell, the same seeds; the lead is the time from the "
+        "decision to the kernel's start (the stack's: 1.15 s with one decision, 0.4 s with the "
+        "executor's refining decision, `refine_lead`). "
+        "`python -m throw_policy.evaluate --algo A --task 2 --objects unseen "
+        "--episodes-per-object 20 --basket-motion M [--wait] --decision-lead L`; "
+        "[results/refine](../results/refine/README.md).",
+        "",
+        "| basket | wait | policy | " + " | ".join(f"lead {lead:g} s" for lead in leads) + " |",
+        "|---|---|---|" + "---|" * len(leads),
+    ]
+    for (motion, wait, algo), by_lead in sorted(rows.items()):
+        cells = [
+            f"{100 * by_lead[lead]['success_rate']:.0f}" if lead in by_lead else "—"
+            for lead in leads
+        ]
+        out.append(
+            f"| {motion} | {'yes' if wait else 'no'} | {algo} | " + " | ".join(cells) + " |"
+        )
+    return out
 
 
 def full_stack_followups(results: Path) -> list[str]:
