@@ -31,3 +31,14 @@ def test_the_held_object_log_goes_to_sim_node_only_when_asked(tmp_path):
     assert f"held_object_log:={tmp_path.resolve() / 'held_object.jsonl'}" in sim
     plain = evaluate.stack_overrides(evaluate.parse_args(["--tasks", "1"]), 1)["sim_node"]
     assert not any(p.startswith("held_object_log") for p in plain)
+
+
+def test_the_refining_lead_reaches_the_executor_its_yaml_the_default():
+    from throw_core.parameters import node_defaults
+    from throw_executor.executor_node import SPECS
+
+    default = node_defaults("executor_node", SPECS)["refine_lead"]
+    executor = evaluate.stack_overrides(evaluate.parse_args(["--tasks", "2"]), 2)["executor_node"]
+    assert f"refine_lead:={float(default)}" in executor
+    args = evaluate.parse_args(["--tasks", "2", "--refine-lead", "0"])
+    assert "refine_lead:=0.0" in evaluate.stack_overrides(args, 2)["executor_node"]

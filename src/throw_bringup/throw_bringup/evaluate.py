@@ -80,10 +80,6 @@ from throw_sim.world import basket_travel
 from .bringup import Stack
 from .commander import Attempt, ThrowCommander, load_section
 
-# The executor's refining decision (config/executor_node.yaml refine_lead, s; 0 = off), kept in
-# every record: the nodes run with their YAML, which the evaluation does not override here.
-REFINE_LEAD = float(node_defaults("executor_node", EXECUTOR_SPECS)["refine_lead"])
-
 # config/evaluation.yaml ``evaluate``: name -> type
 SETTINGS = {
     "tasks": list,
@@ -553,6 +549,13 @@ def parse_args(argv=None, settings: dict | None = None):
         "default: config/executor_node.yaml's",
     )
     parser.add_argument(
+        "--refine-lead",
+        type=float,
+        default=node_defaults("executor_node", EXECUTOR_SPECS)["refine_lead"],
+        help="s: the executor's refining decision for a moving basket (refine_lead; 0: one "
+        "decision with the whole lead); default: config/executor_node.yaml's",
+    )
+    parser.add_argument(
         "--no-latency-calibration",
         action="store_true",
         help="the executor stamps the release by the trained gripper latency, not the measured "
@@ -606,6 +609,7 @@ def stack_overrides(args, first_task: int) -> dict[str, list[str]]:
         "executor_node": [
             f"gripper_latency_calibration:={str(not args.no_latency_calibration).lower()}",
             f"hardware:={args.hardware}",
+            f"refine_lead:={float(args.refine_lead)}",
         ],
     }
 
@@ -695,8 +699,7 @@ class Suite:
             "latency_calibration": not args.no_latency_calibration,
             "hardware": args.hardware,
             "basket_motion": args.basket_motion,
-            # the executor's refining decision for a moving basket (its YAML: not overridden)
-            "refine_lead": REFINE_LEAD,
+            "refine_lead": float(args.refine_lead),  # the executor's, for a moving basket
         }
         if getattr(args, "basket_filter", None):
             record["basket_filter"] = args.basket_filter
