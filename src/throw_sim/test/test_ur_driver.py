@@ -88,10 +88,11 @@ def ros():
         k: [] for k in ("joints", "state", "scaling", "wrench", "tf", "tf_static", "description")
     }
     probe.create_subscription(JointState, "/joint_states", inbox["joints"].append, 10)
+    # deep enough for a second of both (100 Hz): none dropped while this executor is busy
     probe.create_subscription(
-        JointTrajectoryControllerState, CONTROLLER_STATE, inbox["state"].append, 10
+        JointTrajectoryControllerState, CONTROLLER_STATE, inbox["state"].append, 200
     )
-    probe.create_subscription(Float64, SPEED_SCALING_TOPIC, inbox["scaling"].append, 10)
+    probe.create_subscription(Float64, SPEED_SCALING_TOPIC, inbox["scaling"].append, 200)
     probe.create_subscription(WrenchStamped, WRENCH_TOPIC, inbox["wrench"].append, 100)
     probe.create_subscription(TFMessage, "/tf", inbox["tf"].append, 100)
     probe.create_subscription(TFMessage, "/tf_static", inbox["tf_static"].append, LATCHED)
@@ -261,7 +262,11 @@ def test_controller_state_and_speed_scaling_come_at_100_hz_of_sim_time(ros):
         sim.set_parameters([Parameter("real_time_factor", value=0.0)])
     stamps = np.array([m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 for m in inbox["state"]])
     assert np.median(np.diff(stamps)) == pytest.approx(0.01, abs=0.002)
-    assert 90 <= len(inbox["scaling"]) <= 110
+    # The rate is the state's stamps' (sim time). The speed scaling has no stamp: it goes out
+    # with every state message, so as many arrive -- a count against the window itself would
+    # depend on how many the loaded probe had taken when the window closed (CI: 89).
+    assert len(inbox["state"]) >= 50
+    assert abs(len(inbox["scaling"]) - len(inbox["state"])) <= 2
     assert all(list(m.joint_names) == JOINTS for m in inbox["state"])
 
 

@@ -152,8 +152,9 @@ def _throw_into_a_static_basket(stack, sim, node):
     )
     assert planned == pytest.approx(t["kernel_start"] + result.t_r + node.trained_latency)
     # measured at the grasp to the physics step the sim acted on (it acts at the first step at or
-    # after stamp + latency)
-    assert latency - 1e-9 <= measured <= latency + step + 0.001
+    # after stamp + latency); 1 us below for the round-off of the probe's line fit over sim
+    # stamps ~100 s large (CI saw 0.04499997 for 0.045: 28 ns, 1/300 000 of a physics step)
+    assert latency - 1e-6 <= measured <= latency + step + 0.001
     # The open is stamped planned - measured and the sim's gripper acts on it then, however late
     # the clock reaches this process: the fingers let go the gripper's latency later, i.e. at the
     # planned time to the physics step (and the measurement's quantisation).
