@@ -541,22 +541,17 @@ class ThrowSequence:
                 plan, t_request, t_answer, wall = await self._decide(goal, first_lead)
             params = KernelParams(plan.j_i, plan.j_f, plan.tau, plan.t_r)
             planned_start = t_request + self.lead_time
-            # a slack that is not a number, or beyond the lead time, is not taken
-            slack = plan.start_slack if math.isfinite(plan.start_slack) else 0.0
+            slack = None  # the answer's own
             if refine > 0:
-                if slack < asked_lead * (1 - 1e-9):
+                if not plan.start_slack >= asked_lead * (1 - 1e-9):
                     refining = True  # a moving target: decided again at the throw's start
                     break
                 slack = self.lead_time  # at rest: where it is at any start
             try:
-                throw, start, kernel_start = self._throw_trajectory(
-                    planner,
-                    params,
-                    plan.pan,
-                    planned_start,
-                    obstacle,
-                    min(max(slack, 0.0), self.lead_time),
+                params, planned = self._throw_of(
+                    planner, plan, t_request, self.lead_time, obstacle, slack
                 )
+                throw, start, kernel_start = planned
                 break
             except PlanError as exc:
                 # A slow answer leaves too little of the lead time for the wind-up: decide again.
@@ -787,21 +782,23 @@ class ThrowSequence:
             at = end - ahead
             if self._weighing is not None:
                 at = max(at, self._weighing + float(self.param("min_weighing_time")))
-            now = self.robot.now()
-            if at >= end:
+            if at >= end or not await self._moving_until(at):
                 return None
-
-            def due() -> bool:
-                return self.robot.now() >= at or self.robot.trajectory_failure() is not None
-
-            await self._wait(due, math.inf, self._wall_timeout(max(0.0, at - now)))
-            if self.robot.trajectory_failure() is not None:
-                return None  # raised by _run's arrival wait
             if self._weighing is not None and not self._end_weighing_window():
                 return None
             return await self._decide(goal, lead)
 
         return decide
+
+    async def _moving_until(self, at: float) -> bool:
+        """Wait, while a trajectory plays, until the sim time ``at``; False when the trajectory
+        failed first (``_run``'s arrival wait raises it)."""
+        await self._wait(
+            lambda: self.robot.now() >= at or self.robot.trajectory_failure() is not None,
+            math.inf,
+            self._wall_timeout(max(0.0, at - self.robot.now())),
+        )
+        return self.robot.trajectory_failure() is None
 
     async def _refined(
         self,
@@ -838,14 +835,8 @@ class ThrowSequence:
             )
 
             async def decide(end: float):
-                at = end - ahead
-                await self._wait(
-                    lambda: self.robot.now() >= at or self.robot.trajectory_failure() is not None,
-                    math.inf,
-                    self._wall_timeout(max(0.0, at - self.robot.now())),
-                )
-                if self.robot.trajectory_failure() is not None:
-                    return None  # raised by _run's arrival wait
+                if not await self._moving_until(end - ahead):
+                    return None
                 return await self._decide(goal, lead)
 
             plan, t_request, t_answer, wall = await self._run(traj, before_end=decide)
@@ -870,13 +861,22 @@ class ThrowSequence:
         )
         return plan, params, (t_request, t_answer, wall), planned, self.lead_time
 
-    def _throw_of(self, planner: MotionPlanner, plan: Decision, t_request: float, lead, obstacle):
+    def _throw_of(
+        self,
+        planner: MotionPlanner,
+        plan: Decision,
+        t_request: float,
+        lead: float,
+        obstacle,
+        slack: float | None = None,
+    ):
         """An answer's kernel parameters and its throw from where the arm is
-        (``_throw_trajectory``: the kernel ``lead`` s after the request, or up to the answer's
-        start_slack sooner, within that lead); raises PlanError."""
+        (``_throw_trajectory``: the kernel ``lead`` s after the request, or up to ``slack``, by
+        default the answer's start_slack, sooner, within that lead); raises PlanError."""
         params = KernelParams(plan.j_i, plan.j_f, plan.tau, plan.t_r)
-        # a slack that is not a number, or beyond the lead, is not taken
-        slack = plan.start_slack if math.isfinite(plan.start_slack) else 0.0
+        if slack is None:
+            # a slack that is not a number, or beyond the lead, is not taken
+            slack = plan.start_slack if math.isfinite(plan.start_slack) else 0.0
         planned = self._throw_trajectory(
             planner, params, plan.pan, t_request + lead, obstacle, min(max(slack, 0.0), lead)
         )

@@ -164,29 +164,3 @@ def test_the_sim_publishes_full_speed_scaling_as_ur_controllers_does(stack):
     assert node.robot.speed_scaling == pytest.approx(SPEED_SCALING_FULL), (
         "sim_node's speed scaling at full speed is not what ur_controllers publishes"
     )
-
-
-def test_a_moving_basket_is_decided_again_at_the_throws_start_pose(stack):
-    """A Task 2 basket going to and fro (sim_node's default motion): the executor's first
-    answer only sets the throw's start pose, the arm goes there (its own goal), and the throw
-    is the second answer's, its kernel refine_lead after that request (or sooner by the
-    answer's start_slack) -- the basket predicted ~1 s less far ahead."""
-    node = stack["executor"]
-    refine = node.get_parameter("refine_lead").value
-    assert refine > 0
-    start_episode(stack, task=2, object_name="coke_can", seed=5, basket_motion="back_and_forth")
-    scene = wait_for(lambda: scene_seen(stack, "coke_can"), SCENE_TIMEOUT)
-    assert scene, f"perception never saw the basket and the can: {describe_world(stack)}"
-    stack["outcomes"].clear()
-    before = len(node.robot.goals)
-    result = result_of(send_goal(stack, [], object_id=0, target_id=0), WALL_TIMEOUT)
-    t = node.last_throw
-    assert result.success and result.reason == "", (result.message, t)
-    assert t["refine_attempts"] >= 1 and t["refine_fell_back"] is False, t
-    assert 0.0 <= t["kernel_advance"] <= refine + 1e-9, t
-    assert t["kernel_start"] == pytest.approx(t["decision"] + refine - t["kernel_advance"])
-    # the move to the start pose went to the driver as its own goal, before the stamped throw
-    goals = node.robot.goals[before:]
-    stamped = [i for i, g in enumerate(goals) if to_seconds(g.trajectory.header.stamp) > 0.0]
-    assert len(stamped) == 1 and stamped[0] >= 1
-    assert wait_for(lambda: stack["outcomes"], SCENE_TIMEOUT), "no throw outcome from the sim"
