@@ -56,7 +56,13 @@ test: bootstrap
 	# the linter first (seconds): ROS's 99 columns, pyflakes, pycodestyle, docstrings (ruff.toml)
 	ruff check src scripts || rc=1
 	ruff format --check src scripts || rc=1
+	# the system tests run the whole node suite on real time: alone, after the rest (beside
+	# another package's tests the machine's load made their perception lag)
 	colcon test --return-code-on-test-failure --event-handlers console_direct+ \
+	  --packages-skip throw_system_tests \
+	  --pytest-args $(foreach a,$(PYTEST_ARGS),' $(a)') || rc=1
+	colcon test --return-code-on-test-failure --event-handlers console_direct+ \
+	  --packages-select throw_system_tests \
 	  --pytest-args $(foreach a,$(PYTEST_ARGS),' $(a)') || rc=1
 	colcon test-result --verbose || rc=1
 	colcon list | python scripts/check_tests.py || rc=1

@@ -114,7 +114,7 @@ def _throw_into_a_static_basket(stack, sim, node):
         f"{1000 * node.trained_latency:.0f} ms (gripper {1000 * latency:.0f} ms, measured "
         f"{1000 * measured:.1f} ms: the action's transit is in it); decision latency "
         f"{1000 * result.decision_latency:.1f} ms; cycle {t['home'] - t['accepted']:.2f} s sim, "
-        f"{wall:.1f} s wall"
+        f"{wall:.1f} s wall; the sim held its clock for perception {stack['paced'].holds} times"
     )
     # How close the measurement and the release come to the gripper's latency and the plan is a
     # wall-clock figure: the goals' transit and the /clock -> wall map's error grow with the

@@ -32,6 +32,57 @@ REAL_TIME_FACTOR = float(os.environ.get("EXECUTOR_TEST_RTF", "0.5"))
 # (printed by test_end_to_end.py), so the tests stamp the throw further ahead than the 0.1 s
 # default (start_margin 0.2 s).
 START_MARGIN = 0.2
+# s of sim time: the sim holds its clock while its last frame is further than this ahead of the
+# last frame perception has processed. In one interpreter perception's pace is the GIL's, not its
+# own: on a loaded CI machine (another package's tests beside these) frames were processed
+# 0.3-0.65 s behind and goals failed stale_world_model (limit 0.25 s). Held, the world model a
+# decision sees is at most this + one frame period (1/15 s) + a tick old. Perception's own speed is
+# measured in the full-stack evaluation, where each node has its own process.
+PERCEPTION_LAG_MAX = 0.1
+# s (wall): the longest one hold lasts, so a frame lost on the way cannot stop the clock
+PERCEPTION_HOLD_MAX = 1.0
+
+
+class PerceptionPacedSim:
+    """Holds a SimNode's clock (no physics step, no /clock) while perception lags its frames by
+    more than PERCEPTION_LAG_MAX: a deterministic pace for the shared interpreter. Wraps the sim's
+    tick and frame publisher; the sim's pacing restarts from where the hold ended."""
+
+    def __init__(self, sim, perception):
+        self.sim, self.perception = sim, perception
+        self.last_frame = None  # sim s: the stamp of the last frame sent
+        self.hold_started = None  # wall s
+        self.gave_up_at = None  # perception's last frame when a hold ran out
+        self.holds = 0  # printed by the tests: how often perception was waited for
+        self._tick, self._publish_frame = sim._tick, sim._publish_frame
+        sim._publish_frame = self.publish_frame
+        sim.timer.callback = self.tick  # the sim's physics timer
+
+    def publish_frame(self, captured, colour, depth):
+        self.last_frame = captured
+        self._publish_frame(captured, colour, depth)
+
+    def behind(self) -> float:
+        """Sim s by which perception's last processed frame trails the last frame sent (0 when
+        either is missing, or when time went back: a restarted sim)."""
+        processed = self.perception.last_update
+        if self.last_frame is None or processed is None:
+            return 0.0
+        return max(0.0, self.last_frame - processed)
+
+    def tick(self):
+        now = time.monotonic()
+        processed = self.perception.last_update
+        if self.behind() > PERCEPTION_LAG_MAX and processed != self.gave_up_at:
+            if self.hold_started is None:
+                self.hold_started = now
+                self.holds += 1
+            if now - self.hold_started < PERCEPTION_HOLD_MAX:
+                self.sim.wall_origin, self.sim.sim_origin = now, self.sim.runner.time
+                return
+            self.gave_up_at = processed  # no new hold until perception processes a frame
+        self.hold_started = None
+        self._tick()
 
 
 def one_process_stack(domain_id: int, executor_overrides: list) -> Iterator[dict]:
@@ -69,6 +120,7 @@ def one_process_stack(domain_id: int, executor_overrides: list) -> Iterator[dict
     in_process = [Parameter("process_priority", value=0), Parameter("process_nice", value=0)]
     gripper = GripperController(context=context, parameter_overrides=sim_time + in_process)
     perception = PerceptionNode(context=context, parameter_overrides=sim_time)
+    paced = PerceptionPacedSim(sim, perception)
     policy = PolicyNode(
         context=context, parameter_overrides=sim_time + [Parameter("algo", value="analytic")]
     )
@@ -118,6 +170,7 @@ def one_process_stack(domain_id: int, executor_overrides: list) -> Iterator[dict
         world_client=world_client,
         action_client=action_client,
         received=received,
+        paced=paced,
     )
     for spinner in spinners:
         spinner.shutdown()
