@@ -59,6 +59,7 @@ class PerceptionPacedSim:
         sim.timer.callback = self.tick  # the sim's physics timer
 
     def publish_frame(self, captured, colour, depth):
+        """The sim's frame publisher, noting the frame's stamp."""
         self.last_frame = captured
         self._publish_frame(captured, colour, depth)
 
@@ -71,6 +72,7 @@ class PerceptionPacedSim:
         return max(0.0, self.last_frame - processed)
 
     def tick(self):
+        """The sim's tick, or a hold (the pace line moved to now) while perception lags."""
         now = time.monotonic()
         processed = self.perception.last_update
         if self.behind() > PERCEPTION_LAG_MAX and processed != self.gave_up_at:
