@@ -1028,17 +1028,17 @@ def refined_throw(*decisions, **params):
 
 
 def test_a_moving_basket_is_decided_again_at_the_throws_start_with_the_short_lead():
-    """Both requests ask refine_lead (the policy's wait judges the throw's own horizon). The
-    first answer (a moving basket: start_slack 0) sets the throw's start pose; the arm goes
-    there, the policy is asked again refine_ask_ahead before it arrives, and the throw plays
-    that second answer, its kernel refine_lead after the second request."""
+    """The first request asks the whole lead (0: the policy's own); its answer (a moving
+    basket: start_slack 0) sets the throw's start pose; the arm goes there, the policy is asked
+    again with refine_lead refine_ask_ahead before it arrives, and the throw plays that second
+    answer, its kernel refine_lead after the second request."""
     first = decision()
     pan = first.pan + math.radians(3.0)
     second = decision(j_i=math.radians(-147.0), j_f=math.radians(-62.0), pan=pan)
     robot, outcome, seq = refined_throw(first, second)
     assert outcome.success, outcome.message
     lead = REFINE
-    assert robot.plan_leads == [pytest.approx(lead)] * 2
+    assert robot.plan_leads == [0.0, pytest.approx(lead)]
     assert robot.sent()[-3:] == ["to_throw_start", "wind-up+kernel", "home"]
     sent, _, to_start = robot.trajectories[-3]
     # the move ends at the first answer's kernel start posture (pan, j_i)
@@ -1059,14 +1059,15 @@ def test_a_moving_basket_is_decided_again_at_the_throws_start_with_the_short_lea
 
 
 def test_a_basket_at_rest_is_decided_once_whatever_refine_lead():
-    """start_slack of all the lead asked: a target at rest is where it was at any start, nothing
-    to refine: one request, the throw straight from the ready pose, its kernel as soon as the
-    shortest wind-up allows within the whole lead (as without refining)."""
+    """start_slack of all the lead: a target at rest is where it was at any start, nothing to
+    refine: one request (the whole lead), the throw straight from the ready pose, its kernel as
+    soon as the shortest wind-up allows within the whole lead (as without refining). A slack
+    short of the whole lead is a moving target: decided again."""
     from throw_executor.planning import MotionPlanner, settings_from
 
-    robot, outcome, seq = refined_throw(decision(start_slack=REFINE))
+    robot, outcome, seq = refined_throw(decision(start_slack=LEAD))
     assert outcome.success, outcome.message
-    assert robot.plan_leads == [pytest.approx(REFINE)]
+    assert robot.plan_leads == [0.0]
     assert robot.sent()[-2:] == ["wind-up+kernel", "home"]
     (t_request,) = robot.plan_requests
     planner = MotionPlanner(CFG, settings_from(DEFAULTS.__getitem__))
@@ -1078,6 +1079,10 @@ def test_a_basket_at_rest_is_decided_once_whatever_refine_lead():
     )
     assert seq.timing["kernel_start"] == pytest.approx(max(start + shortest, t_request), abs=0.02)
     assert seq.timing["kernel_start"] < t_request + LEAD
+    # a slack of only the short lead: the target moves in the whole lead, decided again
+    robot, outcome, _ = refined_throw(decision(start_slack=REFINE), decision())
+    assert outcome.success, outcome.message
+    assert robot.plan_leads == [0.0, pytest.approx(REFINE)]
 
 
 def test_a_refined_correction_too_wide_for_the_lead_moves_there_and_asks_again():
@@ -1089,7 +1094,7 @@ def test_a_refined_correction_too_wide_for_the_lead_moves_there_and_asks_again()
     far = decision(j_i=math.radians(-120.0), j_f=math.radians(-40.0))
     robot, outcome, seq = refined_throw(first, far, far)
     assert outcome.success, outcome.message
-    assert robot.plan_leads == [pytest.approx(REFINE)] * 3
+    assert robot.plan_leads == [0.0] + [pytest.approx(REFINE)] * 2
     assert robot.sent()[-4:] == ["to_throw_start", "to_throw_start", "wind-up+kernel", "home"]
     assert seq.timing["refine_attempts"] == 2
     # every answer far from where the last one left the arm
@@ -1097,7 +1102,7 @@ def test_a_refined_correction_too_wide_for_the_lead_moves_there_and_asks_again()
     assert seq.timing["refine_fell_back"] is False
     robot, outcome, seq = refined_throw(first, far, farther, farther, refine_attempts=2)
     assert outcome.success, outcome.message
-    assert robot.plan_leads == [pytest.approx(REFINE)] * 3 + [0.0]
+    assert robot.plan_leads == [0.0] + [pytest.approx(REFINE)] * 2 + [0.0]
     assert robot.sent()[-4:] == ["to_throw_start", "to_throw_start", "wind-up+kernel", "home"]
     assert seq.timing["refine_fell_back"] is True
     assert seq.timing["kernel_start"] == pytest.approx(robot.plan_requests[-1] + LEAD)

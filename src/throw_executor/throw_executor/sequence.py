@@ -516,19 +516,17 @@ class ThrowSequence:
             else:
                 last = traj
         early = None
-        # Refining on (refine_lead > 0): the first decision is asked with the short lead too, so
-        # that policy_node's wait for a predictable moment judges the horizon the throw will
-        # have; its answer for a moving target only sets where the throw starts (_refined). A
-        # target at rest (start_slack: all of the lead asked) is thrown from it, whenever the
-        # whole lead allows, as without refining.
+        # Refining on (refine_lead > 0): the first decision is asked with the whole lead, as
+        # without refining: for a target at rest (start_slack: all of the lead) it is the throw;
+        # for a moving one it only sets where the throw starts (_refined), predicted to when the
+        # arm can be there. (Asked with the short lead, its start pose was the target's of too
+        # early a moment: 76 of 100 straight-basket corrections did not fit, results/refine.)
         refine = float(self.param("refine_lead"))
-        first_lead = refine if refine > 0 else None
-        asked_lead = refine if refine > 0 else self.lead_time
         refining = False
         if last is not None:
             if blend is not None:  # "lifted": when the blend's move to the ready pose begins
                 timing["lifted"] = self.robot.now() + blend.blend_start
-            early = await self._run(last, before_end=self._early_decision(goal, first_lead))
+            early = await self._run(last, before_end=self._early_decision(goal))
         if self._weighing is not None or self._weigh_again is not None:
             await self._finish_weighing()  # arrived at the ready pose
         timing["ready"] = self.robot.now()
@@ -538,12 +536,12 @@ class ThrowSequence:
             if early is not None:
                 plan, t_request, t_answer, wall = early
             else:
-                plan, t_request, t_answer, wall = await self._decide(goal, first_lead)
+                plan, t_request, t_answer, wall = await self._decide(goal)
             params = KernelParams(plan.j_i, plan.j_f, plan.tau, plan.t_r)
             planned_start = t_request + self.lead_time
             slack = None  # the answer's own
             if refine > 0:
-                if not plan.start_slack >= asked_lead * (1 - 1e-9):
+                if not plan.start_slack >= self.lead_time * (1 - 1e-9):
                     refining = True  # a moving target: decided again at the throw's start
                     break
                 slack = self.lead_time  # at rest: where it is at any start
@@ -767,7 +765,7 @@ class ThrowSequence:
         # s of the move its holes left without a sample (bridged: lost samples, not accuracy)
         self.timing["wrench_uncovered"] = estimate.uncovered
 
-    def _early_decision(self, goal: Goal, lead: float | None = None):
+    def _early_decision(self, goal: Goal):
         """The decision asked ``decide_before_ready`` s before the move to the ready pose is
         planned to end (and no sooner than ``min_weighing_time`` into the weighing window, which
         it ends), so that the answer is there when the arm arrives: a hook for ``_run``
@@ -786,7 +784,7 @@ class ThrowSequence:
                 return None
             if self._weighing is not None and not self._end_weighing_window():
                 return None
-            return await self._decide(goal, lead)
+            return await self._decide(goal)
 
         return decide
 
