@@ -250,23 +250,45 @@ def test_a_good_trajectory_ends_successful_at_its_end_point_with_feedback(ros, m
     assert len(inbox["state"]) > 0 and list(inbox["state"][-1].joint_names) == JOINTS
 
 
-def test_controller_state_and_speed_scaling_come_at_100_hz_of_sim_time(ros):
+def test_controller_state_and_speed_scaling_come_at_100_hz_of_sim_time(ros, monkeypatch):
     sim, executor, inbox, _, _, _ = ros
+    # The rate is the publisher's: what it sends, stamped in sim time. What a loaded probe
+    # receives of it is DDS's and the host's (CI: 89 of 100 by the window's end; a median of
+    # the received stamps' spacing was thrown off by the drops on a loaded machine).
+    sent = {"state": [], "scaling": 0}
+    state_publish, scaling_publish = sim.ur.state_pub.publish, sim.ur.scaling_pub.publish
+
+    def state(msg):
+        sent["state"].append(msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9)
+        state_publish(msg)
+
+    def scaling(msg):
+        sent["scaling"] += 1
+        scaling_publish(msg)
+
     sim.set_parameters([Parameter("real_time_factor", value=1.0)])  # no bursts to overrun
     try:
         spin_sim(sim, executor, 0.1)
         inbox["state"].clear()
-        inbox["scaling"].clear()
+        monkeypatch.setattr(sim.ur.state_pub, "publish", state)
+        monkeypatch.setattr(sim.ur.scaling_pub, "publish", scaling)
         spin_sim(sim, executor, 1.0)
+        monkeypatch.undo()
+        spin_sim(sim, executor, 0.1)  # the last ones on their way
     finally:
         sim.set_parameters([Parameter("real_time_factor", value=0.0)])
-    stamps = np.array([m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 for m in inbox["state"]])
-    assert np.median(np.diff(stamps)) == pytest.approx(0.01, abs=0.002)
-    # The rate is the state's stamps' (sim time). The speed scaling has no stamp: it goes out
-    # with every state message, so as many arrive -- a count against the window itself would
-    # depend on how many the loaded probe had taken when the window closed (CI: 89).
-    assert len(inbox["state"]) >= 50
-    assert abs(len(inbox["scaling"]) - len(inbox["state"])) <= 2
+    stamps = np.array(sent["state"])
+    # 100 Hz on the 240 Hz physics steps: every 2 or 3 steps, 0.01 s apart on average
+    steps = np.round(np.diff(stamps) * 240.0)
+    assert set(steps) <= {2.0, 3.0}, steps
+    assert (stamps[-1] - stamps[0]) / (len(stamps) - 1) == pytest.approx(0.01, abs=2e-4)
+    assert len(stamps) >= 99
+    assert sent["scaling"] == len(stamps)  # the speed scaling goes out with every state
+    # and they reach a subscriber (a loaded one late: the window's start), as sent, with the UR
+    # joint names
+    received = [m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 for m in inbox["state"]]
+    inside = {t for t in received if stamps[0] <= t <= stamps[-1]}
+    assert received and inside <= set(stamps)
     assert all(list(m.joint_names) == JOINTS for m in inbox["state"])
 
 
@@ -313,6 +335,23 @@ def test_outside_the_goal_tolerance_after_the_goal_time_aborts_goal_tolerance_vi
     assert result.status == 6
     assert result.result.error_code == jtc.GOAL_TOLERANCE_VIOLATED
     assert "goal_time_tolerance" in result.result.error_string
+
+
+def test_leaving_the_path_tolerance_aborts_and_names_the_joint_and_its_error(ros, monkeypatch):
+    sim, executor, _, arm, _, _ = ros
+    warnings = []
+    monkeypatch.setattr(sim.ur.log, "warning", warnings.append, raising=False)
+    q0, q1, seconds = _move(sim, [0.0, -0.3, 0.0, 0.0, 0.0, 0.0], 0.5)
+    goal = _goal(JOINTS, [(seconds, q1, None)])
+    # a tight tolerance on the moved joint alone (the others keep the default 0.2 rad)
+    goal.path_tolerance = [JointTolerance(name=JOINTS[1], position=1e-4)]
+    result = result_of(executor, send(executor, arm, goal))
+    assert result.status == 6
+    assert result.result.error_code == jtc.PATH_TOLERANCE_VIOLATED
+    failed = [w for w in warnings if w.startswith("State tolerances failed")]
+    assert len(failed) == 1 and f"joint 1 ({JOINTS[1]})" in failed[0], warnings
+    error = float(failed[0].split("Position Error: ")[1].split(",")[0])
+    assert abs(error) > 1e-4 and "Position Tolerance: 0.000100" in failed[0]
 
 
 def test_a_future_stamp_starts_the_trajectory_then(ros):

@@ -299,6 +299,15 @@ class URDriver:
         if outcome is None:
             return
         code, message = outcome
+        if code == jtc.PATH_TOLERANCE_VIOLATED:
+            # as ros2_controllers' JTC logs it: which joint, how far off (the result says neither)
+            tol = goal.monitor.tol.path
+            for i in np.flatnonzero((tol > 0) & (np.abs(error) > tol)):
+                self.log.warning(
+                    f"State tolerances failed for joint {i} ({self.joints[i]}): Position Error: "
+                    f"{error[i]:f}, Position Tolerance: {tol[i]:f} ({traj_time:.3f} s into the "
+                    f"trajectory, the arm at {qd[i]:+.2f} rad/s, desired {desired_qd[i]:+.2f})"
+                )
         if code != jtc.SUCCESSFUL:
             follower.stop(q)  # the controller holds where the arm is
         self._finish_arm(code, message)
