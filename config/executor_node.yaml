@@ -136,6 +136,7 @@ executor_node:
     # A refusal the next camera frame may lift (basket_not_tracked: the basket missed in one frame;
     # stale_world_model) is asked again; each retry is a new decision, with its own lead time.
     # A restarted perception_node takes DDS discovery (over 1.3 s seen in CI) to reach the policy.
+    # Counted over consecutive transient refusals: another refusal between starts it again.
     transient_wait: 3.0           # s of sim time
     # s before the move to the ready pose is planned to end: the decision is asked then (and no
     # sooner than min_weighing_time into the F/T window, which it ends), so that the answer is

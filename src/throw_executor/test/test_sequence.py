@@ -733,6 +733,27 @@ def test_each_refusal_gets_its_own_wait_from_its_first_answer():
     assert 0.5 - 0.2 < stale[-1] - stale[0] < 0.5 + 0.2
 
 
+def test_a_transient_refusal_gets_its_whole_wait_again_after_other_refusals():
+    # a frame late, seconds of waiting for a predictable basket, then a frame late again: the
+    # second stale refusal is asked again for a transient_wait of its own, not refused at once
+    robot = FakeRobot()
+    robot.decisions = (
+        [refusal("stale_world_model")]
+        + [refusal("unpredictable_basket")] * 12
+        + [refusal("stale_world_model")] * 2
+        + [decision()]
+    )
+    outcome, _, _ = run(robot, predictable_wait=7.0, transient_wait=0.5)
+    assert outcome.success and len(robot.plan_requests) == 16, outcome.message
+    assert robot.plan_requests[13] - robot.plan_requests[0] > 0.5  # past transient_wait by then
+    # consecutive transient refusals share one wait, whichever of the two codes
+    robot = FakeRobot()
+    robot.decisions = [refusal("stale_world_model"), refusal("basket_not_tracked")] * 50
+    outcome, _, _ = run(robot, transient_wait=0.5)
+    assert outcome.reason in ("stale_world_model", "basket_not_tracked"), outcome.message
+    assert robot.plan_requests[-1] - robot.plan_requests[0] < 0.5 + 0.2
+
+
 def test_a_transient_refusal_beyond_transient_wait_fails_with_its_code():
     robot = FakeRobot()
     robot.decisions = [refusal("basket_not_tracked")]

@@ -959,10 +959,13 @@ class ThrowSequence:
         """Ask the policy, the kernel to start ``lead`` s after the request (None: the whole lead
         time, the policy's default); a refusal time may lift (RETRIED_BY: a transient one for
         ``transient_wait``, a basket outside the envelope for ``envelope_wait`` s) is asked again
-        every ``decision_retry_wait``. Each code's time runs from its first answer: a stale world
+        every ``decision_retry_wait``. Each wait's time runs from its first answer: a stale world
         model after seconds of waiting for a predictable basket gets its own ``transient_wait``.
-        Returns (plan, request time, answer time, wall seconds of the call)."""
-        first: dict[str, float] = {}  # reason code -> when the policy first answered it
+        A transient one's runs over consecutive transient answers only: a frame late now and
+        another seconds of waiting later are two, each with its whole ``transient_wait`` (a hand
+        run lost 1 throw in 100 so). Returns (plan, request time, answer time, wall seconds of
+        the call)."""
+        first: dict[str, float] = {}  # wait setting -> when the policy first answered for it
         while True:
             t_request, wall = self.robot.now(), self.wall_clock()
             plan = await self.robot.plan_throw(
@@ -976,8 +979,12 @@ class ThrowSequence:
             if plan.success:
                 return plan, t_request, t_answer, wall
             wait = RETRIED_BY.get(plan.reason)
-            since = first.setdefault(plan.reason, t_request)
-            if wait is None or t_answer - since >= self.param(wait):
+            if wait != "transient_wait":
+                first.pop("transient_wait", None)  # the transient refusals' run is over
+            if wait is None:
+                break
+            since = first.setdefault(wait, t_request)
+            if t_answer - since >= self.param(wait):
                 break
             self.log("info", f"policy refused ({plan.message}): asking again")
             await self._sleep(self.param("decision_retry_wait"))
