@@ -1106,6 +1106,41 @@ def test_a_basket_at_rest_is_decided_once_whatever_refine_lead():
     assert robot.plan_leads == [0.0, pytest.approx(REFINE)]
 
 
+def test_a_refined_correction_over_a_speed_limit_moves_there_and_asks_again(monkeypatch):
+    """A correction wind-up refused on a joint's speed limit (a stack run lost a throw so: the
+    curve took shoulder_lift to 3.99 rad/s in the 0.4 s) is a correction that does not fit the
+    short lead, as one too fast: the arm goes to that answer's start and asks again."""
+    from throw_executor.planning import MotionPlanner, PlanError
+
+    windup_and_kernel = MotionPlanner.windup_and_kernel
+    refused = []
+
+    def over_the_speed_limit_once(self, *args, **kwargs):
+        if not refused:
+            refused.append(True)
+            raise PlanError("limits", "wind-up+kernel: point 0: over the speed limit")
+        return windup_and_kernel(self, *args, **kwargs)
+
+    monkeypatch.setattr(MotionPlanner, "windup_and_kernel", over_the_speed_limit_once)
+    first = decision()
+    robot, outcome, seq = refined_throw(first, decision(), decision())
+    assert outcome.success, outcome.message
+    assert refused and robot.plan_leads == [0.0] + [pytest.approx(REFINE)] * 2
+    assert robot.sent()[-4:] == ["to_throw_start", "to_throw_start", "wind-up+kernel", "home"]
+    assert seq.timing["refine_attempts"] == 2
+
+
+def test_a_refined_answer_whose_kernel_is_over_a_limit_ends_the_goal_with_its_code():
+    """Not a correction to move for: the answer's kernel itself over a joint's limit is refused
+    with the planner's code, the object kept, the throw not sent."""
+    first = decision()
+    over = decision(tau=0.3, t_r=0.2)  # 90 deg of shoulder in 0.3 s: over its speed limit
+    robot, outcome, _ = refined_throw(first, over, over)
+    assert outcome.reason == "limits" and "speed limit" in outcome.message, outcome.message
+    assert "wind-up+kernel" not in robot.sent()
+    assert robot.sent().count("to_throw_start") == 1  # not moved for: refused at once
+
+
 def test_a_refined_correction_too_wide_for_the_lead_moves_there_and_asks_again():
     """A second answer whose start is too far for refine_lead (the basket turned: 30 deg more
     wind-up) is not thrown: the arm goes to that answer's start and asks again; the third,

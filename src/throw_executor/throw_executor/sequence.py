@@ -843,7 +843,11 @@ class ThrowSequence:
             try:
                 params, planned = self._throw_of(planner, plan, t_request, lead, obstacle)
             except PlanError as exc:
-                if exc.reason != "too_fast":
+                # too_fast, or a correction wind-up whose curve passes a joint's speed limit
+                # (limits): the correction does not fit the short lead. The next attempt checks
+                # the answer's kernel itself first (check_params), so a kernel over a limit still
+                # ends the goal with its code.
+                if exc.reason not in ("too_fast", "limits"):
                     raise Failure(exc.reason, f"throw refused ({exc.reason}): {exc}") from None
                 if attempt < attempts - 1:
                     self.log("info", f"the refined decision's correction: {exc}; moving there")
