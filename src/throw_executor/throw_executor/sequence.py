@@ -163,6 +163,11 @@ class Decision:
     # s the kernel may start before the request + the lead time (PlanThrow start_slack)
     start_slack: float = 0.0
 
+    @property
+    def params(self) -> KernelParams:
+        """The kernel parameters of this answer."""
+        return KernelParams(self.j_i, self.j_f, self.tau, self.t_r)
+
 
 @dataclass
 class ObjectMeasurement:
@@ -537,7 +542,6 @@ class ThrowSequence:
                 plan, t_request, t_answer, wall = early
             else:
                 plan, t_request, t_answer, wall = await self._decide(goal)
-            params = KernelParams(plan.j_i, plan.j_f, plan.tau, plan.t_r)
             planned_start = t_request + self.lead_time
             slack = None  # the answer's own
             if refine > 0:
@@ -546,10 +550,9 @@ class ThrowSequence:
                     break
                 slack = self.lead_time  # at rest: where it is at any start
             try:
-                params, planned = self._throw_of(
+                throw, start, kernel_start = self._throw_of(
                     planner, plan, t_request, self.lead_time, obstacle, slack
                 )
-                throw, start, kernel_start = planned
                 break
             except PlanError as exc:
                 # A slow answer leaves too little of the lead time for the wind-up: decide again.
@@ -568,11 +571,10 @@ class ThrowSequence:
             # A moving target: the first answer only sets where the throw starts. From there, the
             # arm at rest, the policy decides again with refine_lead, a basket predicted over
             # ~1 s less of its motion (a person's turns and stops: results/refine/README.md).
-            plan, params, asked, planned, lead = await self._refined(
-                goal, planner, plan, params, obstacle, refine
-            )
+            plan, asked, planned, lead = await self._refined(goal, planner, plan, obstacle, refine)
             (t_request, t_answer, wall), (throw, start, kernel_start) = asked, planned
             planned_start = t_request + lead
+        params = plan.params  # the answer thrown
         # s the kernel starts before the lead time's end (a target at rest)
         advance = planned_start - kernel_start
         timing.update(decision=t_request, answer=t_answer, kernel_advance=advance)
@@ -803,7 +805,6 @@ class ThrowSequence:
         goal: Goal,
         planner: MotionPlanner,
         plan: Decision,
-        params: KernelParams,
         obstacle: Box | None,
         lead: float,
     ):
@@ -812,16 +813,15 @@ class ThrowSequence:
         arrives with ``lead``, and the throw is its correction move (the wind-up) and kernel.
         A correction too wide for the lead moves the arm to that decision's start and asks
         again, ``refine_attempts`` in all; after the last, the throw is decided once more with
-        the whole lead, from where the arm is (as without refining). Returns (plan, params,
-        (request, answer, wall s), (throw, its start, kernel start), the lead it was decided
-        with)."""
+        the whole lead, from where the arm is (as without refining). Returns (plan, (request,
+        answer, wall s), (throw, its start, kernel start), the lead it was decided with)."""
         ahead = float(self.param("refine_ask_ahead"))
         attempts = int(self.param("refine_attempts"))
         self.timing["refine_fell_back"] = False
         for attempt in range(attempts):
-            self._checked(planner.check_params, "the throw", params, plan.pan)
+            self._checked(planner.check_params, "the throw", plan.params, plan.pan)
             q_now, _ = self._arm()
-            pose, _ = self.kernel.sample(params, plan.pan, 0.0)
+            pose, _ = self.kernel.sample(plan.params, plan.pan, 0.0)
             traj = self._checked(
                 planner.move,
                 "the move to the throw's start",
@@ -837,11 +837,10 @@ class ThrowSequence:
                     return None
                 return await self._decide(goal, lead)
 
-            plan, t_request, t_answer, wall = await self._run(traj, before_end=decide)
             # this answer's start: the next move goes there when its correction does not fit
-            params = KernelParams(plan.j_i, plan.j_f, plan.tau, plan.t_r)
+            plan, t_request, t_answer, wall = await self._run(traj, before_end=decide)
             try:
-                params, planned = self._throw_of(planner, plan, t_request, lead, obstacle)
+                planned = self._throw_of(planner, plan, t_request, lead, obstacle)
             except PlanError as exc:
                 # too_fast, or a correction wind-up whose curve passes a joint's speed limit
                 # (limits): the correction does not fit the short lead. The next attempt checks
@@ -853,15 +852,15 @@ class ThrowSequence:
                     self.log("info", f"the refined decision's correction: {exc}; moving there")
                 continue
             self.timing["refine_attempts"] = attempt + 1
-            return plan, params, (t_request, t_answer, wall), planned, lead
+            return plan, (t_request, t_answer, wall), planned, lead
         # the basket kept moving the start farther than a short lead reaches: the whole lead
         self.timing["refine_attempts"], self.timing["refine_fell_back"] = attempts, True
         self.log("info", f"{attempts} refined decisions did not fit: decided with the whole lead")
         plan, t_request, t_answer, wall = await self._decide(goal)
-        params, planned = self._checked(
+        planned = self._checked(
             self._throw_of, "the throw", planner, plan, t_request, self.lead_time, obstacle
         )
-        return plan, params, (t_request, t_answer, wall), planned, self.lead_time
+        return plan, (t_request, t_answer, wall), planned, self.lead_time
 
     def _throw_of(
         self,
@@ -872,17 +871,15 @@ class ThrowSequence:
         obstacle,
         slack: float | None = None,
     ):
-        """An answer's kernel parameters and its throw from where the arm is
-        (``_throw_trajectory``: the kernel ``lead`` s after the request, or up to ``slack``, by
-        default the answer's start_slack, sooner, within that lead); raises PlanError."""
-        params = KernelParams(plan.j_i, plan.j_f, plan.tau, plan.t_r)
+        """An answer's throw from where the arm is (``_throw_trajectory``: the kernel ``lead`` s
+        after the request, or up to ``slack``, by default the answer's start_slack, sooner,
+        within that lead), as (throw, its start, kernel start); raises PlanError."""
         if slack is None:
             # a slack that is not a number, or beyond the lead, is not taken
             slack = plan.start_slack if math.isfinite(plan.start_slack) else 0.0
-        planned = self._throw_trajectory(
-            planner, params, plan.pan, t_request + lead, obstacle, min(max(slack, 0.0), lead)
+        return self._throw_trajectory(
+            planner, plan.params, plan.pan, t_request + lead, obstacle, min(max(slack, 0.0), lead)
         )
-        return params, planned
 
     def _estimate_mass(self, record, start: float):
         return estimate_held_mass(
