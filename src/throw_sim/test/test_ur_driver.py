@@ -259,7 +259,7 @@ def test_controller_state_and_speed_scaling_come_at_100_hz_of_sim_time(ros, monk
     state_publish, scaling_publish = sim.ur.state_pub.publish, sim.ur.scaling_pub.publish
 
     def state(msg):
-        sent["state"].append(msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9)
+        sent["state"].append(to_seconds(msg.header.stamp))
         state_publish(msg)
 
     def scaling(msg):
@@ -274,21 +274,23 @@ def test_controller_state_and_speed_scaling_come_at_100_hz_of_sim_time(ros, monk
         monkeypatch.setattr(sim.ur.scaling_pub, "publish", scaling)
         spin_sim(sim, executor, 1.0)
         monkeypatch.undo()
-        spin_sim(sim, executor, 0.1)  # the last ones on their way
     finally:
         sim.set_parameters([Parameter("real_time_factor", value=0.0)])
     stamps = np.array(sent["state"])
+    # and they reach a subscriber (a loaded one late), as sent, with the UR joint names: spun
+    # until the window's last one is in
+    assert spin_until(
+        executor, lambda: any(to_seconds(m.header.stamp) >= stamps[-1] for m in inbox["state"])
+    )
     # 100 Hz on the 240 Hz physics steps: every 2 or 3 steps, 0.01 s apart on average
     steps = np.round(np.diff(stamps) * 240.0)
     assert set(steps) <= {2.0, 3.0}, steps
     assert (stamps[-1] - stamps[0]) / (len(stamps) - 1) == pytest.approx(0.01, abs=2e-4)
     assert len(stamps) >= 99
     assert sent["scaling"] == len(stamps)  # the speed scaling goes out with every state
-    # and they reach a subscriber (a loaded one late: the window's start), as sent, with the UR
-    # joint names
-    received = [m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 for m in inbox["state"]]
+    received = {to_seconds(m.header.stamp) for m in inbox["state"]}
     inside = {t for t in received if stamps[0] <= t <= stamps[-1]}
-    assert received and inside <= set(stamps)
+    assert inside and inside <= set(stamps)
     assert all(list(m.joint_names) == JOINTS for m in inbox["state"])
 
 
