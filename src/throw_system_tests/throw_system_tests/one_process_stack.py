@@ -10,6 +10,7 @@ import threading
 import time
 from typing import Iterator
 
+import numpy as np
 import rclpy
 from rclpy.action import ActionClient
 from rclpy.executors import MultiThreadedExecutor, SingleThreadedExecutor
@@ -296,8 +297,18 @@ def goal_until_aiming(stack, seed, basket_position):
     return handle
 
 
+# rad/s: an arm at rest (the hold's slow-down over; PyBullet's settled joints creep at ~1e-4)
+AT_REST_SPEED = 0.01
+
+
 def assert_arm_still_and_object_held(sim):
-    """Half a sim second later the arm has not moved and the object is in the hand."""
+    """The arm comes to rest (the hold slows it down over the executor's stop_time: a result that
+    reached this test before the sim played that out, e.g. with its clock held for perception,
+    found it still moving), then half a sim second later has not moved, the object in the
+    hand."""
+    assert wait_for(lambda: np.abs(sim.runner.arm_state()[1]).max() < AT_REST_SPEED, 20.0), (
+        "the arm never came to rest"
+    )
     at_stop = sim.runner.arm_positions()
     t0 = sim.runner.time
     assert wait_for(lambda: sim.runner.time > t0 + 0.5, 20.0)
