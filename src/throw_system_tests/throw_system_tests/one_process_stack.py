@@ -17,6 +17,8 @@ from rclpy.executors import MultiThreadedExecutor, SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSDurabilityPolicy, QoSProfile, QoSReliabilityPolicy
 
+from throw_core.parameters import node_defaults
+from throw_executor.executor_node import SPECS as EXECUTOR_SPECS
 from throw_executor.executor_node import ExecutorNode
 from throw_interfaces.action import ThrowObject
 from throw_interfaces.msg import ThrowOutcome
@@ -297,8 +299,8 @@ def goal_until_aiming(stack, seed, basket_position):
     return handle
 
 
-# rad/s: an arm at rest (the hold's slow-down over; PyBullet's settled joints creep at ~1e-4)
-AT_REST_SPEED = 0.01
+# rad/s: an arm at rest, as the executor judges it (its settled_speed)
+AT_REST_SPEED = node_defaults("executor_node", EXECUTOR_SPECS)["settled_speed"]
 
 
 def assert_arm_still_and_object_held(sim):
