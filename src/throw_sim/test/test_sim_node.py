@@ -510,3 +510,25 @@ def test_without_the_worker_the_node_renders_in_its_own_thread():
     finally:
         sim.destroy_node()
         rclpy.try_shutdown(context=context)
+
+
+def test_a_held_clock_stands_still_and_its_pacing_restarts_where_it_stood(ros):
+    sim, _, executor, inbox, _ = ros
+    assert sim.hold_clock is None  # a launched node is never held
+    spin_until(executor, lambda: len(inbox["rgb"]) >= 1)
+    assert sim.last_frame_stamp is not None  # the last frame's capture time, kept by the node
+    asked = []
+    sim.hold_clock = lambda: asked.append(sim.runner.time) or True
+    try:
+        held_at, clocks = sim.runner.time, len(inbox["joints"])
+        for _ in range(20):
+            sim._tick()
+        assert len(asked) == 20 and sim.runner.time == held_at  # no physics step
+        assert sim.sim_origin == held_at  # the pace line re-based on the standing clock
+        executor.spin_once(timeout_sec=0.05)
+        assert len(inbox["joints"]) <= clocks + 1  # at most one already on its way
+        sim.hold_clock = lambda: False
+        sim._tick()
+        assert sim.runner.time > held_at  # released: steps again (real_time_factor 0)
+    finally:
+        sim.hold_clock = None

@@ -31,6 +31,7 @@ import json
 import math
 import sys
 import time
+from collections.abc import Callable
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
@@ -261,6 +262,10 @@ class SimNode(Node):
         self.object_name = ""
         self.wall_origin, self.sim_origin = time.monotonic(), self.runner.time
         self.last_step_wall = self.wall_origin
+        self.last_frame_stamp: float | None = None  # sim s of the last frame published
+        # A test harness's pace: while this returns True the clock stands (no step, no /clock)
+        # and the pacing restarts from where it stood. None in every launched node.
+        self.hold_clock: Callable[[], bool] | None = None
         # ur_robot_driver's interfaces, always on
         self.ur = URDriver(self, self.runner, self._param, self.counts, self.arrival_time)
         self.ur.set_speed_scaling(self._param("speed_scaling"))
@@ -456,6 +461,9 @@ class SimNode(Node):
     def _tick(self):
         rtf = self._param("real_time_factor")
         self._collect_frame()
+        if self.hold_clock is not None and self.hold_clock():
+            self.wall_origin, self.sim_origin = time.monotonic(), self.runner.time
+            return
         deadline = time.monotonic() + self._param("max_wall_per_tick")
         target = (
             math.inf if rtf == 0 else self.sim_origin + (time.monotonic() - self.wall_origin) * rtf
@@ -592,6 +600,7 @@ class SimNode(Node):
         self.info_pub.publish(info)
         self.depth_info_pub.publish(info)
         self.camera_counts["frames_published"] += 1
+        self.last_frame_stamp = captured
 
     def _noise_std(self) -> tuple[float, float]:
         """The episode's drawn image noise (randomisation): rgb levels, depth m, per pixel."""

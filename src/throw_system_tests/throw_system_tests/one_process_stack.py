@@ -47,35 +47,29 @@ PERCEPTION_HOLD_MAX = 1.0
 
 
 class PerceptionPacedSim:
-    """Holds a SimNode's clock (no physics step, no /clock) while perception lags its frames by
-    more than PERCEPTION_LAG_MAX: a deterministic pace for the shared interpreter. Wraps the sim's
-    tick and frame publisher; the sim's pacing restarts from where the hold ended."""
+    """The sim's ``hold_clock`` for this harness: hold the clock (no physics step, no /clock)
+    while perception lags the sim's last frame by more than PERCEPTION_LAG_MAX, a deterministic
+    pace for the shared interpreter. The sim re-bases its pacing where a hold ends."""
 
     def __init__(self, sim, perception):
         self.sim, self.perception = sim, perception
-        self.last_frame = None  # sim s: the stamp of the last frame sent
         self.hold_started = None  # wall s
         self.gave_up_at = None  # perception's last frame when a hold ran out
         self.holds = 0  # printed by the tests: how often perception was waited for
-        self._tick, self._publish_frame = sim._tick, sim._publish_frame
-        sim._publish_frame = self.publish_frame
-        sim.timer.callback = self.tick  # the sim's physics timer
-
-    def publish_frame(self, captured, colour, depth):
-        """The sim's frame publisher, noting the frame's stamp."""
-        self.last_frame = captured
-        self._publish_frame(captured, colour, depth)
+        sim.hold_clock = self
 
     def behind(self) -> float:
-        """Sim s by which perception's last processed frame trails the last frame sent (0 when
+        """Sim s by which perception's last processed frame trails the sim's last frame (0 when
         either is missing, or when time went back: a restarted sim)."""
-        processed = self.perception.last_update
-        if self.last_frame is None or processed is None:
+        sent, processed = self.sim.last_frame_stamp, self.perception.last_update
+        if sent is None or processed is None:
             return 0.0
-        return max(0.0, self.last_frame - processed)
+        return max(0.0, sent - processed)
 
-    def tick(self):
-        """The sim's tick, or a hold (the pace line moved to now) while perception lags."""
+    def __call__(self) -> bool:
+        """Whether the sim's clock stands this tick: perception lags, and this hold has not yet
+        lasted PERCEPTION_HOLD_MAX of wall time (then no new hold until perception processes a
+        new frame, so that a lost frame cannot stop the clock)."""
         now = time.monotonic()
         processed = self.perception.last_update
         if self.behind() > PERCEPTION_LAG_MAX and processed != self.gave_up_at:
@@ -83,11 +77,10 @@ class PerceptionPacedSim:
                 self.hold_started = now
                 self.holds += 1
             if now - self.hold_started < PERCEPTION_HOLD_MAX:
-                self.sim.wall_origin, self.sim.sim_origin = now, self.sim.runner.time
-                return
-            self.gave_up_at = processed  # no new hold until perception processes a frame
+                return True
+            self.gave_up_at = processed
         self.hold_started = None
-        self._tick()
+        return False
 
 
 def one_process_stack(domain_id: int, executor_overrides: list) -> Iterator[dict]:
