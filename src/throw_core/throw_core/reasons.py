@@ -70,6 +70,10 @@ RETRIED_BY = {
     "outside_envelope": "envelope_wait",
     "unpredictable_basket": "predictable_wait",
 }
+# The waits whose time runs over consecutive refusals of theirs only: another answer between
+# two transient refusals (seconds of waiting for a predictable basket, say) starts it anew. The
+# others run from their first refusal in the decision.
+CONSECUTIVE_WAITS = frozenset({"transient_wait"})
 
 
 def check(code: str) -> str:

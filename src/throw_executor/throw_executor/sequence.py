@@ -44,7 +44,7 @@ from typing import Any, Awaitable, Callable, Protocol
 import numpy as np
 
 from throw_core.kernel import KernelParams, ThrowKernel
-from throw_core.reasons import NONE, RETRIED_BY, Failure, check
+from throw_core.reasons import CONSECUTIVE_WAITS, NONE, RETRIED_BY, Failure, check
 
 from .latency import GripperLatencyProbe
 from .planning import (
@@ -962,9 +962,9 @@ class ThrowSequence:
         ``transient_wait``, a basket outside the envelope for ``envelope_wait`` s) is asked again
         every ``decision_retry_wait``. Each wait's time runs from its first answer: a stale world
         model after seconds of waiting for a predictable basket gets its own ``transient_wait``.
-        A transient one's runs over consecutive transient answers only: a frame late now and
-        another seconds of waiting later are two, each with its whole ``transient_wait`` (a hand
-        run lost 1 throw in 100 so). Returns (plan, request time, answer time, wall seconds of
+        A transient one's runs over consecutive transient answers only (CONSECUTIVE_WAITS): a
+        frame late now and another seconds of waiting later are two, each with its whole
+        ``transient_wait`` (a hand run lost 1 throw in 100 so). Returns (plan, request time, answer time, wall seconds of
         the call)."""
         first: dict[str, float] = {}  # wait setting -> when the policy first answered for it
         while True:
@@ -980,8 +980,8 @@ class ThrowSequence:
             if plan.success:
                 return plan, t_request, t_answer, wall
             wait = RETRIED_BY.get(plan.reason)
-            if wait != "transient_wait":
-                first.pop("transient_wait", None)  # the transient refusals' run is over
+            for other in CONSECUTIVE_WAITS - {wait}:
+                first.pop(other, None)  # that wait's run of refusals is over
             if wait is None:
                 break
             since = first.setdefault(wait, t_request)
