@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import torch
 
-from throw_core.state import OBJECT_AWARE_STATE_SIZE
+from throw_core.state import OBJECT_AWARE_STATE_SIZE, STATE_SIZE
 from throw_policy import select
 from throw_policy.agents import SelectController
 
@@ -31,8 +31,8 @@ def twin(obs, actions):
     return q, q - 0.1
 
 
-def fake_model(actor=None, critic=twin):
-    space = types.SimpleNamespace(shape=(OBJECT_AWARE_STATE_SIZE,))
+def fake_model(actor=None, critic=twin, size=OBJECT_AWARE_STATE_SIZE):
+    space = types.SimpleNamespace(shape=(size,))
     policy = types.SimpleNamespace(actor=actor or Actor(), critic=critic)
     return types.SimpleNamespace(policy=policy, observation_space=space)
 
@@ -89,6 +89,41 @@ def test_with_a_landing_critic_it_throws_the_most_likely_candidate():
         expected = torch.sigmoid(critic.net(inputs).squeeze(-1))
     assert torch.allclose(score, expected)
     assert np.allclose(controller.act(obs()), actions[int(torch.argmax(expected))].numpy())
+
+
+class SeeingActor(Actor):
+    """An actor whose mean is its state's first entry on every action: what it was given."""
+
+    def __init__(self, size):
+        super().__init__()
+        self.size, self.seen = size, []
+
+    def get_action_dist_params(self, obs):
+        assert obs.shape == (1, self.size)  # a model of that many inputs would refuse others
+        self.seen.append(obs.clone())
+        return obs[:, :1].expand(1, 4) * 0 + 0.2, self.log_std, {}
+
+
+def test_a_19_d_actor_proposes_from_the_states_first_entries_and_the_critic_sees_all_24():
+    actor = SeeingActor(STATE_SIZE)
+    critic = select.LandingCritic(np.zeros(28), np.ones(28), (8,))
+    model = fake_model(actor, critic=None, size=STATE_SIZE)
+    controller = SelectController("sac_objects_select", model, select.CandidateSet(4, 2), critic)
+    state = obs()
+    actions, score = controller.scores(state)
+    assert torch.equal(actor.seen[-1][0], torch.as_tensor(state[:STATE_SIZE]))
+    with torch.no_grad():
+        inputs = torch.cat([torch.as_tensor(state)[None].expand(len(actions), -1), actions], 1)
+        assert torch.allclose(score, torch.sigmoid(critic.net(inputs).squeeze(-1)))
+    with pytest.raises(ValueError):  # the object-aware state is what the selector reads
+        controller.act(state[:STATE_SIZE])
+
+
+def test_the_sac_critics_cannot_score_a_19_d_actors_candidates_and_odd_actors_are_refused():
+    with pytest.raises(ValueError, match="object-aware"):
+        SelectController("sac_objects_select", fake_model(size=STATE_SIZE), select.CandidateSet())
+    with pytest.raises(ValueError, match="cannot propose"):
+        SelectController("sac_objects_select", fake_model(size=7), select.CandidateSet())
 
 
 @pytest.mark.parametrize("bad", [np.zeros(19), np.full(OBJECT_AWARE_STATE_SIZE, np.nan)])
@@ -201,3 +236,27 @@ def test_a_landing_critic_of_throw_features_is_fitted_and_selects(env, tmp_path)
     )
     chosen = controller.act(state)
     assert abs(featurizer.features(state, chosen[None])[0, 0]) < 0.2
+
+
+def test_labels_of_a_19_d_actor_are_its_own_mean_first_on_a_turning_basket(tmp_path):
+    from throw_core.config import load_config
+    from throw_sim.env import ThrowEnv
+
+    from throw_policy.agents import load_controller
+
+    summary = select.label(2, 2, tmp_path, actions=2, actor_algo="sac",
+                           basket_motion="back_and_forth", progress=False)  # fmt: skip
+    assert summary["actor_algo"] == "sac" and summary["basket_motion"] == "back_and_forth"
+    rows = np.load(tmp_path / "throws.npz")
+    assert rows["obs"].shape == (4, OBJECT_AWARE_STATE_SIZE)  # the critic reads all 24
+    cfg = load_config()
+    env = ThrowEnv(task=2, objects="seen", cfg=cfg)
+    try:
+        sac = load_controller("sac", cfg, env.kernel, None, 2)
+    finally:
+        env.close()
+    for first in (0, 2):  # each scene's first throw: the actor's mean on the 19-D part
+        expected = sac.act(rows["obs"][first][:STATE_SIZE])
+        assert np.allclose(rows["action"][first], expected, atol=1e-5)
+    with pytest.raises(ValueError, match="actor_algo"):
+        select.label(2, 1, tmp_path / "x", actor_algo="ddpg", progress=False)

@@ -54,6 +54,9 @@ DEFAULT_RANDOMIZATION = {"sac_dr": "objects", "sac_objects": "stack", "sac_robus
 # sac_objects_select: sac_objects' actor proposes candidate actions, a critic picks one at the
 # decision (throw_policy.select); its model folder holds the critic and names the actor.
 OBJECT_AWARE = ("sac_objects", "sac_objects_distilled", "sac_objects_select")
+# The SACs whose actor a selector may propose with (its card's actor_algo).
+SELECT_ACTORS = ("sac_objects", "sac", "sac_motion", "sac_robust", "sac_dr")
+SELECT_ACTOR_DEFAULT = "sac_objects"
 # what an algorithm trains on when no --objects is given
 DEFAULT_OBJECTS = {"sac_objects": "procedural+seen"}
 # sac_motion: SAC on the paper's state, its Task 2 basket moving as the motion models say (each
@@ -144,7 +147,14 @@ class SelectController(Controller):
         self.critic = critic  # a select.LandingCritic; None: the SAC's twin critics
         self.margin = float(margin)
         self.object_aware = algo in OBJECT_AWARE
-        self.size = model.observation_space.shape[0]
+        # The selector reads the object-aware state; an actor of the paper's 19-D state (sac,
+        # sac_motion) proposes from its first entries, which are that state.
+        self.size = OBJECT_AWARE_STATE_SIZE
+        self.actor_size = model.observation_space.shape[0]
+        if self.actor_size not in (STATE_SIZE, OBJECT_AWARE_STATE_SIZE):
+            raise ValueError(f"{algo}: an actor of {self.actor_size} inputs cannot propose")
+        if critic is None and self.actor_size != OBJECT_AWARE_STATE_SIZE:
+            raise ValueError(f"{algo}: the SAC critics score only an object-aware actor's state")
 
     def scores(self, obs) -> tuple[torch.Tensor, torch.Tensor]:
         """The candidates (n, 4) for this state and the critic's score of each (n,)."""
@@ -152,7 +162,7 @@ class SelectController(Controller):
         if obs.shape != (self.size,) or not np.all(np.isfinite(obs)):
             raise ValueError(f"{self.name}: state must be {self.size} finite numbers")
         with torch.no_grad():
-            o = torch.as_tensor(obs)[None]
+            o = torch.as_tensor(obs[: self.actor_size])[None]
             mu, log_std, _ = self.model.policy.actor.get_action_dist_params(o)
             actions = self.candidates.actions(mu, log_std)
             if self.critic is None:
@@ -213,8 +223,9 @@ def load_controller(
 
 
 def _load_select(algo: str, cfg: dict, kernel, model_dir: Path, task) -> SelectController:
-    """A SelectController from a select model folder: its card names the actor (a sac_objects
-    model folder, relative to the shipped models) and the critic."""
+    """A SelectController from a select model folder: its card names the actor (a model folder,
+    relative to the shipped models, of ``actor_algo``: sac_objects unless named) and the
+    critic."""
     from .select import CandidateSet, LandingCritic
 
     card_path = model_dir / "card.json"
@@ -228,7 +239,12 @@ def _load_select(algo: str, cfg: dict, kernel, model_dir: Path, task) -> SelectC
         from throw_core.config import shipped_models_dir
 
         actor_dir = shipped_models_dir() / actor_dir
-    base = load_controller("sac_objects", cfg, kernel, actor_dir, task)
+    actor_algo = card.get("actor_algo", SELECT_ACTOR_DEFAULT)
+    if actor_algo not in SELECT_ACTORS:
+        raise ValueError(
+            f"{card_path}: actor_algo must be one of {SELECT_ACTORS}, not {actor_algo!r}"
+        )
+    base = load_controller(actor_algo, cfg, kernel, actor_dir, task)
     spec = card["candidates"]
     candidates = CandidateSet(
         spec["samples"], spec["per_spread"], tuple(spec["spreads"]), spec.get("seed", 0)

@@ -121,15 +121,19 @@ def label_scene(env, controller, seed, rng, copies_n, local, random, std, rule="
     return obs, first, best, first_score, best_score, throws
 
 
-def source_env(task: int, cfg: dict, randomization: str | None = None) -> ThrowEnv:
+def source_env(
+    task: int, cfg: dict, randomization: str | None = None, basket_motion: str = "straight"
+) -> ThrowEnv:
     """The object-aware training env of SOURCE_ALGO (its objects, and its randomisation unless
-    another profile is named): the scenes the labellers throw."""
+    another profile is named; the Task 2 basket moving by ``basket_motion``): the scenes the
+    labellers throw."""
     return ThrowEnv(
         task=task,
         objects=DEFAULT_OBJECTS[SOURCE_ALGO],
         cfg=cfg,
         randomization=randomization or DEFAULT_RANDOMIZATION[SOURCE_ALGO],
         object_aware=True,
+        basket_motion=basket_motion,
     )
 
 

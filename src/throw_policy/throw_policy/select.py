@@ -24,8 +24,10 @@ Two critics can score:
   throws (what sank the distillation, results/distill).
 
 The model folder (``models/sac_objects_select_task<N>``) holds ``landing.pt`` (the critic's
-weights and input scaling), ``card.json`` (which actor it proposes with: ``actor``, a
-``sac_objects`` model folder name; the candidate set; the margin) and nothing of the actor.
+weights and input scaling), ``card.json`` (which actor it proposes with: ``actor``, a model
+folder name, of ``actor_algo``: ``sac_objects`` unless named, or a SAC of the paper's 19-D
+state, which proposes from the object-aware state's first 19 entries (``label --actor-algo``,
+``fit --actor-algo``); the candidate set; the margin) and nothing of the actor.
 """
 
 from __future__ import annotations
@@ -307,21 +309,29 @@ def label(
     progress: bool = True,
     randomization: str | None = None,
     others_kept: float = 1.0,
+    actor_algo: str = SOURCE_ALGO,
+    basket_motion: str = "straight",
 ) -> dict:
     """Throw ``scenes`` training scenes, each with the actor's mean and ``actions`` - 1 drawn
     candidates; write (state, action, landed, reward, scene) to ``out``/throws.npz (resuming).
-    ``randomization``: the env's profile (default: sac_objects' training one). ``others_kept``:
-    the share of scenes kept whose measured object is none of the hard ones (``hard_object``:
-    round or light); below 1 the hard ones are thrown more often. The choice reads only the
-    measured features, so that what lands given the state is not biased, only which states."""
+    ``actor_algo``: whose actor proposes (agents.SELECT_ACTORS; a 19-D one reads the state's
+    first entries); ``basket_motion``: how the Task 2 basket moves (straight, back_and_forth,
+    hand, mixed). ``randomization``: the env's profile (default: sac_objects' training one).
+    ``others_kept``: the share of scenes kept whose measured object is none of the hard ones
+    (``hard_object``: round or light); below 1 the hard ones are thrown more often. The
+    choice reads only the measured features, so that what lands given the state is not
+    biased, only which states."""
     from tqdm import tqdm
 
-    from .agents import DEFAULT_OBJECTS, DEFAULT_RANDOMIZATION, load_controller
+    from .agents import DEFAULT_OBJECTS, DEFAULT_RANDOMIZATION, SELECT_ACTORS, load_controller
     from .distill import load_rows, save_rows, source_env
 
+    if actor_algo not in SELECT_ACTORS:
+        raise ValueError(f"actor_algo must be one of {SELECT_ACTORS}, not {actor_algo!r}")
     cfg = load_config()
-    env = source_env(task, cfg, randomization)
-    actor = load_controller(SOURCE_ALGO, cfg, env.kernel, model_dir, task).model.policy.actor
+    env = source_env(task, cfg, randomization, basket_motion)
+    model = load_controller(actor_algo, cfg, env.kernel, model_dir, task).model
+    actor, actor_size = model.policy.actor, model.observation_space.shape[0]
     out.mkdir(parents=True, exist_ok=True)
     path = out / "throws.npz"
     rows = load_rows(path, ("obs", "action", "landed", "reward", "scene"))
@@ -339,7 +349,7 @@ def label(
             i += 1
             continue
         with torch.no_grad():
-            mu, log_std, _ = actor.get_action_dist_params(torch.as_tensor(obs)[None])
+            mu, log_std, _ = actor.get_action_dist_params(torch.as_tensor(obs[:actor_size])[None])
         mu, log_std = mu.numpy()[0], log_std.numpy()[0]
         tried = np.concatenate([np.tanh(mu)[None], draw_candidates(mu, log_std, actions - 1, rng)])
         for k, action in enumerate(tried):
@@ -365,6 +375,8 @@ def label(
         "scenes": scenes,
         "actions_per_scene": actions,
         "seed_base": seed_base,
+        "actor_algo": actor_algo,
+        "basket_motion": basket_motion,
         "objects": DEFAULT_OBJECTS[SOURCE_ALGO],
         "randomization": randomization or DEFAULT_RANDOMIZATION[SOURCE_ALGO],
         "others_kept": others_kept,
@@ -394,6 +406,7 @@ def fit(
     candidates: CandidateSet | None = None,
     inputs: str = "state_action",
     featurizer: ThrowFeatures | None = None,
+    actor_algo: str = SOURCE_ALGO,
 ) -> dict:
     """Fit a LandingCritic (binary cross-entropy) on ``label``'s throws, a ``validation`` share
     of the scenes held out; keep the epoch of the lowest held-out loss; write ``landing.pt`` and
@@ -463,6 +476,7 @@ def fit(
         # evaluate writes the model's hash into its results: here the critic's
         "model_sha256": file_sha256(out / "landing.pt"),
         "actor": actor,
+        "actor_algo": actor_algo,
         "candidates": candidates.describe() | {"seed": 0},
         "margin": margin,
         "data": [str(d) for d in data],
@@ -529,12 +543,15 @@ def main(argv=None) -> int:
     lab.add_argument("--seed-base", type=int, default=LABEL_SEED_BASE)
     lab.add_argument("--randomization", help="the env's profile (default: sac_objects')")
     lab.add_argument("--others-kept", type=float, default=1.0, help="share of easy scenes kept")
+    lab.add_argument("--actor-algo", default=SOURCE_ALGO, help="whose actor proposes")
+    lab.add_argument("--basket-motion", default="straight", help="the Task 2 basket's motion")
     fit_cmd = sub.add_parser("fit", help="fit a landing critic on labelled throws")
     fit_cmd.add_argument("--data", type=Path, nargs="+", required=True)
     fit_cmd.add_argument("--out", type=Path, required=True)
     fit_cmd.add_argument(
-        "--actor", required=True, help="the sac_objects model folder it proposes with"
+        "--actor", required=True, help="the model folder it proposes with (of --actor-algo)"
     )
+    fit_cmd.add_argument("--actor-algo", default=SOURCE_ALGO, help="the actor's algorithm")
     fit_cmd.add_argument("--epochs", type=int, default=40)
     fit_cmd.add_argument("--learning-rate", type=float, default=1e-3)
     fit_cmd.add_argument("--hidden", type=int, nargs="+", default=[256, 256])
@@ -555,6 +572,7 @@ def main(argv=None) -> int:
             margin=args.margin,
             inputs=args.inputs,
             featurizer=_featurizer(args.task) if args.inputs == "throw" else None,
+            actor_algo=args.actor_algo,
         )
         result.pop("fit")
     elif args.command == "label":
@@ -569,6 +587,8 @@ def main(argv=None) -> int:
             args.seed_base,
             randomization=args.randomization,
             others_kept=args.others_kept,
+            actor_algo=args.actor_algo,
+            basket_motion=args.basket_motion,
         )
     print(json.dumps(result))
     return 0
