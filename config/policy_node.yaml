@@ -6,7 +6,7 @@
 policy_node:
   ros__parameters:
     use_sim_time: true
-    algo: sac                  # sac, sac_dr, sac_objects, sac_objects_select (Task 1), sac_motion, sac_robust (Task 2), ddpg, bc, residual, multitask or analytic
+    algo: sac                  # sac, sac_dr, sac_objects, sac_objects_select, sac_motion, sac_robust (Task 2), ddpg, bc, residual, multitask or analytic
     task: 3                    # which trained model: models/<algo>_task<task>/
     model_dir: ""              # overrides the folder above
     world_model_timeout: 0.5   # s of wall time for the /world_model call (perception gone: refuse, the caller retries)
