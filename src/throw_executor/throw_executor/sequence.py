@@ -964,8 +964,8 @@ class ThrowSequence:
         model after seconds of waiting for a predictable basket gets its own ``transient_wait``.
         A transient one's runs over consecutive transient answers only (CONSECUTIVE_WAITS): a
         frame late now and another seconds of waiting later are two, each with its whole
-        ``transient_wait`` (a hand run lost 1 throw in 100 so). Returns (plan, request time, answer time, wall seconds of
-        the call)."""
+        ``transient_wait`` (a hand run lost 1 throw in 100 so). Returns (plan, request time,
+        answer time, wall seconds of the call)."""
         first: dict[str, float] = {}  # wait setting -> when the policy first answered for it
         while True:
             t_request, wall = self.robot.now(), self.wall_clock()
