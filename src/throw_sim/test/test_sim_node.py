@@ -517,18 +517,20 @@ def test_a_held_clock_stands_still_and_its_pacing_restarts_where_it_stood(ros):
     assert sim.hold_clock is None  # a launched node is never held
     spin_until(executor, lambda: len(inbox["rgb"]) >= 1)
     assert sim.last_frame_stamp is not None  # the last frame's capture time, kept by the node
-    asked = []
+    asked, sent = [], []
     sim.hold_clock = lambda: asked.append(sim.runner.time) or True
+    publish = sim.clock_pub.publish
+    sim.clock_pub.publish = sent.append  # what the node sends on /clock, counted at the source
     try:
-        held_at, clocks = sim.runner.time, len(inbox["joints"])
+        held_at = sim.runner.time
         for _ in range(20):
             sim._tick()
         assert len(asked) == 20 and sim.runner.time == held_at  # no physics step
+        assert sent == []  # no /clock tick either
         assert sim.sim_origin == held_at  # the pace line re-based on the standing clock
-        executor.spin_once(timeout_sec=0.05)
-        assert len(inbox["joints"]) <= clocks + 1  # at most one already on its way
         sim.hold_clock = lambda: False
         sim._tick()
-        assert sim.runner.time > held_at  # released: steps again (real_time_factor 0)
+        assert sim.runner.time > held_at and sent  # released: steps again (real_time_factor 0)
     finally:
         sim.hold_clock = None
+        sim.clock_pub.publish = publish
