@@ -57,6 +57,15 @@ OBJECT_AWARE = ("sac_objects", "sac_objects_distilled", "sac_objects_select")
 # The SACs whose actor a selector may propose with (its card's actor_algo).
 SELECT_ACTORS = ("sac_objects", "sac", "sac_motion", "sac_robust", "sac_dr")
 SELECT_ACTOR_DEFAULT = "sac_objects"
+
+
+def check_select_actor(actor_algo: str, where: str = "actor_algo") -> str:
+    """``actor_algo`` if a selector may propose with it (SELECT_ACTORS); a ValueError otherwise."""
+    if actor_algo not in SELECT_ACTORS:
+        raise ValueError(f"{where} must be one of {SELECT_ACTORS}, not {actor_algo!r}")
+    return actor_algo
+
+
 # what an algorithm trains on when no --objects is given
 DEFAULT_OBJECTS = {"sac_objects": "procedural+seen"}
 # sac_motion: SAC on the paper's state, its Task 2 basket moving as the motion models say (each
@@ -239,11 +248,9 @@ def _load_select(algo: str, cfg: dict, kernel, model_dir: Path, task) -> SelectC
         from throw_core.config import shipped_models_dir
 
         actor_dir = shipped_models_dir() / actor_dir
-    actor_algo = card.get("actor_algo", SELECT_ACTOR_DEFAULT)
-    if actor_algo not in SELECT_ACTORS:
-        raise ValueError(
-            f"{card_path}: actor_algo must be one of {SELECT_ACTORS}, not {actor_algo!r}"
-        )
+    actor_algo = check_select_actor(
+        card.get("actor_algo", SELECT_ACTOR_DEFAULT), f"{card_path}: actor_algo"
+    )
     base = load_controller(actor_algo, cfg, kernel, actor_dir, task)
     spec = card["candidates"]
     candidates = CandidateSet(

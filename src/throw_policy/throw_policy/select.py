@@ -323,11 +323,10 @@ def label(
     biased, only which states."""
     from tqdm import tqdm
 
-    from .agents import DEFAULT_OBJECTS, DEFAULT_RANDOMIZATION, SELECT_ACTORS, load_controller
+    from .agents import DEFAULT_OBJECTS, DEFAULT_RANDOMIZATION, check_select_actor, load_controller
     from .distill import load_rows, save_rows, source_env
 
-    if actor_algo not in SELECT_ACTORS:
-        raise ValueError(f"actor_algo must be one of {SELECT_ACTORS}, not {actor_algo!r}")
+    check_select_actor(actor_algo)
     cfg = load_config()
     env = source_env(task, cfg, randomization, basket_motion)
     model = load_controller(actor_algo, cfg, env.kernel, model_dir, task).model
