@@ -204,11 +204,12 @@ def load_objects(path: str | os.PathLike) -> dict[str, dict]:
     objects = data.get("objects")
     if not isinstance(objects, dict) or not objects:
         raise ConfigError(f"{path}: expected a non-empty 'objects' mapping")
-    return {str(name): _validated_entry(name, spec, path) for name, spec in objects.items()}
+    return {str(name): validated_entry(name, spec, path) for name, spec in objects.items()}
 
 
-def _validated_entry(name: object, spec: object, path: object) -> dict:
-    """One catalog entry, checked and with its defaults; ConfigError names the file and key."""
+def validated_entry(name: object, spec: object, path: object) -> dict:
+    """One catalog entry, checked and with its defaults; ConfigError names the file (or the
+    caller, ``path``) and key."""
     where = f"{path}: objects.{name}"
     if not isinstance(spec, dict):
         raise ConfigError(f"{where}: expected a mapping")
@@ -270,7 +271,7 @@ def _procedural_objects(which: str = "procedural") -> dict[str, dict]:
     train = settings["train"]
     catalog = generate_set(int(train["seed"]), int(train["count"]), "seen")
     # through the validator, as a file would be
-    return {name: _validated_entry(name, spec, "procedural") for name, spec in catalog.items()}
+    return {name: validated_entry(name, spec, "procedural") for name, spec in catalog.items()}
 
 
 def is_objects_file(which: str) -> bool:

@@ -187,6 +187,23 @@ def generate_object(rng: np.random.Generator, shape_class: str | None = None) ->
     return _rounded(entry)
 
 
+def draw_hidden_physics(spec: dict, rng: np.random.Generator) -> dict:
+    """``spec`` with what no sensor measures before a throw drawn anew from this generator's
+    ranges: friction, restitution (a fifth bouncy) and, for a round object (``shape_class``
+    sphere or long), its rolling friction (c_rr times its radius). The oracle's blind search
+    and the decision-time rollouts draw their copies of an object so."""
+    drawn = dict(spec)
+    drawn["friction"] = float(rng.uniform(*FRICTION_RANGE))
+    bouncy = rng.random() < BOUNCY_SHARE
+    drawn["restitution"] = float(
+        rng.uniform(*(BOUNCY_RESTITUTION if bouncy else DULL_RESTITUTION))
+    )
+    if spec.get("shape_class") in ("sphere", "long"):
+        radius = float(spec["shapes"][0]["radius"])
+        drawn["rolling_friction"] = float(rng.uniform(*ROLLING_CRR) * radius)
+    return drawn
+
+
 def _volume(shape: dict) -> float:
     if shape["type"] == "box":
         return float(np.prod(shape["size"]))

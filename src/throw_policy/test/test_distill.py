@@ -8,7 +8,7 @@ import pytest
 from throw_core.config import load_config
 from throw_policy import distill
 from throw_policy.agents import default_model_dir, load_controller
-from throw_policy.oracle import hidden_physics
+from throw_core.procedural import draw_hidden_physics as hidden_physics
 from throw_sim.env import ThrowEnv
 
 

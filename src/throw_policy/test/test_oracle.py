@@ -31,7 +31,8 @@ def test_without_a_search_the_bound_is_the_success_rate():
 
 def test_blind_draws_change_only_what_no_sensor_measures():
     from throw_core import procedural
-    from throw_policy.oracle import hidden_physics
+
+    hidden_physics = procedural.draw_hidden_physics
 
     rng = np.random.default_rng(1)
     sphere = procedural.generate_object(np.random.default_rng(2), "sphere")

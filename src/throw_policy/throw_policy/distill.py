@@ -10,10 +10,10 @@ limit. This is one step of expert iteration on that finding.
 ``label`` throws training scenes (the training pool and randomisation of ``sac_objects``, seeds
 apart from the evaluation's) with the policy's action on ``--copies`` copies of the object: the
 true one and others whose friction, restitution and rolling friction are drawn anew
-(``oracle.hidden_physics``), because no sensor gives those before the throw. Where the policy
-does not land every copy, actions about its own (then across the whole box) are tried until one
-does, the nearest first; the label is the best found (the policy's own when nothing beats it).
-Labels are written every 250 scenes and a run resumes from them.
+(``throw_core.procedural.draw_hidden_physics``), because no sensor gives those before the
+throw. Where the policy does not land every copy, actions about its own (then across the whole
+box) are tried until one does, the nearest first; the label is the best found (the policy's own
+when nothing beats it). Labels are written every 250 scenes and a run resumes from them.
 
 ``fit`` regresses the actor's deterministic action on the labels (every scene: the ones the
 policy already lands keep it where it is) and writes a model the policy node and
@@ -34,10 +34,11 @@ import torch
 from tqdm import tqdm
 
 from throw_core.config import load_config
+from throw_core.procedural import draw_hidden_physics
 from throw_sim.env import ThrowEnv
 
 from .agents import DEFAULT_OBJECTS, DEFAULT_RANDOMIZATION, default_model_dir, load_controller
-from .oracle import hidden_physics, lands
+from .oracle import lands
 from .train import file_sha256
 
 # Label scenes' seeds start here: far from evaluate's (object index x 100 000 + episode, under
@@ -83,7 +84,7 @@ def label_scene(env, controller, seed, rng, copies_n, local, random, std, rule="
     name = info["episode"]["object_name"]
     spec = env.objects[name]
     first = np.asarray(controller.act(obs), dtype=float)
-    copies = [spec] + [hidden_physics(spec, rng) for _ in range(copies_n - 1)]
+    copies = [spec] + [draw_hidden_physics(spec, rng) for _ in range(copies_n - 1)]
     first_score = _score(env, seed, name, copies, first, need_first=False)
     throws = copies_n
     best, best_score = first, first_score

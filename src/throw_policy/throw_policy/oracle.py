@@ -67,21 +67,6 @@ def search(env: ThrowEnv, seed: int, first: np.ndarray, rng, random: int, local:
     return len(tried), None
 
 
-def hidden_physics(spec: dict, rng) -> dict:
-    """``spec`` with what no sensor measures before the throw drawn anew from the procedural
-    generator's ranges: friction, restitution (a fifth bouncy) and, for a round object (a
-    sphere, a long one), its rolling friction (c_rr times its radius)."""
-    drawn = dict(spec)
-    drawn["friction"] = float(rng.uniform(*procedural.FRICTION_RANGE))
-    bouncy = rng.random() < procedural.BOUNCY_SHARE
-    restitution = procedural.BOUNCY_RESTITUTION if bouncy else procedural.DULL_RESTITUTION
-    drawn["restitution"] = float(rng.uniform(*restitution))
-    if spec.get("shape_class") in ("sphere", "long"):  # round: c_rr x its radius
-        radius = float(spec["shapes"][0]["radius"])
-        drawn["rolling_friction"] = float(rng.uniform(*procedural.ROLLING_CRR) * radius)
-    return drawn
-
-
 def blind_search(
     env: ThrowEnv,
     seed: int,
@@ -95,9 +80,10 @@ def blind_search(
     std: float,
 ) -> bool:
     """Whether the action that lands most of ``draws`` copies of the object with its hidden
-    physics drawn anew (``hidden_physics``) lands the true object in scene ``seed``."""
+    physics drawn anew (``procedural.draw_hidden_physics``) lands the true object in scene
+    ``seed``."""
     tried = [first] + candidates(env, first, rng, random, local, std)
-    copies = [hidden_physics(spec, rng) for _ in range(draws)]
+    copies = [procedural.draw_hidden_physics(spec, rng) for _ in range(draws)]
     scores = np.zeros(len(tried))
     for copy in copies:
         env.use_objects({name: copy})
