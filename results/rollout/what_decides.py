@@ -85,11 +85,18 @@ for row in rows:
         agree[w] += sum(int(x == y) for x, y in zip(out[w], truth))
     total += len(truth)
     scenes.append({"seed": row["seed"], "grasp_offset": offset, "truth": truth, **out})
-    print(row["seed"], "truth", "".join(map(str, truth)), *(f"{w} {''.join(map(str, out[w]))}" for w in ways))
+    print(
+        row["seed"],
+        "truth",
+        "".join(map(str, truth)),
+        *(f"{w} {''.join(map(str, out[w]))}" for w in ways),
+    )
 summary = {w: agree[w] / total for w in ways}
 print("agreement with the truth per candidate:", {w: round(v, 3) for w, v in summary.items()})
 if a.json:
     Path(a.json).write_text(
-        json.dumps({"args": vars(a), "agreement": summary, "throws": total, "scenes": scenes}, indent=1)
+        json.dumps(
+            {"args": vars(a), "agreement": summary, "throws": total, "scenes": scenes}, indent=1
+        )
         + "\n"
     )
