@@ -170,12 +170,13 @@ class SelectController(Controller):
         obs = np.asarray(obs, dtype=np.float32).reshape(-1)
         if obs.shape != (self.size,) or not np.all(np.isfinite(obs)):
             raise ValueError(f"{self.name}: state must be {self.size} finite numbers")
+        from .select import proposal
+
+        mu, log_std = proposal(self.model, obs)
         with torch.no_grad():
-            o = torch.as_tensor(obs[: self.actor_size])[None]
-            mu, log_std, _ = self.model.policy.actor.get_action_dist_params(o)
             actions = self.candidates.actions(mu, log_std)
-            if self.critic is None:
-                many = o.expand(len(actions), -1)
+            if self.critic is None:  # an object-aware actor: its state is the whole state
+                many = torch.as_tensor(obs)[None].expand(len(actions), -1)
                 score = torch.min(*self.model.policy.critic(many, actions)).squeeze(-1)
             else:
                 score = self.critic(obs, actions)

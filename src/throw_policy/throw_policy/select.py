@@ -279,6 +279,17 @@ class LandingCritic(torch.nn.Module):
         return critic
 
 
+def proposal(model, obs) -> tuple[torch.Tensor, torch.Tensor]:
+    """The actor's Gaussian (mean, log std; each (1, 4), before the tanh) for an object-aware
+    state: an actor of the paper's 19-D state (sac, sac_motion) reads the state's first entries,
+    which are that state. No gradient."""
+    size = model.observation_space.shape[0]
+    with torch.no_grad():
+        o = torch.as_tensor(np.asarray(obs, dtype=np.float32).reshape(-1)[:size])[None]
+        mu, log_std, _ = model.policy.actor.get_action_dist_params(o)
+    return mu, log_std
+
+
 def select(scores: torch.Tensor, margin: float = 0.0) -> int:
     """The index of the best candidate; the first (the actor's mean) unless another scores more
     than ``margin`` above it. Raises ValueError on an empty or non-finite score vector."""
@@ -330,7 +341,6 @@ def label(
     cfg = load_config()
     env = source_env(task, cfg, randomization, basket_motion)
     model = load_controller(actor_algo, cfg, env.kernel, model_dir, task).model
-    actor, actor_size = model.policy.actor, model.observation_space.shape[0]
     out.mkdir(parents=True, exist_ok=True)
     path = out / "throws.npz"
     rows = load_rows(path, ("obs", "action", "landed", "reward", "scene"))
@@ -347,9 +357,7 @@ def label(
             skipped += 1
             i += 1
             continue
-        with torch.no_grad():
-            mu, log_std, _ = actor.get_action_dist_params(torch.as_tensor(obs[:actor_size])[None])
-        mu, log_std = mu.numpy()[0], log_std.numpy()[0]
+        mu, log_std = (t.numpy()[0] for t in proposal(model, obs))
         tried = np.concatenate([np.tanh(mu)[None], draw_candidates(mu, log_std, actions - 1, rng)])
         for k, action in enumerate(tried):
             if k:
