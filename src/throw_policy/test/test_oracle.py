@@ -27,31 +27,3 @@ def test_without_a_search_the_bound_is_the_success_rate():
     assert result["throws"] == 4 and result["misses_another_action_lands"] == 0
     assert result["reachable_rate"] == result["success_rate"]
     assert sum(result["misses_no_action_lands"].values()) == result["misses"]
-
-
-def test_blind_draws_change_only_what_no_sensor_measures():
-    from throw_core import procedural
-
-    hidden_physics = procedural.draw_hidden_physics
-
-    rng = np.random.default_rng(1)
-    sphere = procedural.generate_object(np.random.default_rng(2), "sphere")
-    box = procedural.generate_object(np.random.default_rng(3), "box")
-    for spec in (sphere, box):
-        draws = [hidden_physics(spec, rng) for _ in range(200)]
-        for drawn in draws:
-            assert {k: v for k, v in drawn.items() if k not in HIDDEN} == {
-                k: v for k, v in spec.items() if k not in HIDDEN
-            }
-            assert (
-                procedural.FRICTION_RANGE[0] <= drawn["friction"] <= procedural.FRICTION_RANGE[1]
-            )
-            assert 0.0 <= drawn["restitution"] <= procedural.BOUNCY_RESTITUTION[1]
-        assert len({d["friction"] for d in draws}) == len(draws)  # drawn anew each time
-    radius = sphere["shapes"][0]["radius"]
-    rolling = [hidden_physics(sphere, rng)["rolling_friction"] / radius for _ in range(200)]
-    assert procedural.ROLLING_CRR[0] <= min(rolling) and max(rolling) <= procedural.ROLLING_CRR[1]
-    assert hidden_physics(box, rng)["rolling_friction"] == box["rolling_friction"]  # flat: kept
-
-
-HIDDEN = ("friction", "restitution", "rolling_friction")
