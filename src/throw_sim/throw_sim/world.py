@@ -9,6 +9,7 @@ reward, the sim node and evaluation read it.
 from __future__ import annotations
 
 import contextlib
+import json
 import math
 import os
 import sys
@@ -166,6 +167,8 @@ class ThrowWorld:
         self._build_robot()
         self._build_basket()
         self._build_obstacle()
+        # collision and visual shapes per geometry (an entry's shapes), not per name: two entries
+        # of one name and another geometry (a user's file, a modelled object) get their own
         self._shape_cache: dict[str, tuple[int, int]] = {}
         self.object_id: int | None = None
         self.object_spec: dict | None = None
@@ -271,8 +274,9 @@ class ThrowWorld:
         self.contact_ceiling = 2 * half[2] + 0.3
 
     def _object_shapes(self, spec: dict) -> tuple[int, int]:
-        if spec["name"] in self._shape_cache:
-            return self._shape_cache[spec["name"]]
+        key = json.dumps(spec["shapes"], sort_keys=True)
+        if key in self._shape_cache:
+            return self._shape_cache[key]
         types = {
             "box": pb.GEOM_BOX,
             "cylinder": pb.GEOM_CYLINDER,
@@ -303,7 +307,7 @@ class ThrowWorld:
             visualFramePositions=positions,
             visualFrameOrientations=orientations,
         )
-        self._shape_cache[spec["name"]] = (col, vis)
+        self._shape_cache[key] = (col, vis)
         return col, vis
 
     def spawn_object(self, spec: dict, position, orientation=(0, 0, 0, 1)) -> int:
