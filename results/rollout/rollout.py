@@ -69,19 +69,14 @@ def model_object(features, rng: np.random.Generator | None = None) -> dict:
     else:
         shapes = [{"type": "box", "size": [max(long_side, across), across, height]}]
         shape_class = "box"
-    # sides to 1 mm: the model world keeps one collision
-    # shape per name, so that alike objects share one
+    # sides to 1 mm: the model world keeps one collision shape per geometry, so that alike
+    # objects share one
     for shape in shapes:
         for key in ("radius", "length"):
             if key in shape:
                 shape[key] = max(0.005, round(shape[key] / 0.001) * 0.001)
         if "size" in shape:
             shape["size"] = [max(0.01, round(v / 0.001) * 0.001) for v in shape["size"]]
-    name = f"{MODEL_NAME}_{shape_class}_" + "_".join(
-        f"{1000 * v:.0f}"
-        for shape in shapes
-        for v in shape.get("size", [shape.get("radius", 0.0), shape.get("length", 0.0)])
-    )
     spec = {
         "set": "unseen",
         "shape_class": shape_class,
@@ -92,7 +87,7 @@ def model_object(features, rng: np.random.Generator | None = None) -> dict:
         "colour": [0.5, 0.5, 0.5, 1.0],
         "shapes": shapes,
     }
-    spec = validated_entry(name, spec, "rollout.model_object")
+    spec = validated_entry(MODEL_NAME, spec, "rollout.model_object")
     return draw_hidden_physics(spec, rng) if rng is not None else spec
 
 
@@ -141,24 +136,25 @@ class RolloutScorer:
             raise ValueError(f"rollouts need the object-aware state, got {obs.shape}")
         rng = self._rng(obs)
         scene = scene_of(obs)
-        goal = np.array([obs[5], obs[6], obs[7]])
-        velocity = np.array([obs[8], obs[9], obs[10]])
         counts = np.zeros(len(actions))
         for _ in range(self.draws):
             copy = model_object(obs[STATE_SIZE:], rng)
-            scene.object_name = copy["name"]
             # where in the fingers it sits is not measured either: a landing turns on it
             scene.grasp_offset = tuple(rng.normal(0.0, self.grasp_jitter, 3) * (1.0, 1.0, 0.5))
-            for i, action in enumerate(actions):
-                params = self.kernel.params_from_action(np.asarray(action, dtype=float))
-                _, pan = self.kernel.aim_and_pan(goal, velocity, params.t_r)
-                self.world.setup(scene, {copy["name"]: copy})
-                try:
-                    outcome = self.world.throw(params, pan, self.open_latency)
-                except ValueError:  # beyond the UR5e's limits: never thrown
-                    continue
-                counts[i] += outcome.success and not outcome.obstacle_contact
+            counts += [self.lands(obs, scene, copy, action) for action in actions]
         return counts
+
+    def lands(self, obs, scene: EpisodeSpec, spec: dict, action) -> bool:
+        """Whether ``action`` lands ``spec`` (held as ``scene`` says) in the model world, aimed at
+        the basket the state ``obs`` gives; False for a throw beyond the UR5e's limits."""
+        params = self.kernel.params_from_action(np.asarray(action, dtype=float))
+        _, pan = self.kernel.aim_and_pan(np.asarray(obs[5:8]), np.asarray(obs[8:11]), params.t_r)
+        self.world.setup(scene, {MODEL_NAME: spec})
+        try:
+            outcome = self.world.throw(params, pan, self.open_latency)
+        except ValueError:  # beyond the UR5e's limits: never thrown
+            return False
+        return bool(outcome.success and not outcome.obstacle_contact)
 
     def close(self):
         """Disconnect the model world's physics client."""

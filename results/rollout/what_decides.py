@@ -48,14 +48,8 @@ true_spec = chosen[a.object]
 
 def modelled(obs, spec, offset):
     """Each candidate thrown in the model world with ``spec`` held at ``offset``."""
-    scene = dataclasses.replace(scene_of(obs), object_name=spec["name"], grasp_offset=offset)
-    landed = []
-    for action in ranked_of(obs):
-        params = scorer.kernel.params_from_action(action)
-        _, pan = scorer.kernel.aim_and_pan(obs[5:8], obs[8:11], params.t_r)
-        scorer.world.setup(scene, {spec["name"]: spec})
-        landed.append(int(scorer.world.throw(params, pan, scorer.open_latency).success))
-    return landed
+    scene = dataclasses.replace(scene_of(obs), grasp_offset=offset)
+    return [int(scorer.lands(obs, scene, spec, action)) for action in ranked_of(obs)]
 
 
 ways = ("true_no_offset", "true_offset", "model_offset")
