@@ -1,6 +1,6 @@
 """Two landing critics compared on scenes neither was fitted on: the held-out scenes of the newer
-fit (``select.fit``'s split, seed 0, reproduced here) that come from the new label sets (the
-first ``--new-sets`` of ``--data``, given in the newer fit's order).
+fit (``select.held_out``, the split ``select.fit`` makes, seed 0) that come from the new label
+sets (the first ``--new-sets`` of ``--data``, given in the newer fit's order).
 
     python results/select/compare_critics.py --task 3 \
         --data DATA_D DATA_C DATA_B DATA_A --new-sets 2 \
@@ -16,7 +16,7 @@ import torch
 from throw_core.config import load_config
 from throw_sim.env import ThrowEnv
 from throw_policy.agents import load_controller
-from throw_policy.select import _within_scene_auc
+from throw_policy.select import _within_scene_auc, held_out
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--task", type=int)
@@ -30,9 +30,7 @@ obs = np.concatenate([s["obs"] for s in sets]).astype(np.float32)
 act = np.concatenate([s["action"] for s in sets]).astype(np.float32)
 y = np.concatenate([s["landed"] for s in sets]).astype(np.float32)
 scene = np.concatenate([s["scene"] + (k << 32) for k, s in enumerate(sets)])
-rng = np.random.default_rng(0)
-scenes = np.unique(scene)
-held = np.isin(scene, rng.choice(scenes, int(round(a.validation * len(scenes))), False))
+held = held_out(scene, a.validation, 0)
 new = (scene >> 32) < a.new_sets
 m = held & new
 print("held-out throws from the new sets:", int(m.sum()), "scenes", len(np.unique(scene[m])))

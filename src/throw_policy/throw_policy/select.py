@@ -398,6 +398,15 @@ def label(
 
 
 # --- fitting --------------------------------------------------------------------------------
+def held_out(scene: np.ndarray, validation: float, seed: int) -> np.ndarray:
+    """Which throws (a mask over ``scene``, each throw's scene id) ``fit`` holds out: a
+    ``validation`` share of the scenes, drawn with ``seed``. Whole scenes, so that no held-out
+    scene has throws in the training data."""
+    scenes = np.unique(scene)
+    rng = np.random.default_rng(seed)
+    return np.isin(scene, rng.choice(scenes, int(round(validation * len(scenes))), False))
+
+
 def fit(
     data: list[Path],
     out: Path,
@@ -435,9 +444,7 @@ def fit(
         starts = np.flatnonzero(np.r_[True, scene[1:] != scene[:-1]])
         for a, b in zip(starts, np.r_[starts[1:], len(obs)]):  # one state per scene
             x[a:b] = featurizer.features(obs[a], act[a:b])
-    rng = np.random.default_rng(seed)
-    scenes = np.unique(scene)
-    held = np.isin(scene, rng.choice(scenes, int(round(validation * len(scenes))), False))
+    held = held_out(scene, validation, seed)
     torch.manual_seed(seed)
     std = x[~held].std(0)
     critic = LandingCritic(x[~held].mean(0), np.where(std > 1e-6, std, 1.0), hidden, inputs)
@@ -488,7 +495,7 @@ def fit(
         "margin": margin,
         "data": [str(d) for d in data],
         "throws": int(len(landed)),
-        "scenes": int(len(scenes)),
+        "scenes": int(len(np.unique(scene))),
         "landed_share": round(float(landed.mean()), 4),
         "fit": {
             "epochs": epochs,
