@@ -390,6 +390,64 @@ def test_the_held_box_s_lowest_point_is_its_lowest_corner_for_any_tool_pose():
     assert np.all(capsule.lowest(tcp, rotations) <= brute + 1e-12)
 
 
+def test_the_held_box_s_surface_points_cover_every_face_within_the_grid_s_reach():
+    from throw_executor.planning import HELD_GRID, Held
+
+    held = Held(below=0.02, above=0.005, radius=0.13, half_x=0.125, half_y=0.015)
+    rotation = Rotation.from_euler("xyz", [0.3, -0.7, 1.1]).as_matrix()
+    tcp = np.array([0.4, -0.2, 0.3])
+    samples = held.surface(tcp[None], rotation[None], HELD_GRID)[0]
+    local = (samples - tcp) @ rotation  # back in the tool frame: on the box's faces
+    half = np.array([0.125, 0.015, 0.0125])
+    centre = np.array([0.0, 0.0, 0.0075])
+    offset = np.abs(local - centre)
+    assert np.all(offset <= half + 1e-12)
+    assert np.allclose(np.max(offset / half, axis=1), 1.0)  # each on a face
+    # random points of the faces: each within the grid's reach of a sample
+    rng = np.random.default_rng(3)
+    face_points = rng.uniform(-1, 1, (2000, 3)) * half
+    axis = rng.integers(3, size=2000)
+    face_points[np.arange(2000), axis] = np.sign(rng.uniform(-1, 1, 2000)) * half[axis]
+    world = tcp + (face_points + centre) @ rotation.T
+    gaps = np.linalg.norm(world[:, None, :] - samples[None, :, :], axis=2).min(axis=1)
+    assert gaps.max() <= HELD_GRID / math.sqrt(2) + 1e-12
+    with pytest.raises(ValueError, match="half sides"):
+        Held(below=0.02, above=0.005, radius=0.13).surface(tcp[None], rotation[None], 0.02)
+
+
+def _bar_beside_obstacle(gap: float, end_on: bool):
+    """A 25 x 3 x 2.5 cm bar on the pick area held top-down, and a Task 3 obstacle (yaw 0) whose
+    near face is ``gap`` m beyond the bar's centre along world x: the bar lies across x (its
+    long side facing the obstacle) or along it (``end_on``: its end pointing at it). Returns the
+    grasp's joint positions held still, the obstacle, and the bar as held."""
+    xy = np.asarray(PICK["centre"], float)
+    size = np.asarray(CFG["scene"]["obstacle"]["size"], float)
+    box = Box(np.array([xy[0] + gap + size[0] / 2, xy[1], size[2] / 2]), size)
+    bar = _flat_bar(xy, 0.0 if end_on else math.pi / 2)
+    _, grasp = PLANNER.pick_poses(bar)
+    still = Trajectory("lift", np.array([0.5]), grasp[None, :], np.zeros((1, 6)))
+    return still, box, bar.held()
+
+
+def test_a_held_bar_is_kept_clear_of_the_obstacle_by_its_box_not_its_capsule():
+    """The bar's capsule is as thick as its half diagonal (12.6 cm): beside the obstacle with
+    its long side 13.5 cm from the face (15 cm from its axis) it refused a lift that its box
+    clears by 13.5 cm; end on, its end 4 cm from the face is within the 5 cm margin, refused."""
+    margin = SETTINGS.obstacle_margin
+    still, box, held = _bar_beside_obstacle(0.15, end_on=False)
+    assert held.radius + margin > 0.15  # the capsule alone would refuse this
+    PLANNER.check_clearance(still, held=held, obstacle=box, low_tcp=True)
+    capsule = replace(held, half_x=None, half_y=None)
+    with pytest.raises(PlanError, match="obstacle"):
+        PLANNER.check_clearance(still, held=capsule, obstacle=box, low_tcp=True)
+    still, box, held = _bar_beside_obstacle(0.125 + margin - 0.01, end_on=True)
+    with pytest.raises(PlanError, match="obstacle") as caught:
+        PLANNER.check_clearance(still, held=held, obstacle=box, low_tcp=True)
+    assert "within 0.04" in str(caught.value)  # the box's end, not the capsule's axis
+    still, box, held = _bar_beside_obstacle(0.125 + margin + 0.03, end_on=True)
+    PLANNER.check_clearance(still, held=held, obstacle=box, low_tcp=True)
+
+
 def _flat_bar(xy, yaw=0.0) -> ObjectView:
     """A 25 cm x 3 cm x 2.5 cm bar lying on the table (a ruler, a spatula)."""
     size = np.array([0.25, 0.03, 0.025])

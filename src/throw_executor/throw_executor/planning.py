@@ -49,6 +49,9 @@ SHORTEST_WINDUP_MARGIN = 0.01
 
 # The elbow-up, tool-down branch over the pick area (angles in degrees; pan is added per object):
 # upper arm leaning forward, elbow bent up, wrist turning the tool straight down.
+# m between the points checked on a held object's box: a face is then within 1.4 cm of a point,
+# which the obstacle check adds to its margin (a finer grid, more points per sample)
+HELD_GRID = 0.02
 PICK_SEED_DEG = (180.0, -80.0, 100.0, -110.0, -90.0, 0.0)
 # The same over the pick area with the wrist flipped (wrist 1 and wrist 2 turned by half a turn,
 # wrist 2 at +90 deg as in the kernel's throwing posture): from the ready or home pose the move to
@@ -156,14 +159,42 @@ class Held:
     """A held object as a capsule on the tool axis: from ``above`` behind the TCP to ``below``
     ahead of it (the tool z axis points down at a top-down grasp), ``radius`` thick; and, when
     ``half_x`` and ``half_y`` are known, as the box those half sides span across the tool's x and
-    y over the same length. The table check uses the box (a plane's nearest point is a corner: a
-    long flat object held flat is not a 25 cm-wide capsule), the obstacle check the capsule."""
+    y over the same length. The table and obstacle checks use the box when it is known (a long
+    or flat object held flat is not a capsule as wide as its diagonal), else the capsule."""
 
     below: float
     above: float
     radius: float
     half_x: float | None = None
     half_y: float | None = None
+
+    @property
+    def boxed(self) -> bool:
+        """Whether the box's half sides are known (else only the capsule is)."""
+        return self.half_x is not None and self.half_y is not None
+
+    def surface(self, tcp: np.ndarray, rotation: np.ndarray, spacing: float) -> np.ndarray:
+        """(N, K, 3) points on the box's six faces, a grid at most ``spacing`` apart, for N tool
+        poses (TCP (N, 3), tool rotation (N, 3, 3)): every point of a face lies within
+        ``spacing / sqrt(2)`` of one of them."""
+        if not self.boxed:
+            raise ValueError("Held.surface needs the box's half sides")
+        extent = np.array([[-self.half_x, self.half_x], [-self.half_y, self.half_y]])
+        extent = np.vstack([extent, [-self.above, self.below]])
+        axes = [
+            np.linspace(lo, hi, max(2, math.ceil((hi - lo) / spacing) + 1)) for lo, hi in extent
+        ]
+        local = []
+        for fixed in range(3):  # the two faces normal to each tool axis
+            u, v = (axes[i] for i in range(3) if i != fixed)
+            uu, vv = np.meshgrid(u, v, indexing="ij")
+            for side in extent[fixed]:
+                face = np.empty((uu.size, 3))
+                face[:, fixed] = side
+                face[:, [i for i in range(3) if i != fixed]] = np.c_[uu.ravel(), vv.ravel()]
+                local.append(face)
+        local = np.unique(np.vstack(local), axis=0)  # (K, 3) in the tool frame
+        return tcp[:, None, :] + np.einsum("nij,kj->nki", rotation, local)
 
     def points(self, tcp: np.ndarray, tool_z: np.ndarray, n: int = 5) -> np.ndarray:
         """(N, n, 3) points along the capsule's axis for N tool poses."""
@@ -993,7 +1024,15 @@ class MotionPlanner:
                 near_point[:, hand] &= box_distance < self.hand_spread_radius + margin
             near = near_point.any(axis=1)
             closest = distance.min(axis=1)
-            if held_points is not None:
+            if held is not None and held.boxed:
+                # the perceived box, not the capsule around it: a long or flat object held beside
+                # the obstacle reaches its half diagonal only at its corners
+                surface = held.surface(points[:, tcp], frames[:, -1, :3, :3], HELD_GRID)
+                held_distance = obstacle.distance(surface.reshape(-1, 3))
+                held_distance = held_distance.reshape(surface.shape[:2]).min(axis=1)
+                near |= held_distance < margin + HELD_GRID / math.sqrt(2)
+                closest = np.minimum(closest, held_distance)
+            elif held_points is not None:
                 held_distance = (
                     obstacle.distance(held_points.reshape(-1, 3))
                     .reshape(held_points.shape[:2])
