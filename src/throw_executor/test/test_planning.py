@@ -419,33 +419,51 @@ def _bar_beside_obstacle(gap: float, end_on: bool):
     """A 25 x 3 x 2.5 cm bar on the pick area held top-down, and a Task 3 obstacle (yaw 0) whose
     near face is ``gap`` m beyond the bar's centre along world x: the bar lies across x (its
     long side facing the obstacle) or along it (``end_on``: its end pointing at it). Returns the
-    grasp's joint positions held still, the obstacle, and the bar as held."""
+    pre-grasp and grasp joint positions, the obstacle, and the bar as held."""
     xy = np.asarray(PICK["centre"], float)
     size = np.asarray(CFG["scene"]["obstacle"]["size"], float)
     box = Box(np.array([xy[0] + gap + size[0] / 2, xy[1], size[2] / 2]), size)
     bar = _flat_bar(xy, 0.0 if end_on else math.pi / 2)
-    _, grasp = PLANNER.pick_poses(bar)
-    still = Trajectory("lift", np.array([0.5]), grasp[None, :], np.zeros((1, 6)))
-    return still, box, bar.held()
+    pre, grasp = PLANNER.pick_poses(bar)
+    return pre, grasp, box, bar.held()
+
+
+def _still(q) -> Trajectory:
+    return Trajectory("held still", np.array([0.5]), np.asarray(q)[None, :], np.zeros((1, 6)))
 
 
 def test_a_held_bar_is_kept_clear_of_the_obstacle_by_its_box_not_its_capsule():
-    """The bar's capsule is as thick as its half diagonal (12.6 cm): beside the obstacle with
-    its long side 13.5 cm from the face (15 cm from its axis) it refused a lift that its box
-    clears by 13.5 cm; end on, its end 4 cm from the face is within the 5 cm margin, refused."""
+    """Held at the pre-grasp: the bar's capsule is as thick as its half diagonal (12.6 cm), so
+    beside the obstacle with its long side 13.5 cm from the face it was refused though its box
+    clears it by 13.5 cm; end on, its end 4 cm from the face is within the 5 cm margin."""
     margin = SETTINGS.obstacle_margin
-    still, box, held = _bar_beside_obstacle(0.15, end_on=False)
+    pre, _, box, held = _bar_beside_obstacle(0.15, end_on=False)
     assert held.radius + margin > 0.15  # the capsule alone would refuse this
-    PLANNER.check_clearance(still, held=held, obstacle=box, low_tcp=True)
+    PLANNER.check_clearance(_still(pre), held=held, obstacle=box)
     capsule = replace(held, half_x=None, half_y=None)
     with pytest.raises(PlanError, match="obstacle"):
-        PLANNER.check_clearance(still, held=capsule, obstacle=box, low_tcp=True)
-    still, box, held = _bar_beside_obstacle(0.125 + margin - 0.01, end_on=True)
+        PLANNER.check_clearance(_still(pre), held=capsule, obstacle=box)
+    pre, _, box, held = _bar_beside_obstacle(0.125 + margin - 0.01, end_on=True)
     with pytest.raises(PlanError, match="obstacle") as caught:
-        PLANNER.check_clearance(still, held=held, obstacle=box, low_tcp=True)
+        PLANNER.check_clearance(_still(pre), held=held, obstacle=box)
     assert "within 0.04" in str(caught.value)  # the box's end, not the capsule's axis
-    still, box, held = _bar_beside_obstacle(0.125 + margin + 0.03, end_on=True)
-    PLANNER.check_clearance(still, held=held, obstacle=box, low_tcp=True)
+    pre, _, box, held = _bar_beside_obstacle(0.125 + margin + 0.03, end_on=True)
+    PLANNER.check_clearance(_still(pre), held=held, obstacle=box)
+
+
+def test_a_bar_lying_nearer_the_obstacle_than_the_margin_is_lifted_straight_up_not_nearer():
+    """Its end 2 cm from the obstacle where it lies: the lift straight up is planned (it comes
+    no nearer), the same bar held there off the table is refused (the margin is 5 cm), and a
+    lift that leans 4 cm toward the obstacle is refused."""
+    pre, grasp, box, held = _bar_beside_obstacle(0.125 + 0.02, end_on=True)
+    lift = PLANNER.move("lift", grasp, pre, held=held, obstacle=box, low_tcp=True)
+    with pytest.raises(PlanError, match="obstacle"):
+        PLANNER.check_clearance(_still(pre), held=held, obstacle=box)
+    bar = _flat_bar(np.asarray(PICK["centre"], float) + [0.04, 0.0], 0.0)
+    leaning, _ = PLANNER.pick_poses(bar)
+    with pytest.raises(PlanError, match="obstacle"):
+        PLANNER.move("lift", grasp, leaning, held=held, obstacle=box, low_tcp=True)
+    assert lift.duration > 0
 
 
 def _flat_bar(xy, yaw=0.0) -> ObjectView:

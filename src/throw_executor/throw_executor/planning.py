@@ -23,8 +23,9 @@ speeds implied between them, and the cubic Hermite curve a joint trajectory cont
 through points with velocities: ``throw_core.limits``, the simulated controller's own check), the
 table (every sampled wrist point and the TCP at least ``table_clearance`` above it, the held object
 included; only the descent to and the lift from the grasp may take the TCP lower) and the obstacle
-box (every link's cylinder of ``throw_core.arm_model``, the hand and the held object at least
-``obstacle_margin`` away). A refused plan raises PlanError with the reason.
+box (every link's cylinder of ``throw_core.arm_model``, the hand and the held object's box at
+least ``obstacle_margin`` away; a held object lifted from beside the obstacle no nearer than it
+lay). A refused plan raises PlanError with the reason.
 """
 
 from __future__ import annotations
@@ -52,6 +53,9 @@ SHORTEST_WINDUP_MARGIN = 0.01
 # m between the points checked on a held object's box: a face is then within 1.4 cm of a point,
 # which the obstacle check adds to its margin (a finer grid, more points per sample)
 HELD_GRID = 0.02
+# m a held object lifted from beside the obstacle may come nearer it than where it lay: the lift
+# is a joint-space move, within millimetres of straight up
+HELD_LIFT_TOLERANCE = 0.005
 PICK_SEED_DEG = (180.0, -80.0, 100.0, -110.0, -90.0, 0.0)
 # The same over the pick area with the wrist flipped (wrist 1 and wrist 2 turned by half a turn,
 # wrist 2 at +90 deg as in the kernel's throwing posture): from the ready or home pose the move to
@@ -1024,21 +1028,27 @@ class MotionPlanner:
                 near_point[:, hand] &= box_distance < self.hand_spread_radius + margin
             near = near_point.any(axis=1)
             closest = distance.min(axis=1)
-            if held is not None and held.boxed:
-                # the perceived box, not the capsule around it: a long or flat object held beside
-                # the obstacle reaches its half diagonal only at its corners
-                surface = held.surface(points[:, tcp], frames[:, -1, :3, :3], HELD_GRID)
-                held_distance = obstacle.distance(surface.reshape(-1, 3))
-                held_distance = held_distance.reshape(surface.shape[:2]).min(axis=1)
-                near |= held_distance < margin + HELD_GRID / math.sqrt(2)
-                closest = np.minimum(closest, held_distance)
-            elif held_points is not None:
-                held_distance = (
-                    obstacle.distance(held_points.reshape(-1, 3))
-                    .reshape(held_points.shape[:2])
-                    .min(axis=1)
-                )
-                near |= held_distance < held.radius + margin
+            if held is not None:
+                if held.boxed:
+                    # the perceived box, not the capsule around it: a long or flat object held
+                    # beside the obstacle reaches its half diagonal only at its corners
+                    surface = held.surface(points[:, tcp], frames[:, -1, :3, :3], HELD_GRID)
+                    held_distance = obstacle.distance(surface.reshape(-1, 3))
+                    held_distance = held_distance.reshape(surface.shape[:2]).min(axis=1)
+                    held_clear = held_distance - HELD_GRID / math.sqrt(2)
+                else:
+                    held_distance = (
+                        obstacle.distance(held_points.reshape(-1, 3))
+                        .reshape(held_points.shape[:2])
+                        .min(axis=1)
+                    )
+                    held_clear = held_distance - held.radius
+                required = np.full(len(traj.times), margin)
+                if np.any(exempt):
+                    # lifted from where it lies: it needs no more room than it has there (a lift
+                    # straight up does not bring it nearer a box standing on the table)
+                    required[exempt] = np.minimum(margin, held_clear[0] - HELD_LIFT_TOLERANCE)
+                near |= held_clear < required
                 closest = np.minimum(closest, held_distance)
             if np.any(near):
                 i = int(np.argmax(near))
