@@ -452,18 +452,22 @@ def test_a_held_bar_is_kept_clear_of_the_obstacle_by_its_box_not_its_capsule():
 
 
 def test_a_bar_lying_nearer_the_obstacle_than_the_margin_is_lifted_straight_up_not_nearer():
-    """Its end 2 cm from the obstacle where it lies: the lift straight up is planned (it comes
-    no nearer), the same bar held there off the table is refused (the margin is 5 cm), and a
-    lift that leans 4 cm toward the obstacle is refused."""
+    """Its end 2 cm from the obstacle where it lies (the margin is 5 cm): the lift straight up
+    and on up 15 cm more are planned (it comes no nearer); the same bar held there with no
+    record of where it lay is refused, and so is a lift that leans 4 cm toward the obstacle."""
     pre, grasp, box, held = _bar_beside_obstacle(0.125 + 0.02, end_on=True)
-    lift = PLANNER.move("lift", grasp, pre, held=held, obstacle=box, low_tcp=True)
+    at_grasp = PLANNER.tcp_at(grasp)
+    lying = replace(held, rest=(at_grasp[:3, 3], at_grasp[:3, :3]))
+    PLANNER.move("lift", grasp, pre, held=lying, obstacle=box, low_tcp=True)
+    quat = Rotation.from_matrix(at_grasp[:3, :3]).as_quat()
+    high = PLANNER.grasp_solution(at_grasp[:3, 3] + [0.0, 0.0, 0.3], quat, seed=pre)
+    PLANNER.move("up", pre, high, held=lying, obstacle=box)
     with pytest.raises(PlanError, match="obstacle"):
-        PLANNER.check_clearance(_still(pre), held=held, obstacle=box)
+        PLANNER.move("lift", grasp, pre, held=held, obstacle=box, low_tcp=True)
     bar = _flat_bar(np.asarray(PICK["centre"], float) + [0.04, 0.0], 0.0)
     leaning, _ = PLANNER.pick_poses(bar)
     with pytest.raises(PlanError, match="obstacle"):
-        PLANNER.move("lift", grasp, leaning, held=held, obstacle=box, low_tcp=True)
-    assert lift.duration > 0
+        PLANNER.move("lift", grasp, leaning, held=lying, obstacle=box, low_tcp=True)
 
 
 def _flat_bar(xy, yaw=0.0) -> ObjectView:
@@ -480,6 +484,8 @@ def test_a_25_cm_long_flat_object_is_picked_and_kept_clear_of_the_table(yaw):
     target = basket_xy(1.2, 10.0)
     plan = PLANNER.plan_pick(PLANNER.home_pose(), obj, target)  # no PlanError: picked
     held = plan.held
+    # where it lay: the grasp's TCP (the obstacle check lets it rise from there no nearer)
+    assert np.allclose(held.rest[0], PLANNER.tcp_at(plan.grasp)[:3, 3])
     clearance = PLANNER.settings.table_clearance
     for leg in plan.to_ready:
         from throw_core.arm_model import batch_frames, chain_points

@@ -53,9 +53,10 @@ SHORTEST_WINDUP_MARGIN = 0.01
 # m between the points checked on a held object's box: a face is then within 1.4 cm of a point,
 # which the obstacle check adds to its margin (a finer grid, more points per sample)
 HELD_GRID = 0.02
-# m a held object lifted from beside the obstacle may come nearer it than where it lay: the lift
-# is a joint-space move, within millimetres of straight up
-HELD_LIFT_TOLERANCE = 0.005
+# m: a held object whose box is within this of where it lay, seen from above (raised straight
+# up from there), may be as near the obstacle as it lay, less this: the lift is a joint-space
+# move, which strays up to ~7 mm from straight up (a 15 cm lift over the pick area)
+HELD_COLUMN_TOLERANCE = 0.01
 PICK_SEED_DEG = (180.0, -80.0, 100.0, -110.0, -90.0, 0.0)
 # The same over the pick area with the wrist flipped (wrist 1 and wrist 2 turned by half a turn,
 # wrist 2 at +90 deg as in the kernel's throwing posture): from the ready or home pose the move to
@@ -171,6 +172,8 @@ class Held:
     radius: float
     half_x: float | None = None
     half_y: float | None = None
+    # where it lay: the TCP position (3,) and tool rotation (3, 3) of the grasp, base_link
+    rest: tuple[np.ndarray, np.ndarray] | None = None
 
     @property
     def boxed(self) -> bool:
@@ -199,6 +202,18 @@ class Held:
                 local.append(face)
         local = np.unique(np.vstack(local), axis=0)  # (K, 3) in the tool frame
         return tcp[:, None, :] + np.einsum("nij,kj->nki", rotation, local)
+
+    def footprint(self, tcp: np.ndarray, rotation: np.ndarray) -> np.ndarray:
+        """(N, 8, 2) the box's corners seen from above for N tool poses."""
+        corners = np.array(
+            [
+                [sx * self.half_x, sy * self.half_y, sz]
+                for sx in (-1, 1)
+                for sy in (-1, 1)
+                for sz in (-self.above, self.below)
+            ]
+        )
+        return (tcp[:, None, :] + np.einsum("nij,kj->nki", rotation, corners))[:, :, :2]
 
     def points(self, tcp: np.ndarray, tool_z: np.ndarray, n: int = 5) -> np.ndarray:
         """(N, n, 3) points along the capsule's axis for N tool poses."""
@@ -690,7 +705,8 @@ class MotionPlanner:
     def _plan_pick(self, q_now, obj: ObjectView, ready, obstacle: Box | None, grasp) -> PickPlan:
         """plan_pick for one solution of the grasp."""
         pre, grasp = self.pick_poses(obj, grasp)
-        held = obj.held()
+        at_grasp = self.tcp_at(grasp)
+        held = replace(obj.held(), rest=(at_grasp[:3, 3], at_grasp[:3, :3]))
         via = None
 
         def transit():
@@ -1029,12 +1045,11 @@ class MotionPlanner:
             near = near_point.any(axis=1)
             closest = distance.min(axis=1)
             if held is not None:
+                rotation = frames[:, -1, :3, :3]
                 if held.boxed:
                     # the perceived box, not the capsule around it: a long or flat object held
                     # beside the obstacle reaches its half diagonal only at its corners
-                    surface = held.surface(points[:, tcp], frames[:, -1, :3, :3], HELD_GRID)
-                    held_distance = obstacle.distance(surface.reshape(-1, 3))
-                    held_distance = held_distance.reshape(surface.shape[:2]).min(axis=1)
+                    held_distance = self._box_distance(held, points[:, tcp], rotation, obstacle)
                     held_clear = held_distance - HELD_GRID / math.sqrt(2)
                 else:
                     held_distance = (
@@ -1044,10 +1059,18 @@ class MotionPlanner:
                     )
                     held_clear = held_distance - held.radius
                 required = np.full(len(traj.times), margin)
-                if np.any(exempt):
-                    # lifted from where it lies: it needs no more room than it has there (a lift
-                    # straight up does not bring it nearer a box standing on the table)
-                    required[exempt] = np.minimum(margin, held_clear[0] - HELD_LIFT_TOLERANCE)
+                if held.boxed and held.rest is not None:
+                    # raised straight up from where it lay it comes no nearer a box standing on
+                    # the table: there it needs no more room than it had lying
+                    tcp0, rotation0 = (np.asarray(v, dtype=float)[None] for v in held.rest)
+                    lying = self._box_distance(held, tcp0, rotation0, obstacle)[0]
+                    lying -= HELD_GRID / math.sqrt(2)
+                    moved = np.linalg.norm(
+                        held.footprint(points[:, tcp], rotation) - held.footprint(tcp0, rotation0),
+                        axis=2,
+                    ).max(axis=1)
+                    column = moved <= HELD_COLUMN_TOLERANCE
+                    required[column] = np.minimum(margin, lying - HELD_COLUMN_TOLERANCE)
                 near |= held_clear < required
                 closest = np.minimum(closest, held_distance)
             if np.any(near):
@@ -1057,6 +1080,13 @@ class MotionPlanner:
                     f"{traj.name}: the arm or the object in the hand would come within "
                     f"{closest[i]:.3f} m of the obstacle at {traj.times[i]:.2f} s",
                 )
+
+    @staticmethod
+    def _box_distance(held: Held, tcp: np.ndarray, rotation: np.ndarray, obstacle: Box):
+        """(N,) the least distance from the obstacle of the held box's surface points."""
+        surface = held.surface(tcp, rotation, HELD_GRID)
+        distance = obstacle.distance(surface.reshape(-1, 3))
+        return distance.reshape(surface.shape[:2]).min(axis=1)
 
     def tcp_at(self, q) -> np.ndarray:
         """The TCP pose (4x4, base_link) at joint positions q (forward kinematics)."""
