@@ -44,6 +44,7 @@ def summary(rows: list[dict]) -> dict:
 
 
 def main(argv=None) -> int:
+    """Run, print and write the JSON."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--task", type=int, default=1)
     parser.add_argument("--object", required=True, help="an unseen catalog object")
