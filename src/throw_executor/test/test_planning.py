@@ -470,6 +470,46 @@ def test_a_bar_lying_nearer_the_obstacle_than_the_margin_is_lifted_straight_up_n
         PLANNER.move("lift", grasp, leaning, held=lying, obstacle=box, low_tcp=True)
 
 
+def test_a_straight_move_keeps_the_tcp_on_the_line_and_the_arm_in_its_limits():
+    """The pre-grasp to 0.5 m over it: the joint-space move strays 4 cm sideways, the straight
+    one under a millimetre, its tool turned under a milliradian, every sample within the limits
+    the controller checks and under the acceleration limit; a move that turns the tool is not
+    straight, refused."""
+    obj = object_on_table("soap", PICK["centre"])
+    pre, _ = PLANNER.pick_poses(obj)
+    top = PLANNER.tcp_at(pre)
+    quat = Rotation.from_matrix(top[:3, :3]).as_quat()
+    high = PLANNER.grasp_solution(top[:3, 3] + [0.0, 0.0, 0.5 - top[2, 3]], quat, seed=pre)
+
+    def stray(traj):
+        xy = np.array([PLANNER.tcp_at(q)[:2, 3] for q in traj.positions])
+        return float(np.max(np.linalg.norm(xy - top[:2, 3], axis=1)))
+
+    joint_space = PLANNER.profile("up", pre, high)
+    straight = PLANNER.move("up", pre, high, straight=True)
+    assert straight.straight and stray(joint_space) > 0.02 and stray(straight) < 0.001
+    turns = [
+        Rotation.from_matrix(top[:3, :3].T @ PLANNER.tcp_at(q)[:3, :3]).magnitude()
+        for q in straight.positions
+    ]
+    assert max(turns) < 1e-3
+    assert np.allclose(straight.positions[-1], high)
+    sim_accepts(straight, pre)
+    assert np.all(peak_acceleration(straight) <= ACCELERATION * (1 + 1e-6))
+    assert peak_fraction(straight) <= SETTINGS.speed_fraction + 1e-9
+    turned = high.copy()
+    turned[5] += 0.3
+    with pytest.raises(PlanError, match="orientation"):
+        PLANNER.straight_profile("up", pre, turned)
+
+
+def test_a_bar_lying_2_cm_from_the_obstacle_is_picked_straight_up_through_the_transit_pose():
+    _, _, box, _ = _bar_beside_obstacle(0.125 + 0.02, end_on=True)
+    bar = _flat_bar(np.asarray(PICK["centre"], float), 0.0)
+    plan = PLANNER.plan_pick(PLANNER.home_pose(), bar, basket_xy(1.2, 10.0), obstacle=box)
+    assert [m.name for m in plan.moves() if m.straight] == ["approach (down)", "to_ready (up)"]
+
+
 def _flat_bar(xy, yaw=0.0) -> ObjectView:
     """A 25 cm x 3 cm x 2.5 cm bar lying on the table (a ruler, a spatula)."""
     size = np.array([0.25, 0.03, 0.025])

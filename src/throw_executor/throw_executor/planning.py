@@ -34,6 +34,7 @@ import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
+from scipy.interpolate import CubicSpline
 from scipy.spatial.transform import Rotation
 
 from throw_core.arm_model import HAND, ArmModel, batch_frames, chain_points
@@ -53,6 +54,12 @@ SHORTEST_WINDUP_MARGIN = 0.01
 # m between the points checked on a held object's box: a face is then within 1.4 cm of a point,
 # which the obstacle check adds to its margin (a finer grid, more points per sample)
 HELD_GRID = 0.02
+# A straight move (MotionPlanner.straight_profile): m between its inverse kinematics solutions, the
+# largest joint change (rad) between two (more is a jump to another branch), and how many times
+# its duration may grow by 15% to keep the limits
+STRAIGHT_STEP = 0.02
+STRAIGHT_MAX_JUMP = 0.2
+STRAIGHT_STRETCHES = 12
 # m: a held object whose box is within this of where it lay, seen from above (raised straight
 # up from there), may be as near the obstacle as it lay, less this: the lift is a joint-space
 # move, which strays up to ~7 mm from straight up (a 15 cm lift over the pick area)
@@ -264,6 +271,7 @@ class Trajectory:
     kernel_start: float | None = None  # s from the start: where the kernel begins (the throw only)
     # s from the start: where the second of two blended moves begins (lift+to_ready only)
     blend_start: float | None = None
+    straight: bool = False  # the TCP on a straight line (MotionPlanner.straight_profile)
 
     @property
     def duration(self) -> float:
@@ -625,10 +633,14 @@ class MotionPlanner:
         low_tcp: bool = False,
         fraction: float | None = None,
         minimum: float | None = None,
+        straight: bool = False,
     ) -> Trajectory:
-        """A checked move from q0 (where the arm is) to q1 (``profile``), lasting at least
-        ``minimum`` s when given."""
-        traj = self.profile(name, q0, q1, fraction, minimum)
+        """A checked move from q0 (where the arm is) to q1 (``profile``, or ``straight_profile``
+        when ``straight``), lasting at least ``minimum`` s when given."""
+        if straight:
+            traj = self.straight_profile(name, q0, q1, fraction, minimum)
+        else:
+            traj = self.profile(name, q0, q1, fraction, minimum)
         self.check(traj, q0, held=held, obstacle=obstacle, low_tcp=low_tcp)
         return traj
 
@@ -655,6 +667,49 @@ class MotionPlanner:
             )
         duration = move_duration(q0, q1, self.velocity_limit, fraction, shortest, self.dt)
         return profile_move(name, q0, q1, duration, self.dt, first=s.first_point)
+
+    def straight_profile(
+        self, name: str, q0, q1, fraction: float | None = None, minimum: float | None = None
+    ) -> Trajectory:
+        """The unchecked rest-to-rest move from q0 to q1 with the TCP on the straight line between
+        their poses and the tool's orientation held (both poses must share it): the joint-space
+        move from the pre-grasp to the transit pose 0.34 m over it strays 4 cm sideways, toward
+        an obstacle beside the object. Inverse kinematics every ``STRAIGHT_STEP`` along the line,
+        each seeded by the one before; a trapezoid of speed along the line (ramps a quarter of
+        it), as long as the joint-space move's profile or longer until the speeds are under
+        ``fraction`` of the limits and the accelerations under ``acceleration_limit``.
+        PlanError "ik" when the line leaves the reach or its solutions jump."""
+        q0, q1 = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
+        start, end = self.tcp_at(q0), self.tcp_at(q1)
+        turn = Rotation.from_matrix(start[:3, :3].T @ end[:3, :3]).magnitude()
+        if turn > 1e-3:
+            raise PlanError("ik", f"{name}: a straight move holds the tool's orientation")
+        quat = Rotation.from_matrix(start[:3, :3]).as_quat()
+        length = float(np.linalg.norm(end[:3, 3] - start[:3, 3]))
+        n = max(2, math.ceil(length / STRAIGHT_STEP) + 1)
+        path = [q0]
+        for u in np.linspace(0.0, 1.0, n)[1:-1]:
+            point = start[:3, 3] + u * (end[:3, 3] - start[:3, 3])
+            path.append(self.grasp_solution(point, quat, seed=path[-1]))
+        path.append(q1)
+        path = np.asarray(path)
+        if np.max(np.abs(np.diff(path, axis=0))) > STRAIGHT_MAX_JUMP:
+            raise PlanError("ik", f"{name}: the straight line's solutions jump")
+        spline = CubicSpline(np.linspace(0.0, 1.0, n), path, axis=0)
+        fraction = self.settings.speed_fraction if fraction is None else fraction
+        duration = self.profile(name, q0, q1, fraction, minimum).duration
+        for _ in range(STRAIGHT_STRETCHES):
+            times = _sample_times(duration, self.dt, self.settings.first_point)
+            u, rate = profile_shape(times, duration, "trapezoid", 0.25)
+            traj = Trajectory(name, times, spline(u), spline(u, 1) * rate[:, None], straight=True)
+            fast = np.max(np.abs(traj.velocities) / self.velocity_limit) > fraction
+            steep = self.acceleration_limit is not None and np.any(
+                peak_acceleration(traj) > self.acceleration_limit
+            )
+            if not fast and not steep:
+                return traj
+            duration = math.ceil(duration * 1.15 / self.dt) * self.dt
+        raise PlanError("limits", f"{name}: no straight move within the limits")
 
     def plan_pick(
         self, q_now, obj: ObjectView, target_xy, obstacle: Box | None = None
@@ -737,10 +792,12 @@ class MotionPlanner:
             if to_transit:  # approach: over the object first, then straight down to the pre-grasp
                 return [
                     self.move(f"{name} (to transit)", q0, mid, held=held, obstacle=obstacle),
-                    self.move(f"{name} (down)", mid, q1, held=held, obstacle=obstacle),
+                    self.move(
+                        f"{name} (down)", mid, q1, held=held, obstacle=obstacle, straight=True
+                    ),
                 ]
             return [
-                self.move(f"{name} (up)", q0, mid, held=held, obstacle=obstacle),
+                self.move(f"{name} (up)", q0, mid, held=held, obstacle=obstacle, straight=True),
                 self.move(f"{name} (from transit)", mid, q1, held=held, obstacle=obstacle),
             ]
 

@@ -515,6 +515,7 @@ class ThrowSequence:
                 minimum=self.param("min_weighing_time")
                 if i == len(to_ready) - 1 and self._weighing is not None
                 else None,
+                straight=leg.straight,
             )
             if i < len(to_ready) - 1:
                 await self._run(traj)
@@ -629,7 +630,7 @@ class ThrowSequence:
         self._feedback("grasping", 0.05)
         self._gripper(self.param("gripper_open"))
         for leg in pick.approach:
-            await self._move(planner, leg.name, leg.end, obstacle=obstacle)
+            await self._move(planner, leg.name, leg.end, obstacle=obstacle, straight=leg.straight)
         self.timing["approached"] = self.robot.now()
         q_now, _ = self._arm()
         descend = self._checked(
