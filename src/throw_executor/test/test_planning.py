@@ -473,8 +473,8 @@ def test_a_bar_lying_nearer_the_obstacle_than_the_margin_is_lifted_straight_up_n
 def test_a_straight_move_keeps_the_tcp_on_the_line_and_the_arm_in_its_limits():
     """The pre-grasp to 0.5 m over it: the joint-space move strays 4 cm sideways, the straight
     one under a millimetre, its tool turned under a milliradian, every sample within the limits
-    the controller checks and under the acceleration limit; a move that turns the tool is not
-    straight, refused."""
+    the controller checks and under the acceleration limit; from a pose 5 mrad off, the same;
+    a move that turns the tool 17 deg is not a straight one, refused."""
     obj = object_on_table("soap", PICK["centre"])
     pre, _ = PLANNER.pick_poses(obj)
     top = PLANNER.tcp_at(pre)
@@ -497,9 +497,14 @@ def test_a_straight_move_keeps_the_tcp_on_the_line_and_the_arm_in_its_limits():
     sim_accepts(straight, pre)
     assert np.all(peak_acceleration(straight) <= ACCELERATION * (1 + 1e-6))
     assert peak_fraction(straight) <= SETTINGS.speed_fraction + 1e-9
+    # from where the arm stands, a few mrad off the planned pose: turned along the way
+    off = pre.copy()
+    off[5] += 0.005
+    nudged = PLANNER.move("up", off, high, straight=True)
+    assert np.allclose(nudged.positions[-1], high) and stray(nudged) < 0.001
     turned = high.copy()
     turned[5] += 0.3
-    with pytest.raises(PlanError, match="orientation"):
+    with pytest.raises(PlanError, match="turns the tool 17.2 deg"):
         PLANNER.straight_profile("up", pre, turned)
 
 

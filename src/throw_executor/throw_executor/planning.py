@@ -35,7 +35,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.interpolate import CubicSpline
-from scipy.spatial.transform import Rotation
+from scipy.spatial.transform import Rotation, Slerp
 
 from throw_core.arm_model import HAND, ArmModel, batch_frames, chain_points
 from throw_core.kernel import KernelParams, ThrowKernel
@@ -60,6 +60,9 @@ HELD_GRID = 0.02
 STRAIGHT_STEP = 0.02
 STRAIGHT_MAX_JUMP = 0.2
 STRAIGHT_STRETCHES = 12
+STRAIGHT_MAX_TURN = (
+    0.05  # rad: a straight move is a translation, the tool turned no more than this
+)
 # m: a held object whose box is within this of where it lay, seen from above (raised straight
 # up from there), may be as near the obstacle as it lay, less this: the lift is a joint-space
 # move, which strays up to ~7 mm from straight up (a 15 cm lift over the pick area)
@@ -672,25 +675,30 @@ class MotionPlanner:
         self, name: str, q0, q1, fraction: float | None = None, minimum: float | None = None
     ) -> Trajectory:
         """The unchecked rest-to-rest move from q0 to q1 with the TCP on the straight line between
-        their poses and the tool's orientation held (both poses must share it): the joint-space
-        move from the pre-grasp to the transit pose 0.34 m over it strays 4 cm sideways, toward
-        an obstacle beside the object. Inverse kinematics every ``STRAIGHT_STEP`` along the line,
-        each seeded by the one before; a trapezoid of speed along the line (ramps a quarter of
-        it), as long as the joint-space move's profile or longer until the speeds are under
-        ``fraction`` of the limits and the accelerations under ``acceleration_limit``.
-        PlanError "ik" when the line leaves the reach or its solutions jump."""
+        their poses and the tool turned evenly along it (at most ``STRAIGHT_MAX_TURN``). The
+        joint-space move from the pre-grasp to the transit pose 0.34 m over it strays 4 cm
+        sideways, toward an obstacle beside the object. Inverse kinematics every
+        ``STRAIGHT_STEP`` along the line, each seeded by the one before; a trapezoid of speed
+        along it (ramps a quarter of it each), as long as the joint-space move's profile or
+        longer until the speeds are under ``fraction`` of the limits and the accelerations under
+        ``acceleration_limit``. PlanError "ik" when the line leaves the reach, its solutions
+        jump or it turns the tool too far."""
         q0, q1 = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
         start, end = self.tcp_at(q0), self.tcp_at(q1)
-        turn = Rotation.from_matrix(start[:3, :3].T @ end[:3, :3]).magnitude()
-        if turn > 1e-3:
-            raise PlanError("ik", f"{name}: a straight move holds the tool's orientation")
-        quat = Rotation.from_matrix(start[:3, :3]).as_quat()
+        ends = Rotation.from_matrix(np.stack([start[:3, :3], end[:3, :3]]))
+        turn = (ends[0].inv() * ends[1]).magnitude()
+        if turn > STRAIGHT_MAX_TURN:
+            raise PlanError(
+                "ik", f"{name}: a straight move turns the tool {math.degrees(turn):.1f} deg"
+            )
+        # the arm where it stands is a few mrad off the planned pose: turned along the way
+        turning = Slerp([0.0, 1.0], ends)
         length = float(np.linalg.norm(end[:3, 3] - start[:3, 3]))
         n = max(2, math.ceil(length / STRAIGHT_STEP) + 1)
         path = [q0]
         for u in np.linspace(0.0, 1.0, n)[1:-1]:
             point = start[:3, 3] + u * (end[:3, 3] - start[:3, 3])
-            path.append(self.grasp_solution(point, quat, seed=path[-1]))
+            path.append(self.grasp_solution(point, turning(u).as_quat(), seed=path[-1]))
         path.append(q1)
         path = np.asarray(path)
         if np.max(np.abs(np.diff(path, axis=0))) > STRAIGHT_MAX_JUMP:
