@@ -120,6 +120,7 @@ class FakeRobot:
         self.recording: WrenchRecord | None = None
         self.events: list = []  # (condition(robot), action(robot)), each run once
         self.broken = None  # raise this from send_trajectory (a bug's stand-in)
+        self.arrival_error = np.zeros(6)  # rad: where the arm stands after a move, off its end
 
     # --- sequence.Robot -----------------------------------------------------------------------
     def now(self) -> float:
@@ -210,13 +211,13 @@ class FakeRobot:
                 event[1](self)
 
     def move_arm(self) -> None:
-        """The arm jumps to a trajectory's end at its end."""
+        """The arm jumps to a trajectory's end (off it by ``arrival_error``) at its end."""
         if (
             self.motion is not None
             and self.t >= self.motion[0]
             and self.motion[2] not in self.stalled
         ):
-            self.q, self.motion = self.motion[1], None
+            self.q, self.motion = self.motion[1] + self.arrival_error, None
 
     def record_sample(self) -> None:
         """The joint state of this step (this fake has no F/T sensor: no force samples)."""
@@ -669,6 +670,24 @@ def test_an_obstacle_in_the_way_of_the_pick_is_refused_as_obstacle():
     robot.decisions = [decision()]
     outcome, _, _ = run(robot)
     assert outcome.reason == "obstacle" and robot.trajectories == [], outcome.message
+
+
+def test_a_pick_beside_the_obstacle_goes_straight_up_and_down_from_where_the_arm_stands():
+    """An obstacle beside the can blocks the direct moves: the pick passes over the transit
+    pose, straight down to the pre-grasp and straight up from it, each leg planned from where
+    the arm stands -- here 4 mrad off every move's end, as a real arm stops (every transit pick
+    of a stack run was refused while a straight move had to start exactly on the plan)."""
+    robot = FakeRobot()
+    robot.arrival_error = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.004])
+    robot.world.objects.append(track(3, "obstacle", (0.55, -0.185), (0.15, 0.15, 0.3)))
+    robot.decisions = [decision()]
+    outcome, seq, _ = run(robot)
+    assert outcome.success, outcome.message
+    sent = {traj.name: traj for _, _, traj in robot.trajectories}
+    assert {"approach (down)", "to_ready (up)"} <= set(sent)
+    for name in ("approach (down)", "to_ready (up)"):
+        xy = np.array([seq.planner().tcp_at(q)[:2, 3] for q in sent[name].positions])
+        assert sent[name].straight and np.ptp(xy, axis=0).max() < 0.002, name
 
 
 # --- retries -------------------------------------------------------------------------------------

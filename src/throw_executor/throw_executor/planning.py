@@ -56,13 +56,12 @@ SHORTEST_WINDUP_MARGIN = 0.01
 HELD_GRID = 0.02
 # A straight move (MotionPlanner.straight_profile): m between its inverse kinematics solutions, the
 # largest joint change (rad) between two (more is a jump to another branch), and how many times
-# its duration may grow by 15% to keep the limits
+# its duration may grow by 15% to keep the limits; the most it turns the tool (rad: it is a
+# translation from where the arm stands, a few mrad off its plan)
 STRAIGHT_STEP = 0.02
 STRAIGHT_MAX_JUMP = 0.2
 STRAIGHT_STRETCHES = 12
-STRAIGHT_MAX_TURN = (
-    0.05  # rad: a straight move is a translation, the tool turned no more than this
-)
+STRAIGHT_MAX_TURN = 0.05
 # m: a held object whose box is within this of where it lay, seen from above (raised straight
 # up from there), may be as near the obstacle as it lay, less this: the lift is a joint-space
 # move, which strays up to ~7 mm from straight up (a 15 cm lift over the pick area)
