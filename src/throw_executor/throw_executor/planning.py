@@ -1110,31 +1110,44 @@ class MotionPlanner:
             closest = distance.min(axis=1)
             if held is not None:
                 rotation = frames[:, -1, :3, :3]
-                if held.boxed:
-                    # the perceived box, not the capsule around it: a long or flat object held
-                    # beside the obstacle reaches its half diagonal only at its corners
-                    held_distance = self._box_distance(held, points[:, tcp], rotation, obstacle)
-                    held_clear = held_distance - HELD_GRID / math.sqrt(2)
-                else:
-                    held_distance = (
-                        obstacle.distance(held_points.reshape(-1, 3))
-                        .reshape(held_points.shape[:2])
-                        .min(axis=1)
-                    )
-                    held_clear = held_distance - held.radius
+                held_distance = (
+                    obstacle.distance(held_points.reshape(-1, 3))
+                    .reshape(held_points.shape[:2])
+                    .min(axis=1)
+                )
                 required = np.full(len(traj.times), margin)
-                if held.boxed and held.rest is not None:
-                    # raised straight up from where it lay it comes no nearer a box standing on
-                    # the table: there it needs no more room than it had lying
-                    tcp0, rotation0 = (np.asarray(v, dtype=float)[None] for v in held.rest)
-                    lying = self._box_distance(held, tcp0, rotation0, obstacle)[0]
-                    lying -= HELD_GRID / math.sqrt(2)
-                    moved = np.linalg.norm(
-                        held.footprint(points[:, tcp], rotation) - held.footprint(tcp0, rotation0),
-                        axis=2,
-                    ).max(axis=1)
-                    column = moved <= HELD_COLUMN_TOLERANCE
-                    required[column] = np.minimum(margin, lying - HELD_COLUMN_TOLERANCE)
+                if not held.boxed:
+                    held_clear = held_distance - held.radius
+                else:
+                    # the perceived box, not the capsule around it: a long or flat object held
+                    # beside the obstacle reaches its half diagonal only at its corners. Each of
+                    # its points lies within ``reach`` of an axis point: the box is computed
+                    # only where that bound is near (a held object is checked on every sample
+                    # of every move, the kernel's too)
+                    step = (held.above + held.below) / (held_points.shape[1] - 1)
+                    reach = math.hypot(held.half_x, held.half_y, step / 2)
+                    held_distance = held_distance - reach
+                    held_clear = held_distance.copy()
+                    if held.rest is not None:
+                        # raised straight up from where it lay it comes no nearer a box standing
+                        # on the table: there it needs no more room than it had lying
+                        tcp0, rotation0 = (np.asarray(v, dtype=float)[None] for v in held.rest)
+                        lying = self._box_distance(held, tcp0, rotation0, obstacle)[0]
+                        lying -= HELD_GRID / math.sqrt(2)
+                        moved = np.linalg.norm(
+                            held.footprint(points[:, tcp], rotation)
+                            - held.footprint(tcp0, rotation0),
+                            axis=2,
+                        ).max(axis=1)
+                        column = moved <= HELD_COLUMN_TOLERANCE
+                        required[column] = np.minimum(margin, lying - HELD_COLUMN_TOLERANCE)
+                    near_bound = held_clear < required
+                    if np.any(near_bound):
+                        exact = self._box_distance(
+                            held, points[near_bound, tcp], rotation[near_bound], obstacle
+                        )
+                        held_distance[near_bound] = exact
+                        held_clear[near_bound] = exact - HELD_GRID / math.sqrt(2)
                 near |= held_clear < required
                 closest = np.minimum(closest, held_distance)
             if np.any(near):
