@@ -1109,45 +1109,9 @@ class MotionPlanner:
             near = near_point.any(axis=1)
             closest = distance.min(axis=1)
             if held is not None:
-                rotation = frames[:, -1, :3, :3]
-                held_distance = (
-                    obstacle.distance(held_points.reshape(-1, 3))
-                    .reshape(held_points.shape[:2])
-                    .min(axis=1)
+                held_distance, held_clear, required = self._held_clearance(
+                    held, held_points, points[:, tcp], frames[:, -1, :3, :3], obstacle, margin
                 )
-                required = np.full(len(traj.times), margin)
-                if not held.boxed:
-                    held_clear = held_distance - held.radius
-                else:
-                    # the perceived box, not the capsule around it: a long or flat object held
-                    # beside the obstacle reaches its half diagonal only at its corners. Each of
-                    # its points lies within ``reach`` of an axis point: the box is computed
-                    # only where that bound is near (a held object is checked on every sample
-                    # of every move, the kernel's too)
-                    step = (held.above + held.below) / (held_points.shape[1] - 1)
-                    reach = math.hypot(held.half_x, held.half_y, step / 2)
-                    held_distance = held_distance - reach
-                    held_clear = held_distance.copy()
-                    if held.rest is not None:
-                        # raised straight up from where it lay it comes no nearer a box standing
-                        # on the table: there it needs no more room than it had lying
-                        tcp0, rotation0 = (np.asarray(v, dtype=float)[None] for v in held.rest)
-                        lying = self._box_distance(held, tcp0, rotation0, obstacle)[0]
-                        lying -= HELD_GRID / math.sqrt(2)
-                        moved = np.linalg.norm(
-                            held.footprint(points[:, tcp], rotation)
-                            - held.footprint(tcp0, rotation0),
-                            axis=2,
-                        ).max(axis=1)
-                        column = moved <= HELD_COLUMN_TOLERANCE
-                        required[column] = np.minimum(margin, lying - HELD_COLUMN_TOLERANCE)
-                    near_bound = held_clear < required
-                    if np.any(near_bound):
-                        exact = self._box_distance(
-                            held, points[near_bound, tcp], rotation[near_bound], obstacle
-                        )
-                        held_distance[near_bound] = exact
-                        held_clear[near_bound] = exact - HELD_GRID / math.sqrt(2)
                 near |= held_clear < required
                 closest = np.minimum(closest, held_distance)
             if np.any(near):
@@ -1157,6 +1121,48 @@ class MotionPlanner:
                     f"{traj.name}: the arm or the object in the hand would come within "
                     f"{closest[i]:.3f} m of the obstacle at {traj.times[i]:.2f} s",
                 )
+
+    def _held_clearance(
+        self, held: Held, axis_points, tcp, rotation, obstacle: Box, margin: float
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Per sample: the held object's distance from the obstacle, a lower bound of its
+        clearance, and the clearance it needs (``margin``, or less where it rises from where it
+        lay). Without its box: its capsule's. With it: the perceived box, not the capsule around
+        it (a long or flat object held beside the obstacle reaches its half diagonal only at its
+        corners). A held object is checked on every sample of every move, the kernel's too, so
+        the box and where it lay are computed only at the samples that may come within the
+        margin: each of the box's points lies within ``reach`` of an axis point."""
+        distance = (
+            obstacle.distance(axis_points.reshape(-1, 3))
+            .reshape(axis_points.shape[:2])
+            .min(axis=1)
+        )
+        required = np.full(len(distance), margin)
+        if not held.boxed:
+            return distance, distance - held.radius, required
+        step = (held.above + held.below) / (axis_points.shape[1] - 1)
+        distance = distance - math.hypot(held.half_x, held.half_y, step / 2)
+        clear = distance.copy()
+        near = clear < margin  # elsewhere even the bound clears the margin
+        if not np.any(near):
+            return distance, clear, required
+        exact = self._box_distance(held, tcp[near], rotation[near], obstacle)
+        # two lower bounds of the clearance: the axis points' and the box's points'
+        clear[near] = np.maximum(clear[near], exact - HELD_GRID / math.sqrt(2))
+        distance[near] = exact
+        if held.rest is not None:
+            # raised straight up from where it lay it comes no nearer a box standing on the
+            # table: there it needs no more room than it had lying
+            tcp0, rotation0 = (np.asarray(v, dtype=float)[None] for v in held.rest)
+            lying = self._box_distance(held, tcp0, rotation0, obstacle)[0]
+            lying -= HELD_GRID / math.sqrt(2)
+            moved = np.linalg.norm(
+                held.footprint(tcp[near], rotation[near]) - held.footprint(tcp0, rotation0),
+                axis=2,
+            ).max(axis=1)
+            column = np.flatnonzero(near)[moved <= HELD_COLUMN_TOLERANCE]
+            required[column] = np.minimum(margin, lying - HELD_COLUMN_TOLERANCE)
+        return distance, clear, required
 
     @staticmethod
     def _box_distance(held: Held, tcp: np.ndarray, rotation: np.ndarray, obstacle: Box):
