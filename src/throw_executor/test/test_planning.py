@@ -213,6 +213,11 @@ def test_a_trajectory_through_the_table_is_refused():
         PLANNER.move("descend", pre, grasp)
 
 
+def _still(q) -> Trajectory:
+    """The arm held at q for one sample (a pose checked as a trajectory)."""
+    return Trajectory("held still", np.array([0.5]), np.asarray(q)[None, :], np.zeros((1, 6)))
+
+
 def hand_next_to_obstacle(gap: float, closing_along_face: bool):
     """A can on the pick area, a Task 3 obstacle (yaw 0) whose near face is ``gap`` m beyond the
     can's axis, and the can's top-down grasp with the fingers opening along that face (world y)
@@ -235,17 +240,15 @@ def test_a_hand_opening_along_the_obstacle_may_come_nearer_than_one_opening_at_i
     assert half_x + margin < 0.11 < half_y + margin
     for along, passes in ((True, True), (False, False)):
         grasp, box, _ = hand_next_to_obstacle(0.11, along)
-        still = Trajectory("still", np.array([0.5]), grasp[None, :], np.zeros((1, 6)))
         if passes:
-            PLANNER.check_clearance(still, obstacle=box, low_tcp=True)
+            PLANNER.check_clearance(_still(grasp), obstacle=box, low_tcp=True)
         else:
             with pytest.raises(PlanError, match="obstacle"):
-                PLANNER.check_clearance(still, obstacle=box, low_tcp=True)
+                PLANNER.check_clearance(_still(grasp), obstacle=box, low_tcp=True)
     # nearer than the thin side allows: refused whichever way the fingers open
     grasp, box, _ = hand_next_to_obstacle(half_x + margin - 0.01, True)
-    still = Trajectory("still", np.array([0.5]), grasp[None, :], np.zeros((1, 6)))
     with pytest.raises(PlanError, match="obstacle"):
-        PLANNER.check_clearance(still, obstacle=box, low_tcp=True)
+        PLANNER.check_clearance(_still(grasp), obstacle=box, low_tcp=True)
 
 
 def test_a_can_whose_grasp_the_obstacle_blocks_is_grasped_along_the_obstacle_s_face():
@@ -426,10 +429,6 @@ def _bar_beside_obstacle(gap: float, end_on: bool):
     bar = _flat_bar(xy, 0.0 if end_on else math.pi / 2)
     pre, grasp = PLANNER.pick_poses(bar)
     return pre, grasp, box, bar.held()
-
-
-def _still(q) -> Trajectory:
-    return Trajectory("held still", np.array([0.5]), np.asarray(q)[None, :], np.zeros((1, 6)))
 
 
 def test_a_held_bar_is_kept_clear_of_the_obstacle_by_its_box_not_its_capsule():
