@@ -43,6 +43,13 @@ def summary(rows: list[dict]) -> dict:
     }
 
 
+def write(out: Path, record: dict) -> None:
+    """The record as JSON, one line per scene (each holds its 64 candidates' counts)."""
+    head = json.dumps({k: v for k, v in record.items() if k != "scenes"}, indent=1)
+    scenes = ",\n  ".join(json.dumps(row) for row in record["scenes"])
+    out.write_text(f'{head[:-2]},\n "scenes": [\n  {scenes}\n ]\n}}\n')
+
+
 def main(argv=None) -> int:
     """Run, print and write the JSON."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -97,8 +104,7 @@ def main(argv=None) -> int:
                 "selector_score": float(np.mean([lands(ranked[0], o) for o in fresh])),
             }
         )
-        record = {"args": vars(args), "summary": summary(rows), "scenes": rows}
-        out.write_text(json.dumps(record, indent=1) + "\n")
+        write(out, {"args": vars(args), "summary": summary(rows), "scenes": rows})
     env.close()
     print(json.dumps(summary(rows), indent=1))
     return 0
