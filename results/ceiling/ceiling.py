@@ -13,6 +13,10 @@ no controller can use it.
     python results/ceiling/ceiling.py --task 1 --object peach --scenes 100 --top-k 64 \\
         --choose 10 --score 10 --json results/ceiling/task1_peach_k64.json
 
+With ``--candidates uniform`` the candidates are instead the selector's pick and ``--top-k``
+fixed uniform draws over the whole action box (the same for every scene): does any throw of
+another style, far from the actor's, land these objects more surely?
+
 Resumes from ``--json`` (the scenes done are kept).
 """
 
@@ -59,6 +63,12 @@ def main(argv=None) -> int:
     parser.add_argument("--top-k", type=int, default=64)
     parser.add_argument("--choose", type=int, default=10, help="grasp draws to choose on")
     parser.add_argument("--score", type=int, default=10, help="other grasp draws to score on")
+    parser.add_argument(
+        "--candidates",
+        choices=("critic", "uniform"),
+        default="critic",
+        help="the critic's best, or the selector's pick and uniform draws over the action box",
+    )
     parser.add_argument("--json", required=True)
     args = parser.parse_args(argv)
 
@@ -69,6 +79,7 @@ def main(argv=None) -> int:
     jitter = float(cfg["throw"]["gripper"]["grasp_jitter"])
     index = sorted(chosen).index(args.object)
     env.use_objects({args.object: chosen[args.object]})
+    uniform = np.random.default_rng(0).uniform(-1.0, 1.0, (args.top_k, 4)).astype(np.float32)
     out = Path(args.json)
     rows = json.loads(out.read_text())["scenes"] if out.is_file() else []
     done = {r["seed"] for r in rows}
@@ -80,6 +91,8 @@ def main(argv=None) -> int:
         episode = copy.deepcopy(env.world.episode)
         actions, score = select.scores(obs)
         ranked = actions.numpy()[np.argsort(-score.numpy(), kind="stable")[: args.top_k]]
+        if args.candidates == "uniform":
+            ranked = np.concatenate([ranked[:1], uniform])
         as_evaluated = bool(env.step(ranked[0])[4]["outcome"]["success"])
 
         def lands(action, offset) -> bool:

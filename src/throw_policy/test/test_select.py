@@ -260,3 +260,48 @@ def test_labels_of_a_19_d_actor_are_its_own_mean_first_on_a_turning_basket(tmp_p
         assert np.allclose(rows["action"][first], expected, atol=1e-5)
     with pytest.raises(ValueError, match="actor_algo"):
         select.label(2, 1, tmp_path / "x", actor_algo="ddpg", progress=False)
+
+
+def test_uniform_candidates_come_last_and_leave_the_actors_draws_as_they_were():
+    plain, wide = select.CandidateSet(8, 5, seed=3), select.CandidateSet(8, 5, seed=3, uniform=40)
+    mu, log_std = torch.tensor([[0.2, 3.0, -0.1, 0.0]]), torch.full((1, 4), -1.0)
+    a, b = plain.actions(mu, log_std), wide.actions(mu, log_std)
+    assert len(wide) == len(plain) + 40 == len(b)
+    assert torch.equal(b[: len(a)], a)
+    tail = b[len(a) :]
+    assert float(tail.abs().max()) <= 1.0 and float(tail.std(0).min()) > 0.4  # the whole box
+    assert wide.describe()["uniform"] == 40 and "uniform" not in plain.describe()
+    with pytest.raises(ValueError):
+        select.CandidateSet(uniform=-1)
+    with pytest.raises(ValueError):
+        select.CandidateSet(uniform=4, reach=0.0)
+
+
+def test_only_uniform_candidates_landing_within_reach_are_scored(env):
+    from throw_core.config import load_config
+
+    featurizer = select.ThrowFeatures(env.kernel, load_config())
+    critic = select.LandingCritic(np.zeros(select.ThrowFeatures.SIZE),
+                                  np.ones(select.ThrowFeatures.SIZE), (8,), "throw")  # fmt: skip
+    critic.featurizer = featurizer
+    candidates = select.CandidateSet(4, 2, uniform=300, reach=0.15)
+    controller = SelectController("sac_objects_select", fake_model(), candidates, critic)
+    state, _ = env.reset(seed=5)
+    actions, score = controller.scores(state)
+    about_actor = 1 + 4 + 2 * len(select.SPREADS)
+    everything = candidates.actions(*select.proposal(fake_model(), state))
+    assert torch.equal(actions[:about_actor], everything[:about_actor])  # the actor's: all kept
+    x = featurizer.features(state, everything[about_actor:].numpy())
+    error = np.hypot(x[:, 0], x[:, 1])
+    kept = actions[about_actor:].numpy()
+    assert 0 < len(kept) < 300 and len(kept) == int(np.sum(error <= 0.15))
+    y = featurizer.features(state, kept)
+    assert np.all(np.hypot(y[:, 0], y[:, 1]) <= 0.15) and len(score) == len(actions)
+    # labelling draws the same kind
+    drawn = select.draw_uniform(featurizer, state, 12, 0.15, np.random.default_rng(0))
+    z = featurizer.features(state, drawn)
+    assert len(drawn) == 12 and np.all(np.hypot(z[:, 0], z[:, 1]) <= 0.15)
+    # the SAC's twin critics have no ballistic features to gate them with
+    sac_scored = SelectController("sac_objects_select", fake_model(), candidates)
+    with pytest.raises(ValueError, match="uniform"):
+        sac_scored.scores(state)

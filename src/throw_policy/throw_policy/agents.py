@@ -175,6 +175,10 @@ class SelectController(Controller):
         mu, log_std = proposal(self.model, obs)
         with torch.no_grad():
             actions = self.candidates.actions(mu, log_std)
+            if len(self.candidates.uniform):
+                if self.critic is None or self.critic.featurizer is None:
+                    raise ValueError(f"{self.name}: uniform candidates need a throw critic")
+                actions = actions[self.candidates.near(self.critic.featurizer, obs, actions)]
             if self.critic is None:  # an object-aware actor: its state is the whole state
                 many = torch.as_tensor(obs)[None].expand(len(actions), -1)
                 score = torch.min(*self.model.policy.critic(many, actions)).squeeze(-1)
@@ -236,7 +240,7 @@ def _load_select(algo: str, cfg: dict, kernel, model_dir: Path, task) -> SelectC
     """A SelectController from a select model folder: its card names the actor (a model folder,
     relative to the shipped models, of ``actor_algo``: sac_objects unless named) and the
     critic."""
-    from .select import CandidateSet, LandingCritic
+    from .select import UNIFORM_REACH, CandidateSet, LandingCritic
 
     card_path = model_dir / "card.json"
     if not card_path.is_file():
@@ -255,7 +259,12 @@ def _load_select(algo: str, cfg: dict, kernel, model_dir: Path, task) -> SelectC
     base = load_controller(actor_algo, cfg, kernel, actor_dir, task)
     spec = card["candidates"]
     candidates = CandidateSet(
-        spec["samples"], spec["per_spread"], tuple(spec["spreads"]), spec.get("seed", 0)
+        spec["samples"],
+        spec["per_spread"],
+        tuple(spec["spreads"]),
+        spec.get("seed", 0),
+        spec.get("uniform", 0),
+        spec.get("reach", UNIFORM_REACH),
     )
     critic = None
     if card["critic"] == "landing":

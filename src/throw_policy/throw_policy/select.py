@@ -52,16 +52,32 @@ LABEL_SEED_BASE = 70_000_000
 # The candidate family: offsets of the actor's mean at these spreads (normalised actions), and
 # samples of the actor's own squashed Gaussian.
 SPREADS = (0.05, 0.1, 0.2, 0.3)
+# Uniform candidates are scored (and labelled) only if the kernel's ballistic landing lies this
+# near the basket: no labelled throw landed from farther than 0.2 m (0.4 % from 0.15-0.2 m).
+UNIFORM_REACH = 0.2
 
 
 class CandidateSet:
     """Fixed draws that turn an actor's (mean, log std) into candidate actions: the mean first,
     then ``samples`` draws of the actor's squashed Gaussian, then ``per_spread`` offsets of the
-    mean at each of ``spreads`` (clipped to the action box). Drawn once from ``seed``."""
+    mean at each of ``spreads`` (clipped to the action box), then ``uniform`` draws over the
+    whole action box: throws of other styles than the actor's (flatter, slower, ...), of which
+    only those the kernel lands within ``reach`` of the basket are scored (``near``). Drawn once
+    from ``seed``; the uniform draws last, so that a set without them is as before."""
 
-    def __init__(self, samples: int = 64, per_spread: int = 48, spreads=SPREADS, seed: int = 0):
-        if samples < 0 or per_spread < 0:
+    def __init__(
+        self,
+        samples: int = 64,
+        per_spread: int = 48,
+        spreads=SPREADS,
+        seed: int = 0,
+        uniform: int = 0,
+        reach: float = UNIFORM_REACH,
+    ):
+        if samples < 0 or per_spread < 0 or uniform < 0:
             raise ValueError("candidate counts must not be negative")
+        if not reach > 0.0:
+            raise ValueError(f"reach must be a positive distance (m), not {reach!r}")
         rng = np.random.default_rng(seed)
         self.samples, self.per_spread, self.spreads = int(samples), int(per_spread), tuple(spreads)
         self.eps = torch.as_tensor(rng.normal(size=(samples, ACTION_SIZE)), dtype=torch.float32)
@@ -70,13 +86,20 @@ class CandidateSet:
             np.concatenate(offsets) if offsets else np.zeros((0, ACTION_SIZE)),
             dtype=torch.float32,
         )
+        self.uniform = torch.as_tensor(
+            rng.uniform(-1.0, 1.0, (int(uniform), ACTION_SIZE)), dtype=torch.float32
+        )
+        self.reach = float(reach)
 
     def __len__(self) -> int:
-        return 1 + self.samples + len(self.offsets)
+        return 1 + self.samples + len(self.offsets) + len(self.uniform)
 
     def describe(self) -> dict:
         """The set's settings, for a card."""
-        return {"samples": self.samples, "per_spread": self.per_spread, "spreads": self.spreads}
+        spec = {"samples": self.samples, "per_spread": self.per_spread, "spreads": self.spreads}
+        if len(self.uniform):
+            spec |= {"uniform": len(self.uniform), "reach": self.reach}
+        return spec
 
     def actions(self, mu: torch.Tensor, log_std: torch.Tensor) -> torch.Tensor:
         """Candidates (len(self), 4) for one state's pre-squash mean and log std (each (1, 4))."""
@@ -86,7 +109,20 @@ class CandidateSet:
             parts.append(torch.tanh(mu + log_std.exp() * self.eps))
         if len(self.offsets):
             parts.append(torch.clamp(mean + self.offsets, -1.0, 1.0))
+        parts.append(self.uniform)
         return torch.cat(parts)
+
+    def near(self, featurizer: ThrowFeatures, obs, actions: torch.Tensor) -> torch.Tensor:
+        """Which of ``actions`` (from ``actions``) to score: every one about the actor, and the
+        uniform draws whose ballistic landing lies within ``reach`` of the basket (the rest
+        cannot land, and a critic never saw them)."""
+        keep = torch.ones(len(actions), dtype=torch.bool)
+        if len(self.uniform):
+            tail = actions[-len(self.uniform) :]
+            keep[-len(self.uniform) :] = torch.as_tensor(
+                within_reach(featurizer, obs, tail.numpy(), self.reach)
+            )
+        return keep
 
 
 def draw_candidates(mu: np.ndarray, log_std: np.ndarray, count: int, rng) -> np.ndarray:
@@ -101,6 +137,21 @@ def draw_candidates(mu: np.ndarray, log_std: np.ndarray, count: int, rng) -> np.
             spread = SPREADS[kind - 1]
             out[i] = np.clip(np.tanh(mu) + rng.normal(0.0, spread, ACTION_SIZE), -1.0, 1.0)
     return out
+
+
+def within_reach(featurizer, obs, actions: np.ndarray, reach: float) -> np.ndarray:
+    """Whether each action's ballistic landing (ThrowFeatures' along and lateral errors) lies
+    within ``reach`` (m) of the basket."""
+    x = featurizer.features(obs, np.asarray(actions, dtype=float))
+    return np.hypot(x[:, 0], x[:, 1]) <= reach
+
+
+def draw_uniform(featurizer, obs, count: int, reach: float, rng) -> np.ndarray:
+    """Up to ``count`` uniform draws over the action box that land within ``reach`` (labelling
+    the selector's uniform candidates: the same kind it scores)."""
+    pool = rng.uniform(-1.0, 1.0, (max(16 * count, 64), ACTION_SIZE))
+    near = pool[within_reach(featurizer, obs, pool, reach)]
+    return near[:count]
 
 
 class ThrowFeatures:
@@ -322,9 +373,13 @@ def label(
     others_kept: float = 1.0,
     actor_algo: str = SOURCE_ALGO,
     basket_motion: str = "straight",
+    uniform: int = 0,
+    reach: float = UNIFORM_REACH,
 ) -> dict:
     """Throw ``scenes`` training scenes, each with the actor's mean and ``actions`` - 1 drawn
-    candidates; write (state, action, landed, reward, scene) to ``out``/throws.npz (resuming).
+    candidates, and ``uniform`` draws over the action box landing within ``reach`` of the
+    basket (``draw_uniform``: the selector's uniform candidates); write (state, action, landed,
+    reward, scene) to ``out``/throws.npz (resuming).
     ``actor_algo``: whose actor proposes (agents.SELECT_ACTORS; a 19-D one reads the state's
     first entries); ``basket_motion``: how the Task 2 basket moves (straight, back_and_forth,
     hand, mixed). ``randomization``: the env's profile (default: sac_objects' training one).
@@ -341,6 +396,7 @@ def label(
     cfg = load_config()
     env = source_env(task, cfg, randomization, basket_motion)
     model = load_controller(actor_algo, cfg, env.kernel, model_dir, task).model
+    featurizer = ThrowFeatures(env.kernel, cfg)
     out.mkdir(parents=True, exist_ok=True)
     path = out / "throws.npz"
     rows = load_rows(path, ("obs", "action", "landed", "reward", "scene"))
@@ -359,6 +415,8 @@ def label(
             continue
         mu, log_std = (t.numpy()[0] for t in proposal(model, obs))
         tried = np.concatenate([np.tanh(mu)[None], draw_candidates(mu, log_std, actions - 1, rng)])
+        if uniform:
+            tried = np.concatenate([tried, draw_uniform(featurizer, obs, uniform, reach, rng)])
         for k, action in enumerate(tried):
             if k:
                 env.reset(seed=seed)
@@ -387,6 +445,8 @@ def label(
         "objects": DEFAULT_OBJECTS[SOURCE_ALGO],
         "randomization": randomization or DEFAULT_RANDOMIZATION[SOURCE_ALGO],
         "others_kept": others_kept,
+        "uniform_per_scene": uniform,
+        "reach": reach,
         "skipped_this_run": skipped,
         "throws": int(len(landed)),
         "mean_action_lands": float(landed[first].mean()),
@@ -559,6 +619,10 @@ def main(argv=None) -> int:
     lab.add_argument("--others-kept", type=float, default=1.0, help="share of easy scenes kept")
     lab.add_argument("--actor-algo", default=SOURCE_ALGO, help="whose actor proposes")
     lab.add_argument("--basket-motion", default="straight", help="the Task 2 basket's motion")
+    lab.add_argument(
+        "--uniform", type=int, default=0, help="uniform candidates per scene (within --reach)"
+    )
+    lab.add_argument("--reach", type=float, default=UNIFORM_REACH, help="m, see UNIFORM_REACH")
     fit_cmd = sub.add_parser("fit", help="fit a landing critic on labelled throws")
     fit_cmd.add_argument("--data", type=Path, nargs="+", required=True)
     fit_cmd.add_argument("--out", type=Path, required=True)
@@ -573,6 +637,10 @@ def main(argv=None) -> int:
     fit_cmd.add_argument("--seed", type=int, default=0)
     fit_cmd.add_argument("--inputs", choices=INPUTS, default="throw")
     fit_cmd.add_argument("--task", type=int, default=1, choices=(1, 2, 3), help="for the kernel")
+    fit_cmd.add_argument(
+        "--uniform", type=int, default=0, help="uniform candidates the selector scores"
+    )
+    fit_cmd.add_argument("--reach", type=float, default=UNIFORM_REACH, help="m, see UNIFORM_REACH")
     args = parser.parse_args(argv)
     if args.command == "fit":
         result = fit(
@@ -587,11 +655,12 @@ def main(argv=None) -> int:
             inputs=args.inputs,
             featurizer=_featurizer(args.task) if args.inputs == "throw" else None,
             actor_algo=args.actor_algo,
+            candidates=CandidateSet(uniform=args.uniform, reach=args.reach),
         )
         result.pop("fit")
     elif args.command == "label":
-        if args.scenes < 1 or args.actions < 1:
-            parser.error("--scenes and --actions must be positive")
+        if args.scenes < 1 or args.actions < 1 or args.uniform < 0:
+            parser.error("--scenes and --actions must be positive, --uniform not negative")
         result = label(
             args.task,
             args.scenes,
@@ -603,6 +672,8 @@ def main(argv=None) -> int:
             others_kept=args.others_kept,
             actor_algo=args.actor_algo,
             basket_motion=args.basket_motion,
+            uniform=args.uniform,
+            reach=args.reach,
         )
     print(json.dumps(result))
     return 0
