@@ -24,6 +24,14 @@ kernel:
   # Before the decision the arm waits with the object in the ready pose: the throwing posture,
   # arm straight up, aimed at the basket. The pre-throw state describes this pose.
   ready_shoulder_deg: -90.0
+# A moving basket looked at again during the swing: the pan turns onto the aim rule for what is
+# seen before_release s before the release, ending at rest at it (throw_core.kernel
+# SwingCorrection; the executor's swing_correction switch, the env's and evaluate's option).
+# 0.25 s: what the env lands most with (results/refine/swing.py: 0.35 s landed 2 fewer of 100);
+# 17 deg at most: a quintic turn of 0.3 rad in 0.25 s peaks at 2.3 rad/s, under the pan's 3.14.
+swing_correction:
+  before_release: 0.25             # s
+  max_turn_deg: 17.0
 gripper:
   open_latency: 0.02               # s from the open command to the fingers letting go
   grasp_jitter: 0.01               # m (std) of the grasp point around the intended one, per throw

@@ -91,3 +91,36 @@ def test_dh_reach_matches_the_ur5e_datasheet(kernel):
     assert frames[3][2, 3] == pytest.approx(0.1625 + 0.425 + 0.3922)
     horizontal = forward_kinematics(kernel.dh, [0, 0, 0, 0, 0, 0])
     assert abs(horizontal[4][0, 3]) == pytest.approx(0.8172, abs=1e-4)
+
+
+def test_the_swing_correction_aims_at_the_basket_seen_late_and_ends_at_rest(kernel, cfg):
+    from throw_core.kernel import SwingCorrection
+
+    swing = SwingCorrection.from_config(cfg["throw"])
+    params = kernel.params_from_action([0.0, 0.0, 0.0, 0.5])
+    goal, velocity = np.array([1.2, 0.1, 0.0]), np.array([0.0, 0.2, 0.0])
+    _, pan = kernel.aim_and_pan(goal, velocity, params.t_r)
+    # the basket as predicted: no turn
+    at = 0.4
+    assert swing.target_pan(kernel, params.t_r, pan, goal + velocity * at, velocity, at) == (
+        pytest.approx(pan, abs=1e-12)
+    )
+    # it stopped: the pan turns to where it stands, as the aim rule would have from the start
+    stopped = goal + velocity * at
+    target = swing.target_pan(kernel, params.t_r, pan, stopped, np.zeros(3), at)
+    assert target == pytest.approx(kernel.aim_and_pan(stopped, np.zeros(3), params.t_r)[1])
+    assert 0.0 < pan - target <= swing.max_turn
+    # a turn beyond the bound is clipped to it
+    far = np.array([1.2, -0.6, 0.0])
+    assert swing.target_pan(kernel, params.t_r, pan, far, np.zeros(3), at) == pytest.approx(
+        pan - swing.max_turn
+    )
+    window = swing.window(0.6)
+    assert window == pytest.approx((0.6 - swing.before_release, 0.6))
+    assert swing.window(swing.before_release / 2) is None  # it would begin before the kernel
+    q, qd = swing.pan_at(pan, target, window, np.array([0.0, window[0], window[1], 0.9]))
+    assert q == pytest.approx([pan, pan, target, target]) and qd == pytest.approx(0.0, abs=1e-12)
+    peak = QUINTIC_PEAK_RATE * swing.max_turn / swing.before_release
+    assert peak < kernel.velocity_limit[0]  # the largest turn stays under the pan's limit
+    with pytest.raises(ValueError):
+        SwingCorrection(0.0, 0.1)

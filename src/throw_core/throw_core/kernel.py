@@ -218,3 +218,63 @@ class ThrowKernel:
             np.all(np.abs(positions) <= self.position_limit + 1e-9)
             and np.all(np.abs(velocities) <= self.velocity_limit + 1e-9)
         )
+
+
+@dataclass(frozen=True)
+class SwingCorrection:
+    """The pan re-aimed while the shoulder swings (throw.yaml ``swing_correction``): at
+    ``before_release`` s before the release the basket is looked at again and the pan turns, on
+    a quintic that ends at rest at the release, onto the kernel's aim rule for what is seen then
+    (at most ``max_turn`` rad). The object leaves with the kernel's velocity in the turned
+    plane. A basket that turns or stops after the decision is met ~1 s later than the decision
+    saw it (results/refine/swing.py). The range (t_r, the swing) is kept. The env and the
+    executor both play it with these methods."""
+
+    before_release: float  # s
+    max_turn: float  # rad
+
+    def __post_init__(self):
+        if not self.before_release > 0.0 or not self.max_turn >= 0.0:
+            raise ValueError(
+                f"swing_correction: before_release must be > 0 s and max_turn >= 0 rad, got "
+                f"{self.before_release!r}, {self.max_turn!r}"
+            )
+
+    @classmethod
+    def from_config(cls, throw_cfg: dict) -> SwingCorrection:
+        """From throw.yaml's ``swing_correction``."""
+        c = throw_cfg["swing_correction"]
+        return cls(float(c["before_release"]), math.radians(float(c["max_turn_deg"])))
+
+    def window(self, release: float) -> tuple[float, float] | None:
+        """(start, end) s after the kernel's start over which the pan turns, for a release
+        ``release`` s after it; None when that would begin before the kernel does."""
+        start = release - self.before_release
+        return (start, release) if start >= 0.0 else None
+
+    def target_pan(
+        self,
+        kernel: ThrowKernel,
+        t_r: float,
+        pan: float,
+        position: npt.ArrayLike,
+        velocity: npt.ArrayLike,
+        seen_at: float,
+    ) -> float:
+        """The pan to turn to from ``pan``: the aim rule (``aim_and_pan``) for a basket at
+        ``position`` with ``velocity`` (base frame) when seen ``seen_at`` s after the kernel's
+        start, the turn clipped to ``max_turn``."""
+        velocity = np.asarray(velocity, dtype=float)
+        at_start = np.asarray(position, dtype=float) - velocity * seen_at
+        _, aimed = kernel.aim_and_pan(at_start, velocity, t_r)
+        turn = math.atan2(math.sin(aimed - pan), math.cos(aimed - pan))
+        return pan + min(max(turn, -self.max_turn), self.max_turn)
+
+    @staticmethod
+    def pan_at(
+        pan: float, target: float, window: tuple[float, float], t: npt.ArrayLike
+    ) -> tuple[np.ndarray | float, np.ndarray | float]:
+        """The pan's position and velocity at ``t`` (s after the kernel's start) turning from
+        ``pan`` to ``target`` over ``window``."""
+        start, end = window
+        return quintic(pan, target, end - start, np.asarray(t, dtype=float) - start)

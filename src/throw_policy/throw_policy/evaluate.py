@@ -55,6 +55,7 @@ def evaluate(
     blind: str | None = None,
     wait: bool = False,
     decision_lead: float = 0.0,
+    swing_correction: bool = False,
 ) -> dict:
     """Success rate, per-object outcomes, failure counts and mean miss of ``algo`` on ``task``:
     ``episodes_per_object`` seeded throws of each chosen object, the basket moving as
@@ -72,6 +73,7 @@ def evaluate(
         basket_motion=basket_motion,
         wait=wait,
         decision_lead=decision_lead,
+        swing_correction=swing_correction,
     )
     controller = load_controller(algo, cfg, env.kernel, model_dir, task)
     blind_index, blind_value = None, 0.0
@@ -131,6 +133,7 @@ def evaluate(
         **({"blind": blind, "blind_value": blind_value} if blind else {}),
         "basket_motion": basket_motion,
         "decision_lead": decision_lead,
+        **({"swing_correction": True} if swing_correction else {}),
         **(
             {
                 "wait": {
@@ -221,6 +224,12 @@ def main(argv=None) -> int:
         help="s from the decision to the kernel's start, the basket predicted at constant "
         "velocity over it (the stack's: throw.yaml stack.wind_up_time, 1.15)",
     )
+    parser.add_argument(
+        "--swing-correction",
+        action="store_true",
+        help="a moving basket looked at again during the swing, the pan turned onto it "
+        "(throw.yaml swing_correction; the executor's switch of that name)",
+    )
     args = parser.parse_args(argv)
     if args.episodes_per_object < 1:
         parser.error("--episodes-per-object must be positive")
@@ -237,6 +246,7 @@ def main(argv=None) -> int:
             blind=args.blind,
             wait=args.wait,
             decision_lead=args.decision_lead,
+            swing_correction=args.swing_correction,
         )
     except (FileNotFoundError, ValueError) as exc:
         print(f"evaluate: error: {exc}", file=sys.stderr)

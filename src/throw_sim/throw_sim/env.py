@@ -42,6 +42,7 @@ from throw_core.config import (
     select_object_mix,
 )
 from throw_core.envelope import Envelope
+from throw_core.kernel import SwingCorrection
 from throw_core.objects import object_extent
 from throw_core.state import (
     OBJECT_AWARE_STATE_SIZE,
@@ -145,6 +146,7 @@ class ThrowEnv(gym.Env):
         basket_motion: str = "straight",
         wait: bool = False,
         decision_lead: float = 0.0,
+        swing_correction: bool = False,
     ):
         super().__init__()
         if task not in (1, 2, 3):
@@ -166,6 +168,10 @@ class ThrowEnv(gym.Env):
         if not self.decision_lead >= 0.0:
             raise ValueError(f"decision_lead must be >= 0 s, got {decision_lead!r}")
         self.wait_settings = load_wait_settings(self.cfg) if wait else None
+        # A moving basket looked at again during the swing (the executor's swing_correction):
+        # here its true position and velocity then, as the decision's are.
+        self.swing = SwingCorrection.from_config(self.cfg["throw"]) if swing_correction else None
+        self.moving = False
         self.waited = 0.0
         self.wait_decision = None
         self.use_objects(objects)
@@ -260,6 +266,7 @@ class ThrowEnv(gym.Env):
         path = confined = None
         if moving and self.wait_settings is not None:
             self.waited, self.wait_decision, path, confined = self.wait_for_moment(episode)
+        self.moving = moving
         if moving:  # the kernel starts after the wait and the lead; world time 0 is its start
             episode.basket_motion_start -= self.waited + self.decision_lead
         objects = self.objects
@@ -363,7 +370,9 @@ class ThrowEnv(gym.Env):
         params = self.kernel.params_from_action(action)
         goal, velocity = self._aim
         _, pan = self.kernel.aim_and_pan(goal, velocity, params.t_r)
-        outcome = self.world.throw(params, pan, self.draws.get("open_latency", self.open_latency))
+        latency = self.draws.get("open_latency", self.open_latency)
+        turn = self._swing_turn(params, pan, latency)
+        outcome = self.world.throw(params, pan, latency, after_step=turn)
         if outcome.obstacle_contact:
             reward = float(self.rewards["obstacle_contact"])
         elif outcome.success:
@@ -382,7 +391,42 @@ class ThrowEnv(gym.Env):
             "pan": pan,
             "object": self.world.episode.object_name,
         }
+        if turn is not None:
+            info["swing_turn"] = turn.turned
         return obs, reward, True, False, info
+
+    def _swing_turn(self, params, pan: float, latency: float):
+        """The after-step hook that turns the pan during the swing (``swing``), or None."""
+        window = (
+            None
+            if self.swing is None or not self.moving
+            else self.swing.window(params.t_r + latency)
+        )
+        if window is None:
+            return None
+        swing, kernel = self.swing, self.kernel
+
+        class Turn:
+            target = None
+            turned = 0.0
+
+            def __call__(self, world):
+                if world.time < window[0]:
+                    return
+                if self.target is None:  # the basket as it is when the turn begins
+                    self.target = swing.target_pan(
+                        kernel,
+                        params.t_r,
+                        pan,
+                        world.basket_centre(world.time),
+                        world.basket_velocity(world.time),
+                        world.time,
+                    )
+                    self.turned = self.target - pan
+                q, qd = swing.pan_at(pan, self.target, window, world.time + world.dt)
+                world.turn_pan(float(q), float(qd))
+
+        return Turn()
 
     def render(self):
         """The scene camera's RGB image in rgb_array mode, else None."""

@@ -18,7 +18,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from throw_core.basket_motion import HandMotion, basket_travel  # noqa: F401 (its old home)
-from throw_core.kernel import SHOULDER, KernelParams, ThrowKernel, quintic_scalar
+from throw_core.kernel import PAN, SHOULDER, KernelParams, ThrowKernel, quintic_scalar
 from throw_core.objects import (  # noqa: F401 (old home of object_extent)
     DEFAULT_ROLLING_FRICTION,
     DEFAULT_SPINNING_FRICTION,
@@ -454,6 +454,10 @@ class ThrowWorld:
             velocityGain=1.0,
             physicsClientId=self.cid,
         )
+
+    def turn_pan(self, q: float, qd: float):
+        """Command the pan joint alone (the swing correction turns it during a throw)."""
+        self._command_joint(PAN, q, qd)
 
     def _command_arm(self, q, qd):
         for j in range(len(self.arm_joints)):
