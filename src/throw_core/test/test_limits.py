@@ -173,3 +173,25 @@ def test_a_curve_that_overshoots_the_position_limit_between_its_points_is_refuse
     with pytest.raises(Failure, match=r"curve to it from the point before takes j1 to 6\.4"):
         check_trajectory(LIMITS, [1.0], end, coming_back, start)
     check_trajectory(LIMITS, [1.0], end, [[0.0] * 6], start)  # arriving at rest: within
+
+
+def test_a_trajectory_joined_mid_motion_is_checked_from_the_arms_state_then():
+    """A replacement joined 1 s into a ramp: its first segment starts from where the arm is and
+    how fast it moves then (the controller's point before the trajectory), not from rest at
+    time 0."""
+    t, q, qd = ramp(delta=3.0, duration=2.0)
+    k = 25  # t[k - 1] = 1.0 s: the arm there, at the ramp's own speed
+    rest_t, rest_q, rest_qd = t[k:], q[k:], qd[k:]
+    check_trajectory(LIMITS, rest_t, rest_q, rest_qd, q[k - 1], joined_at=t[k - 1],
+                     qd_start=qd[k - 1])  # fmt: skip
+    # joined at that moment but as if the arm were at rest there: the curve to the first point
+    # (0.04 s later, at 2.8 rad/s) must peak at 3.7 rad/s, over the limit
+    with pytest.raises(Failure, match="the curve to it"):
+        check_trajectory(LIMITS, rest_t, rest_q, rest_qd, q[k - 1], joined_at=t[k - 1])
+    # a first point at or before the moment it is joined cannot be played
+    with pytest.raises(Failure, match="must increase"):
+        check_trajectory(LIMITS, rest_t, rest_q, rest_qd, q[k - 1], joined_at=t[k] + 0.01,
+                         qd_start=qd[k - 1])  # fmt: skip
+    with pytest.raises(Failure, match="velocity must be"):
+        check_trajectory(LIMITS, rest_t, rest_q, rest_qd, q[k - 1], joined_at=t[k - 1],
+                         qd_start=[0.0, math.nan, 0, 0, 0, 0])  # fmt: skip

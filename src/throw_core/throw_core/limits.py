@@ -176,13 +176,18 @@ def check_trajectory(
     velocities: np.ndarray | Sequence[Sequence[float] | None] | None,
     q_start: Sequence[float],
     name: str = "trajectory",
+    joined_at: float = 0.0,
+    qd_start: Sequence[float] | None = None,
 ) -> None:
     """Refuse (raise ``Failure``) a trajectory the controller must not play; see the module text.
 
     ``times`` (N,) s from the start; ``positions`` (N, J) rad in ``limits.joint_names``' order;
     ``velocities`` (N, J) rad/s, or None (no point has any), or a sequence with None for a point
     without (its neighbouring segments are then straight lines); ``q_start`` (J,) where the arm
-    is when the trajectory starts (at rest)."""
+    is when the trajectory starts (at rest). A trajectory that replaces one being played (a
+    stamp in the past) is joined ``joined_at`` s after its start, the arm at ``q_start`` moving
+    at ``qd_start``: its first segment runs from there (the controller's point before the
+    trajectory)."""
     joints = limits.joint_names
     n_joints = len(joints)
     t = np.asarray(times, dtype=float).reshape(-1)
@@ -221,7 +226,10 @@ def check_trajectory(
             "bad_input", f"{name}: point {i}: needs {n_joints} finite positions and a finite time"
         )
     start = np.asarray(q_start, dtype=float)
-    h = np.diff(np.concatenate([[0.0], t]))
+    start_v = np.zeros(n_joints) if qd_start is None else np.asarray(qd_start, dtype=float)
+    if start_v.shape != (n_joints,) or not np.all(np.isfinite(start_v)):
+        raise Failure("bad_input", f"{name}: the arm's velocity must be {n_joints} numbers")
+    h = np.diff(np.concatenate([[float(joined_at)], t]))
     # time 0 is allowed for the first point only (then it must be where the arm is)
     backwards = (h < 0) | ((h == 0) & (np.arange(len(t)) > 0))
     if np.any(backwards):
@@ -229,7 +237,7 @@ def check_trajectory(
         raise Failure(
             "limits",
             f"{name}: point {i}: time_from_start must increase "
-            f"({t[i]:.4f} s after {t[i - 1] if i else 0.0:.4f} s)",
+            f"({t[i]:.4f} s after {t[i - 1] if i else float(joined_at):.4f} s)",
         )
     if h[0] == 0 and np.any(np.abs(q[0] - start) > limits.start_tolerance):
         j = int(np.argmax(np.abs(q[0] - start)))
@@ -268,7 +276,7 @@ def check_trajectory(
             f"before, over the limit {limits.velocity[j]:.3f}",
         )
     # The curve: segments whose both ends carry velocities (the start is the arm at rest).
-    prev_v = np.vstack([np.zeros(n_joints), qd[:-1]])
+    prev_v = np.vstack([start_v, qd[:-1]])
     curved = moving & has_v & np.r_[True, has_v[:-1]]
     if not np.any(curved):
         return

@@ -70,3 +70,52 @@ def test_check_goal_names_the_first_problem_with_its_code():
     with pytest.raises(jtc.GoalRefused) as info:
         jtc.check_goal(JOINTS, [p(1.0, [0.0, 0.0], [0.0])], 0.0, 5.0, JOINTS)
     assert info.value.code == jtc.INVALID_GOAL and "Mismatch" in str(info.value)
+
+
+def test_a_goal_stamped_in_the_past_is_joined_now_and_one_of_zero_or_ahead_is_not():
+    assert jtc.join(0.0, 5.0) is None  # zero: starts on arrival
+    assert jtc.join(5.5, 5.0) is None  # ahead: starts then
+    assert jtc.join(4.2, 5.0) == 5.0  # begun: joined now
+
+
+def test_a_replacement_joined_mid_swing_goes_on_from_the_arms_state_without_a_jump(cfg):
+    """A pan turn sent while a ramp plays (a stamp in the past): the follower goes from where the
+    arm is and how fast it moves to the new points, its setpoints continuous; the same points
+    from rest at the join are refused."""
+    from throw_sim.sim_runner import CommandError, TrajectoryFollower
+
+    arm = cfg["robot"]["ur5e"]
+    follower = TrajectoryFollower(arm["joint_names"], np.asarray(arm["position_limit"]),
+                                  np.asarray(arm["velocity_limit"]),
+                                  cfg["throw"]["trajectory_limits"])  # fmt: skip
+    t = np.linspace(0.01, 1.0, 100)
+    s = t / 1.0
+    q = np.zeros((100, 6))
+    qd = np.zeros((100, 6))
+    q[:, 1] = -2.5 + 1.5 * (10 * s**3 - 15 * s**4 + 6 * s**5)  # the shoulder swings 1.5 rad
+    qd[:, 1] = 1.5 * (30 * s**2 - 60 * s**3 + 30 * s**4)
+    points = list(zip(t, q, qd))
+    q_start = q[0] - qd[0] * 0.01
+    follower.start(follower.validate(arm["joint_names"], points, q_start), 10.0, q_start)
+    joined = 10.505  # half way: the shoulder at its fastest
+    q_arm, qd_arm = follower.setpoint(joined)
+    turned_q, turned_qd = q.copy(), qd.copy()
+    u = np.clip((t - 0.55) / 0.3, 0, 1)
+    turned_q[:, 0] = 0.2 * (10 * u**3 - 15 * u**4 + 6 * u**5)  # the pan turns 0.2 rad
+    turned_qd[:, 0] = 0.2 * (30 * u**2 - 60 * u**3 + 30 * u**4) / 0.3
+    ahead = t > joined - 10.0
+    rest = list(zip(t[ahead], turned_q[ahead], turned_qd[ahead]))
+    checked = follower.validate(arm["joint_names"], rest, q_arm, joined - 10.0, qd_arm)
+    follower.start(checked, 10.0, q_arm, joined=joined, qd_now=qd_arm)
+    assert follower.setpoint(joined)[0] == pytest.approx(q_arm, abs=1e-6)
+    assert follower.setpoint(joined)[1] == pytest.approx(qd_arm, abs=1e-6)
+    before = None
+    for now in np.arange(joined, 11.0, 1 / 500):
+        q_set, qd_set = follower.setpoint(now)
+        if before is not None:
+            assert np.max(np.abs(q_set - before)) < 3.2 / 500  # no jump: under the speed limit
+        before = q_set
+        assert np.all(np.abs(qd_set) <= np.asarray(arm["velocity_limit"]) * 1.01)
+    assert follower.setpoint(11.0)[0] == pytest.approx(turned_q[-1], abs=1e-9)
+    with pytest.raises(CommandError):  # from rest where the swinging arm is: it cannot
+        follower.validate(arm["joint_names"], rest, q_arm, joined - 10.0)

@@ -141,9 +141,18 @@ def check_goal(
             )
 
 
-def limits_check(follower, joint_names: Sequence[str], points: Sequence[GoalPoint], q_now) -> list:
+def limits_check(
+    follower,
+    joint_names: Sequence[str],
+    points: Sequence[GoalPoint],
+    q_now,
+    joined_at: float = 0.0,
+    qd_now=None,
+) -> list:
     """The UR5e's limits (``throw_core.limits`` through the sim's TrajectoryFollower): the
-    checked points in the arm's joint order, or GoalRefused(INVALID_GOAL) with the reason."""
+    checked points in the arm's joint order, or GoalRefused(INVALID_GOAL) with the reason.
+    ``joined_at``, ``qd_now``: a goal stamped in the past is joined that many s after its
+    start, the arm moving at ``qd_now`` (``join``)."""
     for i, p in enumerate(points):
         values = list(p.positions) + list(p.velocities)
         if not all(math.isfinite(v) for v in values) or not math.isfinite(p.time):
@@ -155,7 +164,11 @@ def limits_check(follower, joint_names: Sequence[str], points: Sequence[GoalPoin
 
     try:
         return follower.validate(
-            joint_names, [(p.time, p.positions, p.velocities or None) for p in points], q_now
+            joint_names,
+            [(p.time, p.positions, p.velocities or None) for p in points],
+            q_now,
+            joined_at,
+            qd_now,
         )
     except (CommandError, Failure) as exc:
         raise GoalRefused(INVALID_GOAL, f"beyond the UR5e's limits: {exc}") from None
@@ -170,6 +183,14 @@ class Tolerances:
     goal: np.ndarray
     goal_velocity: np.ndarray
     goal_time: float
+
+
+def join(stamp: float, now: float) -> float | None:
+    """When a goal stamped ``stamp`` is joined after its start: None for a stamp of zero or one
+    ahead (it starts then, from the arm at rest), else ``now``, the trajectory sampled from its
+    stamp (joint_trajectory_controller: points already past are not replayed, and the arm goes
+    from where it is, as fast as it moves, to the first one ahead: a trajectory replacement)."""
+    return now if 0.0 < stamp <= now else None
 
 
 def _resolve(default: float, value: float) -> float:

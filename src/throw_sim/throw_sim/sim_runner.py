@@ -84,9 +84,12 @@ class TrajectoryFollower:
         self.still_before_start = False
         self.generation = 0  # counts starts and stops: an action goal sees it was replaced
 
-    def validate(self, joint_names, points, q_now) -> list[TrajectoryPoint]:
+    def validate(
+        self, joint_names, points, q_now, joined_at: float = 0.0, qd_now=None
+    ) -> list[TrajectoryPoint]:
         """Reorder to the arm's joint order and check limits; raises CommandError with the
-        reason."""
+        reason. ``joined_at``, ``qd_now``: a trajectory that replaces the one being played is
+        checked from the arm's state that many s after its start (``start``'s ``joined``)."""
         names = list(joint_names)
         if sorted(names) != sorted(self.joint_names) or len(set(names)) != len(names):
             raise CommandError(
@@ -112,13 +115,23 @@ class TrajectoryFollower:
         positions = [ordered(p) for _, p, _ in points]
         velocities = [ordered(v) for _, _, v in points]
         try:
-            check_trajectory(self.limits, times, positions, velocities, q_now, name="trajectory")
+            check_trajectory(
+                self.limits,
+                times,
+                positions,
+                velocities,
+                q_now,
+                name="trajectory",
+                joined_at=joined_at,
+                qd_start=qd_now,
+            )
         except Failure as failure:
             raise CommandError(failure.message, reason=failure.reason) from None
         return [TrajectoryPoint(float(t), q, qd) for t, q, qd in zip(times, positions, velocities)]
 
-    def _segments(self, points, q_now, qd_now, t0):
-        segments, prev_t, prev_q, prev_v = [], t0, q_now, qd_now
+    def _segments(self, points, q_now, qd_now, t0, joined=None):
+        prev_t = t0 if joined is None else joined
+        segments, prev_q, prev_v = [], q_now, qd_now
         for p in points:
             t = t0 + p.time
             v = p.velocities
@@ -127,15 +140,21 @@ class TrajectoryFollower:
             prev_t, prev_q, prev_v = t, p.positions, (v if v is not None else None)
         return segments
 
-    def start(self, points, t0: float, q_now, still_before_start: bool = False):
+    def start(
+        self, points, t0: float, q_now, still_before_start: bool = False, joined=None, qd_now=None
+    ):
         """Play ``points`` from sim time ``t0`` (from where the arm is, at rest).
 
         ``still_before_start``: command zero velocity until ``t0`` (the action's rule). Without
         it (the topic, kept as it was so that its episodes stay the same) a straight first
         segment feeds its slope forward before ``t0``, so the arm creeps ahead of a future start.
+        ``joined`` (sim s, after ``t0``): a trajectory replacing the one being played, joined
+        then with the arm at ``q_now`` moving at ``qd_now``; its first segment runs from there
+        to its first point (joint_trajectory_controller's point before the trajectory).
         """
         self.still_before_start = still_before_start
-        self.segments = self._segments(points, np.asarray(q_now, dtype=float), np.zeros(6), t0)
+        v0 = np.zeros(6) if qd_now is None else np.asarray(qd_now, dtype=float)
+        self.segments = self._segments(points, np.asarray(q_now, dtype=float), v0, t0, joined)
         self.start_time = t0
         self.end_time = t0 + points[-1].time
         self.hold = points[-1].positions

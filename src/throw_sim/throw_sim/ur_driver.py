@@ -191,16 +191,27 @@ class URDriver:
             )
             for p in traj.points
         ]
+        stamp_s = _seconds(traj.header.stamp)
+        joined = jtc.join(stamp_s, self.arrival_time())
+        q_now, qd_now = self.runner.arm_state()
+        if joined is not None and any(p.time > joined - stamp_s for p in points):
+            # the controller does not replay points already past: from the arm to the next
+            points = [p for p in points if p.time > joined - stamp_s]
         try:
             jtc.check_goal(
                 list(traj.joint_names),
                 points,
-                _seconds(traj.header.stamp),
+                stamp_s,
                 self.runner.time,
                 self.joints,
             )
             checked = jtc.limits_check(
-                self.runner.follower, list(traj.joint_names), points, self.runner.arm_positions()
+                self.runner.follower,
+                list(traj.joint_names),
+                points,
+                q_now,
+                0.0 if joined is None else joined - stamp_s,
+                None if joined is None else qd_now,
             )
         except jtc.GoalRefused as exc:
             return self._refuse("trajectory", exc)
@@ -232,9 +243,16 @@ class URDriver:
             self.log.error(f"trajectory goal tolerances: {why}")
         now = self.arrival_time()
         t0 = _seconds(goal.trajectory.header.stamp)
-        start = t0 if t0 > now else now  # zero (or already begun): on arrival
+        joined = jtc.join(t0, now)
+        start = now if t0 == 0.0 else t0  # zero: on arrival; begun: joined now (jtc.join)
+        q_now, qd_now = self.runner.arm_state()
         self.runner.follower.start(
-            checked, start, self.runner.arm_positions(), still_before_start=True
+            checked,
+            start,
+            q_now,
+            still_before_start=True,
+            joined=joined,
+            qd_now=None if joined is None else qd_now,
         )
         self.counts["trajectory_goals"] += 1
         self.arm_goal = _ArmGoal(
