@@ -155,6 +155,13 @@ executor_node:
     refine_lead: 0.4              # s
     refine_ask_ahead: 0.05        # s of sim time
     refine_attempts: 3
+    # A moving basket looked at again during the swing: swing_look_ahead before the turn begins
+    # (throw.yaml swing_correction: 0.25 s before the release) the executor asks the world model
+    # and replaces the playing throw with one whose pan turns onto the basket seen then, ending at
+    # rest at the release (a FollowJointTrajectory goal stamped as the first: joined mid-swing).
+    # Task 2, hand basket, the env: 57 -> 77 of 100 (results/refine/swing).
+    swing_correction: true
+    swing_look_ahead: 0.06        # s of sim time
     decision_retries: 5           # times an answer that left too little of the lead time for the wind-up is asked again
     decision_retry_wait: 0.1      # s of sim time between the tries
     # A moving basket predicted outside the throwing envelope (near the end of its path, before it

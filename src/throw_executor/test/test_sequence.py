@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from throw_core.config import load_config
-from throw_core.kernel import KernelParams, ThrowKernel
+from throw_core.kernel import KernelParams, SwingCorrection, ThrowKernel
 from throw_core.kinematics import forward_kinematics, tool_pose
 from throw_core.state import held_mass
 from throw_core.parameters import node_defaults
@@ -89,6 +89,8 @@ def refusal(reason: str) -> Decision:
 class FakeRobot:
     """sequence.Robot on a fake clock. Every wait steps the clock by DT until its condition."""
 
+    replaces_trajectories = True  # a stamp in the past: its clock runs from the stamp
+
     def __init__(self, gripper_latency: float = 0.045):
         self.t, self.wall = 100.0, 0.0
         self.q = KERNEL.joint_positions(
@@ -133,7 +135,8 @@ class FakeRobot:
         if self.broken is not None and traj.name != "hold":
             raise self.broken
         self.trajectories.append((self.t, start, traj))
-        begin = self.t if start is None else max(self.t, start)
+        # a stamp ahead: starts then; one past (a replacement): its clock runs from the stamp
+        begin = self.t if start is None else start
         self.motion = (begin + traj.duration, traj.end.copy(), traj.name)
 
     def send_gripper(self, opening, effort, at=None, movable=False) -> None:
@@ -247,16 +250,16 @@ class WeighingRobot(FakeRobot):
     def send_trajectory(self, traj, start=None) -> None:
         q0 = self.q.copy()
         super().send_trajectory(traj, start)
-        self.playing = (self.t if start is None else max(self.t, start), traj, q0)
+        self.playing = (self.t if start is None else start, traj, q0, self.t)
 
     def move_arm(self) -> None:
         before = self.q.copy()
         super().move_arm()
         if self.playing is not None:
-            begin, traj, q0 = self.playing
+            begin, traj, q0, sent = self.playing
             into = self.t - begin
-            if 0.0 <= into < traj.duration:
-                times = np.concatenate([[0.0], traj.times])
+            if 0.0 <= into < traj.duration:  # from where the arm was when it was sent
+                times = np.concatenate([[max(0.0, sent - begin)], traj.times])
                 path = np.vstack([q0, traj.positions])
                 self.q = np.array([np.interp(into, times, path[:, j]) for j in range(6)])
         self.qd = (self.q - before) / DT  # over the last tick
@@ -1182,3 +1185,72 @@ def test_a_refined_correction_too_wide_for_the_lead_moves_there_and_asks_again()
     assert seq.timing["refine_fell_back"] is True
     assert seq.timing["kernel_start"] == pytest.approx(robot.plan_requests[-1] + LEAD)
     assert outcome.j_i == pytest.approx(farther.j_i)
+
+
+# --- the swing correction (swing_correction) ----------------------------------------------------
+def swinging_throw(velocity, **params):
+    """A throw at a basket tracked moving at ``velocity`` (the decision's start_slack 0: a moving
+    target) on a WeighingRobot, whose arm plays the trajectories' samples. Returns (robot,
+    outcome, sequence)."""
+    robot = WeighingRobot(mass=0.35)
+    robot.world.objects[1].velocity = np.asarray(velocity, dtype=float)
+    robot.decisions = [decision(t_r=0.7)]
+    outcome, seq, _ = run(robot, **params)
+    return robot, outcome, seq
+
+
+def test_a_moving_basket_seen_late_turns_the_pan_during_the_swing_by_a_replacement():
+    """Seen moving sideways when the turn is due, the basket is aimed at again: the throw is
+    replaced, stamped as it was (joined while it plays), by one whose pan turns onto the aim
+    rule for the basket seen then, from swing_correction's window to the release; before the
+    window and in the shoulder it is the throw as decided."""
+    robot, outcome, seq = swinging_throw((0.0, 0.25, 0.0))
+    assert outcome.success, outcome.message
+    assert robot.sent()[-3:] == ["wind-up+kernel", "swing correction", "home"]
+    (_, stamp, throw), (sent_at, restamp, turned) = robot.trajectories[-3:-1]
+    assert restamp == stamp and seq.timing["swing"] == "turned"
+    swing = SwingCorrection.from_config(CFG["throw"])
+    kernel_start = stamp + throw.kernel_start
+    window = swing.window(0.7 + TRAINED)
+    asked = kernel_start + window[0] - DEFAULTS["swing_look_ahead"]
+    assert sent_at == pytest.approx(asked, abs=2 * DT)
+    seen = robot.world.stamp - kernel_start  # the world model's stamp when it was asked
+    pan = decision().pan
+    target = swing.target_pan(KERNEL, 0.7, pan, robot.world.objects[1].position,
+                              robot.world.objects[1].velocity, seen)  # fmt: skip
+    assert abs(target - pan) > 0.01 and seq.timing["swing_turn"] == pytest.approx(target - pan)
+    assert turned.times[0] > sent_at - stamp  # only samples still ahead
+    same = np.isin(throw.times, turned.times)
+    k = turned.times - throw.kernel_start
+    release = np.argmin(np.abs(k - window[1]))
+    assert turned.positions[release, 0] == pytest.approx(target, abs=1e-3)
+    assert turned.velocities[release, 0] == pytest.approx(0.0, abs=0.05)
+    before = k < window[0]
+    assert np.allclose(turned.positions[before], throw.positions[same][before])
+    assert np.allclose(turned.positions[:, 1:], throw.positions[same][:, 1:])  # the swing kept
+    assert robot.q[0] != pytest.approx(pan, abs=0.01)  # the arm went on to the turned end
+
+
+def test_no_swing_correction_for_a_basket_where_the_decision_aimed_or_when_switched_off():
+    for velocity, params, why in (
+        ((0.0, 0.0, 0.0), {}, "no turn"),  # at rest where it was aimed at
+        ((0.0, 0.25, 0.0), {"swing_correction": False}, "off"),
+    ):
+        robot, outcome, seq = swinging_throw(velocity, **params)
+        assert outcome.success, outcome.message
+        assert "swing correction" not in robot.sent() and seq.timing["swing"].startswith(why)
+
+
+def test_a_basket_lost_when_the_turn_is_due_leaves_the_throw_as_decided():
+    robot = WeighingRobot(mass=0.35)
+    robot.world.objects[1].velocity = np.array([0.0, 0.25, 0.0])
+    robot.decisions = [decision(t_r=0.7)]
+    robot.events.append(
+        (
+            lambda r: r.motion is not None and r.motion[2] == "wind-up+kernel",
+            lambda r: setattr(r.world, "basket_tracked", False),
+        )
+    )
+    outcome, seq, _ = run(robot)
+    assert outcome.success and "swing correction" not in robot.sent()
+    assert seq.timing["swing"].startswith("not corrected")

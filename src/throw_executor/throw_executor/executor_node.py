@@ -243,6 +243,17 @@ SPECS: dict[str, Spec] = {
         0.0,
         0.5,
     ),
+    "swing_correction": Spec(
+        "true: a moving basket is looked at again during the swing and the pan turned onto it "
+        "(throw.yaml swing_correction: when, how far), the throw's trajectory replaced while it "
+        "plays"
+    ),
+    "swing_look_ahead": Spec(
+        "s before the swing correction's turn begins that the world model is asked (the "
+        "replacement must reach the controller before the turn)",
+        0.0,
+        0.3,
+    ),
     "refine_attempts": Spec(
         "refining decisions per throw: one whose correction does not fit refine_lead moves the "
         "arm to its own start pose and asks again, this many times in all",
@@ -310,6 +321,10 @@ class _Wait:
 
 class ExecutorNode(Node):
     """The /throw_object action server and the sequence's Robot over ROS topics and services."""
+
+    # the sim profile's /arm/joint_trajectory starts a trajectory stamped in the past on arrival:
+    # no swing correction there (sequence.Robot)
+    replaces_trajectories = False
 
     def __init__(self, **kwargs):
         super().__init__("executor_node", **kwargs)

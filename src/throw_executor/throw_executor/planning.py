@@ -38,7 +38,7 @@ from scipy.interpolate import CubicSpline
 from scipy.spatial.transform import Rotation, Slerp
 
 from throw_core.arm_model import HAND, ArmModel, batch_frames, chain_points
-from throw_core.kernel import KernelParams, ThrowKernel
+from throw_core.kernel import PAN, KernelParams, SwingCorrection, ThrowKernel
 from throw_core.limits import JointLimits, check_trajectory
 from throw_core.reasons import Failure
 from throw_core.kinematics import IKError, inverse_kinematics, tool_pose
@@ -439,10 +439,13 @@ def peak_acceleration(traj: Trajectory) -> np.ndarray:
 
 
 # --- checks --------------------------------------------------------------------------------------
-def check_limits(trajectory: Trajectory, q_start, limits: JointLimits):
+def check_limits(
+    trajectory: Trajectory, q_start, limits: JointLimits, joined_at: float = 0.0, qd_start=None
+):
     """The checks the joint trajectory controller makes, with its tolerances: the one check of
     ``throw_core.limits`` that throw_sim's TrajectoryFollower also runs. PlanError "limits" or
-    "bad_input", naming the point and the joint."""
+    "bad_input", naming the point and the joint. ``joined_at``, ``qd_start``: a trajectory
+    replacing the one being played, joined that many s after its start with the arm moving."""
     try:
         check_trajectory(
             limits,
@@ -451,6 +454,8 @@ def check_limits(trajectory: Trajectory, q_start, limits: JointLimits):
             trajectory.velocities,
             q_start,
             name=trajectory.name,
+            joined_at=joined_at,
+            qd_start=qd_start,
         )
     except Failure as failure:
         raise PlanError(failure.reason, failure.message) from None
@@ -908,6 +913,37 @@ class MotionPlanner:
         )
         self.check(traj, q_now, held=held, obstacle=obstacle)
         return traj
+
+    def turned_throw(
+        self,
+        throw: Trajectory,
+        pan: float,
+        target: float,
+        window: tuple[float, float],
+        joined_at: float,
+        q_now,
+        qd_now,
+        held: Held | None = None,
+        obstacle: Box | None = None,
+    ) -> Trajectory:
+        """The rest of ``throw`` (its samples after ``joined_at`` s) with the pan turned from
+        ``pan`` to ``target`` over ``window`` (s after the kernel's start; throw_core.kernel
+        SwingCorrection), to replace it while it plays: checked from the arm's state when it
+        is joined (position, velocity), table and obstacle as the throw was."""
+        k0 = throw.kernel_start
+        if k0 is None:
+            raise ValueError("turned_throw: the trajectory has no kernel")
+        ahead = throw.times > joined_at
+        times = throw.times[ahead]
+        q, qd = throw.positions[ahead].copy(), throw.velocities[ahead].copy()
+        turning = times - k0 >= window[0]
+        q[turning, PAN], qd[turning, PAN] = SwingCorrection.pan_at(
+            pan, target, window, times[turning] - k0
+        )
+        turned = Trajectory("swing correction", times, q, qd, kernel_start=k0)
+        check_limits(turned, q_now, self.limits, joined_at, qd_now)
+        self.check_clearance(turned, held, obstacle)
+        return turned
 
     def shortest_windup(self, q_from, params: KernelParams, pan: float) -> float:
         """The shortest duration ``windup`` can be given from ``q_from`` to the kernel's start

@@ -43,7 +43,7 @@ from typing import Any, Awaitable, Callable, Protocol
 
 import numpy as np
 
-from throw_core.kernel import KernelParams, ThrowKernel
+from throw_core.kernel import KernelParams, SwingCorrection, ThrowKernel
 from throw_core.reasons import CONSECUTIVE_WAITS, NONE, RETRIED_BY, Failure, check
 
 from .latency import GripperLatencyProbe
@@ -60,6 +60,9 @@ from .wrench import WrenchRecord, estimate_held_mass
 
 NOT_OBJECTS = ("basket", "obstacle")
 PHASES = ("planning", "grasping", "lifting", "aiming", "throwing", "returning")
+# rad: a swing correction turning less than this is not sent (a target where the decision aimed;
+# 1 mrad is 1.5 mm at the basket)
+MIN_SWING_TURN = 1e-3
 # The cycle by phase (ThrowObject.Result phase_names / phase_seconds): each phase as (name, the
 # ``timing`` key of its end, sim s); each one starts where the one before it ended, the first at
 # "accepted", so that they tile the goal (their sum is home - accepted).
@@ -226,6 +229,11 @@ class Outcome:
 class Robot(Protocol):
     """The robot and the services the sequence uses. Times are sim seconds."""
 
+    # A trajectory sent with a stamp already past replaces the playing one, joined where the arm
+    # is (joint_trajectory_controller's rule; the swing correction needs it). sim_node's
+    # /arm/joint_trajectory topic starts such a trajectory on arrival instead: False there.
+    replaces_trajectories: bool
+
     def now(self) -> float:
         """The newest sim time (-inf before the first clock tick)."""
 
@@ -311,6 +319,7 @@ class ThrowSequence:
         self.log = log or (lambda level, text: None)
         self.wall_clock = wall_clock
         self.kernel = ThrowKernel(cfg["robot"], cfg["throw"])
+        self.swing = SwingCorrection.from_config(cfg["throw"])
         # From the decision to the kernel's start: shared with the policy (config/throw.yaml).
         self.lead_time = float(cfg["throw"]["stack"]["wind_up_time"])
         # The open latency the policies were trained with: the release they planned is t_r after
@@ -335,6 +344,7 @@ class ThrowSequence:
         self.stop_requested = False  # a protective stop: end the running goal now
         self.is_cancelled: Callable[[], bool] = lambda: False
         self.timing: dict = {}  # timings of the last goal (sim s), for tests and logs
+        self.playing: Trajectory | None = None  # the trajectory the arm plays (_run)
 
     # --- entry points -------------------------------------------------------------------------
     async def run(self, goal: Goal, is_cancelled: Callable[[], bool] = lambda: False) -> Outcome:
@@ -597,7 +607,11 @@ class ThrowSequence:
         timing.update(trajectory_start=start, kernel_start=kernel_start, release_planned=planned)
         # Last look before the wind-up: a controller scaled below full speed would play it slower.
         self.robot.check_throw(strict=True)
-        await self._run(throw, stamp=start, release_at=sent)
+        moving = refining or not plan.start_slack >= self.lead_time * (1 - 1e-9)
+        correct = self._swing_correction(
+            planner, goal, throw, start, params, plan.pan, moving, obstacle
+        )
+        await self._run(throw, stamp=start, release_at=sent, before_end=correct)
         timing["thrown"] = self.robot.now()
         self.holding, self.release_scheduled = False, False
         # when the open actually took effect: its stamp, or when the robot sent it (ur profile)
@@ -918,6 +932,76 @@ class ThrowSequence:
             return self.trained_latency
         return measured
 
+    def _swing_correction(
+        self,
+        planner: MotionPlanner,
+        goal: Goal,
+        throw: Trajectory,
+        start: float,
+        params: KernelParams,
+        pan: float,
+        moving: bool,
+        obstacle: Box | None,
+    ):
+        """The swing correction (``swing_correction``) of a throw at a moving target, as
+        ``_run``'s ``before_end``: ``swing_look_ahead`` before the turn's window (throw_core
+        SwingCorrection) the world model is asked, and the throw replaced by one whose pan turns
+        onto the target seen then. A stale or lost target, a turn of nothing or one the planner
+        refuses leave the throw as decided (timing ``swing``: what happened)."""
+        self.timing["swing"] = "off"
+        if not self.param("swing_correction") or not moving:
+            return None
+        if not getattr(self.robot, "replaces_trajectories", False):
+            self.timing["swing"] = "off: this robot cannot replace a playing trajectory"
+            return None
+        window = self.swing.window(params.t_r + self.trained_latency)
+        if window is None:
+            self.timing["swing"] = "release too early"
+            return None
+        kernel_start = start + throw.kernel_start
+
+        async def correct(end: float) -> None:
+            ask = kernel_start + window[0] - self.param("swing_look_ahead")
+            wall = self._wall_timeout(max(0.0, ask - self.robot.now()))
+            await self._wait(lambda: self.robot.now() >= ask, math.inf, wall)
+            world = await self.robot.world_model(self.param("service_timeout"))
+            if self.robot.now() >= kernel_start + window[1] - 0.05:
+                self.timing["swing"] = "not corrected: the world model came too late"
+                return
+            try:
+                target = self._target(world, goal)
+            except Failure as failure:
+                self.timing["swing"] = f"not corrected: {failure.message}"
+                return
+            track = next(o for o in world.objects if o.id == (goal.target_id or world.basket_id))
+            turn_to = self.swing.target_pan(
+                self.kernel, params.t_r, pan, target, track.velocity, world.stamp - kernel_start
+            )
+            self.timing["swing_turn"] = turn_to - pan
+            if abs(turn_to - pan) < MIN_SWING_TURN:
+                self.timing["swing"] = "no turn: the target is where the decision aimed"
+                return
+            now = self.robot.now()
+            q_now, qd_now = self._arm()
+            try:
+                turned = planner.turned_throw(
+                    throw, pan, turn_to, window, now - start, q_now, qd_now, self.held, obstacle
+                )
+            except PlanError as exc:
+                self.timing["swing"] = f"refused ({exc.reason}): {exc}"
+                self.log("warning", f"swing correction refused ({exc.reason}): {exc}")
+                return
+            self.robot.send_trajectory(turned, start)
+            self.playing = turned
+            self.timing["swing"] = "turned"
+            self.log(
+                "info",
+                f"swing correction: pan turned {turn_to - pan:+.4f} rad onto the basket seen "
+                f"{kernel_start + window[1] - world.stamp:.3f} s before the release",
+            )
+
+        return correct
+
     def _throw_trajectory(
         self,
         planner: MotionPlanner,
@@ -1162,9 +1246,10 @@ class ThrowSequence:
         planned end, awaited while the arm moves (the early decision); returns its result."""
         start = self.robot.now() if stamp is None else stamp
         end = start + traj.duration
-        target, tolerance = traj.end, self.param("position_tolerance")
+        tolerance = self.param("position_tolerance")
         settled = self.param("settled_speed")
         self.robot.send_trajectory(traj, stamp)
+        self.playing = traj  # what the arm must arrive at: before_end may replace it
         if release_at is not None:
             self._gripper(self.param("gripper_open"), at=release_at)
             self.release_scheduled = True
@@ -1183,6 +1268,7 @@ class ThrowSequence:
                 return False
             if state is None or state.stamp < end:
                 return False
+            target = self.playing.end
             return bool(
                 np.max(np.abs(state.q - target)) < tolerance and np.max(np.abs(state.qd)) < settled
             )
@@ -1197,7 +1283,7 @@ class ThrowSequence:
             raise Failure(
                 "motion_failed",
                 f"{traj.name} did not arrive: "
-                f"{np.degrees(np.max(np.abs(q - target))):.1f} deg off "
+                f"{np.degrees(np.max(np.abs(q - self.playing.end))):.1f} deg off "
                 f"{timeout} s after its planned end",
             )
         return result

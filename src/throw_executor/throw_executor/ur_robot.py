@@ -85,6 +85,8 @@ class _WallMap:
 class UrRobot:
     """sequence.Robot over FollowJointTrajectory, GripperCommand and the speed scaling topic."""
 
+    replaces_trajectories = True  # a FollowJointTrajectory goal stamped in the past joins
+
     def __init__(self, node: ExecutorNode):
         self.node = node
         self.trajectory_client = ActionClient(
