@@ -72,6 +72,12 @@ sim_node:
     path_position_tolerance: 0.2    # rad
     stopped_velocity_tolerance: 0.2 # rad/s
     goal_time_tolerance: 0.0        # s
+    # A goal stamped in the past replaces the playing trajectory, joined from the last commanded
+    # state: the rest of the same trajectory goes on without a step (the swing correction). From
+    # the measured state instead (JTC's default, false) its tracking error of a few hundredths of
+    # a rad becomes a jump 10 ms long. A real cell's scaled_joint_trajectory_controller needs
+    # interpolate_from_desired_state: true for the executor's swing_correction (docs/real-robot.md).
+    interpolate_from_desired_state: true
     # UR5e datasheet (e-Series), force/torque sensor: force precision 3.5 N (accuracy 4.0 N),
     # torque precision 0.2 N m (accuracy 0.3 N m); a precision as the noise's standard deviation.
     force_noise_std: 3.5            # N

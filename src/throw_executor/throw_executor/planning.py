@@ -289,6 +289,13 @@ class Trajectory:
         """[(time_from_start, positions, velocities), ...]"""
         return [(float(t), q, qd) for t, q, qd in zip(self.times, self.positions, self.velocities)]
 
+    def sample(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        """Positions and velocities (6,) at ``t`` s from the start, linear between samples (the
+        state a controller commands then, to the samples' resolution)."""
+        q = np.array([np.interp(t, self.times, self.positions[:, j]) for j in range(6)])
+        qd = np.array([np.interp(t, self.times, self.velocities[:, j]) for j in range(6)])
+        return q, qd
+
 
 @dataclass
 class PickPlan:

@@ -982,7 +982,9 @@ class ThrowSequence:
                 self.timing["swing"] = "no turn: the target is where the decision aimed"
                 return
             now = self.robot.now()
-            q_now, qd_now = self._arm()
+            # joined from what the controller commands now (interpolate_from_desired_state): the
+            # throw as sent, so that the rest goes on without a step
+            q_now, qd_now = throw.sample(now - start)
             try:
                 turned = planner.turned_throw(
                     throw, pan, turn_to, window, now - start, q_now, qd_now, self.held, obstacle

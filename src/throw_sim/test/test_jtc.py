@@ -119,3 +119,20 @@ def test_a_replacement_joined_mid_swing_goes_on_from_the_arms_state_without_a_ju
     assert follower.setpoint(11.0)[0] == pytest.approx(turned_q[-1], abs=1e-9)
     with pytest.raises(CommandError):  # from rest where the swinging arm is: it cannot
         follower.validate(arm["joint_names"], rest, q_arm, joined - 10.0)
+
+
+def test_peeking_at_the_setpoint_ahead_leaves_the_trajectory_as_it_was(cfg):
+    from throw_sim.sim_runner import TrajectoryFollower
+
+    arm = cfg["robot"]["ur5e"]
+    follower = TrajectoryFollower(arm["joint_names"], np.asarray(arm["position_limit"]),
+                                  np.asarray(arm["velocity_limit"]),
+                                  cfg["throw"]["trajectory_limits"])  # fmt: skip
+    t = np.linspace(0.1, 1.0, 10)
+    q = np.zeros((10, 6))
+    q[:, 0] = np.linspace(0.05, 0.5, 10)
+    follower.start(follower.validate(arm["joint_names"], list(zip(t, q, [None] * 10)),
+                                     np.zeros(6)), 0.0, np.zeros(6))  # fmt: skip
+    ahead = follower.peek(0.75)
+    assert ahead[0][0] == pytest.approx(0.375)
+    assert follower.setpoint(0.2)[0][0] == pytest.approx(0.1)  # still there after the peek

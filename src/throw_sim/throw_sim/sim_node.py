@@ -144,6 +144,10 @@ SPECS = {
     "stopped_velocity_tolerance": Spec(
         "rad/s: at the goal the joints move slower than this (0 = unchecked)", 0.0, 10.0
     ),
+    "interpolate_from_desired_state": Spec(
+        "true: a trajectory replacing the playing one is joined from the last commanded state "
+        "(joint_trajectory_controller's parameter of this name), false: from the measured one"
+    ),
     "goal_time_tolerance": Spec(
         "s after the trajectory's end to reach the goal tolerances (0 = wait as long as it takes)",
         0.0,

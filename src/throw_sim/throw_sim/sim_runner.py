@@ -186,6 +186,14 @@ class TrajectoryFollower:
         q, qd = self._sample(t - self.lag)
         return q, (qd if self.scale == 1.0 else qd * self.scale)
 
+    def peek(self, t: float):
+        """``setpoint`` at ``t`` without moving on (where a replacement joins)."""
+        saved, self.segments = self.segments, list(self.segments)
+        try:
+            return self.setpoint(t)
+        finally:
+            self.segments = saved
+
     def _sample(self, t: float):
         while self.segments and t > self.segments[0][1]:
             self.segments.pop(0)

@@ -193,7 +193,7 @@ class URDriver:
         ]
         stamp_s = _seconds(traj.header.stamp)
         joined = jtc.join(stamp_s, self.arrival_time())
-        q_now, qd_now = self.runner.arm_state()
+        q_now, qd_now = self._join_state(self.arrival_time())
         if joined is not None and any(p.time > joined - stamp_s for p in points):
             # the controller does not replay points already past: from the arm to the next
             points = [p for p in points if p.time > joined - stamp_s]
@@ -217,6 +217,15 @@ class URDriver:
             return self._refuse("trajectory", exc)
         self._checked[id(goal)] = checked
         return GoalResponse.ACCEPT
+
+    def _join_state(self, at: float) -> tuple[np.ndarray, np.ndarray]:
+        """Where a goal stamped in the past is joined from at sim ``at``: the commanded state then
+        with ``interpolate_from_desired_state`` (a trajectory playing), else the measured one."""
+        follower = self.runner.follower
+        if self.param("interpolate_from_desired_state") and follower.active:
+            q, qd = follower.peek(at)
+            return np.asarray(q, dtype=float), np.asarray(qd, dtype=float)
+        return self.runner.arm_state()
 
     def _defaults(self) -> jtc.Tolerances:
         n = len(self.joints)
@@ -245,7 +254,7 @@ class URDriver:
         t0 = _seconds(goal.trajectory.header.stamp)
         joined = jtc.join(t0, now)
         start = now if t0 == 0.0 else t0  # zero: on arrival; begun: joined now (jtc.join)
-        q_now, qd_now = self.runner.arm_state()
+        q_now, qd_now = self.runner.arm_state() if joined is None else self._join_state(now)
         self.runner.follower.start(
             checked,
             start,
