@@ -1209,6 +1209,7 @@ def test_a_moving_basket_seen_late_turns_the_pan_during_the_swing_by_a_replaceme
     assert robot.sent()[-3:] == ["wind-up+kernel", "swing correction", "home"]
     (_, stamp, throw), (sent_at, restamp, turned) = robot.trajectories[-3:-1]
     assert restamp == stamp and seq.timing["swing"] == "turned"
+    assert f"swing correction {seq.timing['swing_turn']:+.4f} rad" in outcome.message
     swing = SwingCorrection.from_config(CFG["throw"])
     kernel_start = stamp + throw.kernel_start
     window = swing.window(0.7 + TRAINED)

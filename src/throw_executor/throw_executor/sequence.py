@@ -634,6 +634,8 @@ class ThrowSequence:
             f"{sent - kernel_start:.3f} s into it (t_r {params.t_r:.3f} s), cycle "
             f"{timing['home'] - timing['accepted']:.2f} s"
         )
+        if timing.get("swing") == "turned":
+            outcome.message += f"; swing correction {timing['swing_turn']:+.4f} rad"
 
     async def _pick(
         self, planner: MotionPlanner, pick, label: str, obstacle: Box | None
@@ -965,7 +967,8 @@ class ThrowSequence:
             wall = self._wall_timeout(max(0.0, ask - self.robot.now()))
             await self._wait(lambda: self.robot.now() >= ask, math.inf, wall)
             world = await self.robot.world_model(self.param("service_timeout"))
-            if self.robot.now() >= kernel_start + window[1] - 0.05:
+            if self.robot.now() >= kernel_start + window[1] - self.param("swing_look_ahead"):
+                # too little of the window left for the replacement to reach the controller
                 self.timing["swing"] = "not corrected: the world model came too late"
                 return
             try:

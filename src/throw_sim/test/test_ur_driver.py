@@ -311,6 +311,57 @@ def test_a_new_goal_replaces_the_running_one_which_aborts_with_invalid_goal(ros)
     assert np.allclose(sim.runner.arm_positions(), q2, atol=0.02)
 
 
+def test_a_goal_stamped_as_the_playing_one_joins_it_from_the_commanded_state(ros):
+    """A trajectory replacement (the executor's swing correction): the second goal carries the
+    first's stamp and only points still ahead; the arm goes on from where it is commanded, with
+    no step, to the second's end."""
+    sim, executor, _, arm, _, _ = ros
+    # in real time: as fast as it can, the sim would run past the join while the goal flies
+    sim.set_parameters([Parameter("real_time_factor", value=1.0)])
+    try:
+        _joined(sim, executor, arm)
+    finally:
+        sim.set_parameters([Parameter("real_time_factor", value=0.0)])
+
+
+def _joined(sim, executor, arm):
+    spin_sim(sim, executor, 0.05)
+    q0 = sim.runner.arm_positions()
+    stamp = sim.runner.time + 0.2
+    t = np.linspace(0.02, 2.0, 100)
+    s = t / 2.0
+    shape = 10 * s**3 - 15 * s**4 + 6 * s**5
+    rate = (30 * s**2 - 60 * s**3 + 30 * s**4) / 2.0
+    q = np.tile(q0, (100, 1))
+    qd = np.zeros((100, 6))
+    q[:, 3], qd[:, 3] = q0[3] + 0.6 * shape, 0.6 * rate  # wrist 1 swings 0.6 rad
+    first = send(executor, arm, _goal(JOINTS, list(zip(t, q, qd)), stamp=stamp))
+    until = stamp + 1.0
+    assert spin_until(executor, lambda: sim.runner.time >= until)
+    turned_q, turned_qd = q.copy(), qd.copy()
+    u = np.clip((t - 1.2) / 0.5, 0.0, 1.0)
+    turned_q[:, 5] = q0[5] + 0.2 * (10 * u**3 - 15 * u**4 + 6 * u**5)  # and wrist 3 turns
+    turned_qd[:, 5] = 0.2 * (30 * u**2 - 60 * u**3 + 30 * u**4) / 0.5
+    ahead = t > sim.runner.time - stamp + 0.05
+    rest = list(zip(t[ahead], turned_q[ahead], turned_qd[ahead]))
+    second = send(executor, arm, _goal(JOINTS, rest, stamp=stamp))
+    assert first.accepted and second.accepted
+    seen = [(sim.runner.time, np.asarray(sim.runner.desired[0]))]
+    while sim.runner.time < stamp + 1.4:  # through the join and the turn's start
+        executor.spin_once(timeout_sec=0.01)
+        if sim.runner.time > seen[-1][0]:
+            seen.append((sim.runner.time, np.asarray(sim.runner.desired[0])))
+    speeds = [np.max(np.abs(b - a)) / (tb - ta) for (ta, a), (tb, b) in zip(seen, seen[1:])]
+    assert max(speeds) < 1.1  # the wrist's 0.56 rad/s at most, and no step at the join
+    assert result_of(executor, first).result.error_string == (
+        "Current goal preempted by new incoming action."
+    )
+    done = result_of(executor, second)
+    assert done.result.error_code == jtc.SUCCESSFUL
+    assert np.allclose(sim.runner.arm_positions(), turned_q[-1], atol=0.02)
+    assert sim.runner.time == pytest.approx(stamp + 2.0, abs=0.1)  # on the first's clock
+
+
 def test_cancel_holds_the_arm_where_it_is(ros):
     sim, executor, _, arm, _, _ = ros
     q0, q1, _ = _move(sim, [-0.5, 0.0, 0.0, 0.0, 0.3, 0.0])
