@@ -193,7 +193,7 @@ class URDriver:
         ]
         stamp_s = _seconds(traj.header.stamp)
         joined = jtc.join(stamp_s, self.arrival_time())
-        q_now, qd_now = self._join_state(self.arrival_time())
+        q_now, qd_now = self.runner.arm_state() if joined is None else self._join_state(joined)
         if joined is not None and any(p.time > joined - stamp_s for p in points):
             # the controller does not replay points already past: from the arm to the next
             points = [p for p in points if p.time > joined - stamp_s]
