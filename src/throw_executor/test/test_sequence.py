@@ -131,7 +131,7 @@ class FakeRobot:
     def joint_state(self) -> ArmState:
         return ArmState(self.t, self.q.copy(), np.zeros(6), self.opening())
 
-    def send_trajectory(self, traj, start=None) -> None:
+    def send_trajectory(self, traj, start=None, replacing=False) -> None:
         if self.broken is not None and traj.name != "hold":
             raise self.broken
         self.trajectories.append((self.t, start, traj))
@@ -247,9 +247,9 @@ class WeighingRobot(FakeRobot):
         self.wrench_on = True  # the sensor publishes
         self.silent = (math.inf, math.inf)  # sim s from, to: the samples lost in transport
 
-    def send_trajectory(self, traj, start=None) -> None:
+    def send_trajectory(self, traj, start=None, replacing=False) -> None:
         q0 = self.q.copy()
-        super().send_trajectory(traj, start)
+        super().send_trajectory(traj, start, replacing)
         self.playing = (self.t if start is None else start, traj, q0, self.t)
 
     def move_arm(self) -> None:

@@ -439,8 +439,8 @@ class FakeUr(FakeRobot):
         self.checks: list[bool] = []
         self.went_out: float | None = None
 
-    def send_trajectory(self, traj, start=None) -> None:
-        super().send_trajectory(traj, start)
+    def send_trajectory(self, traj, start=None, replacing=False) -> None:
+        super().send_trajectory(traj, start, replacing)
         self.failure = self.fail.get(traj.name)
 
     def trajectory_failure(self):

@@ -305,6 +305,26 @@ def test_a_succeeded_goal_is_finished_and_a_hold_cancels_the_running_goal(wired)
     assert bytes(robot.trajectory_handle.goal_id.uuid) not in driver.cancels
 
 
+def test_a_rejected_replacement_leaves_the_playing_goal_running_and_the_newest(wired):
+    """The swing correction's replacement rejected: the throw it was to replace plays on, not
+    cancelled, its result still the one waited for; an ordinary goal rejected fails."""
+    driver, robot = wired["driver"], wired["node"].robot
+    ready(wired)
+    driver.mode = "hang"  # the throw, still playing
+    robot.send_trajectory(Trajectory("throw", np.array([5.0]), READY[None, :], np.zeros((1, 6))))
+    assert spin_until(wired, lambda: robot.trajectory_handle is not None and driver.hanging)
+    playing = robot.trajectory_handle
+    driver.mode = "reject"
+    turned = Trajectory("swing correction", np.array([5.0]), READY[None, :], np.zeros((1, 6)))
+    robot.send_trajectory(turned, 1.0, replacing=True)
+    assert spin_until(wired, lambda: len(driver.goals) == 2)
+    wired["executor"].spin_once(timeout_sec=0.05)
+    assert robot.trajectory_failure() is None and robot.trajectory_handle is playing
+    assert bytes(playing.goal_id.uuid) not in driver.cancels
+    robot.send_trajectory(turned, 1.0)  # not a replacement: its rejection is a failure
+    assert spin_until(wired, lambda: robot.trajectory_failure() is not None)
+
+
 def test_a_timed_gripper_goal_goes_out_at_its_moment_and_a_new_command_calls_it_off(wired):
     node, driver, robot = wired["node"], wired["driver"], wired["node"].robot
     ready(wired)

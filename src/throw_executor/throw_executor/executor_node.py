@@ -494,8 +494,11 @@ class ExecutorNode(Node):
         )
         return ArmState(to_seconds(msg.header.stamp), q, qd, self._finger_opening(msg))
 
-    def send_trajectory(self, traj: Trajectory, start: float | None = None) -> None:
-        """Publish on /arm/joint_trajectory; a zero stamp starts it on arrival."""
+    def send_trajectory(
+        self, traj: Trajectory, start: float | None = None, replacing: bool = False
+    ) -> None:
+        """Publish on /arm/joint_trajectory; a zero stamp starts it on arrival (``replacing``:
+        never asked here, replaces_trajectories being False)."""
         msg = JointTrajectory(joint_names=self.joint_names)
         if start is not None:
             msg.header.stamp = to_time(start)

@@ -241,8 +241,12 @@ class Robot(Protocol):
         """The newest joint state, None before the first one; raises Failure('no_joint_states')
         when it lacks the arm's joints."""
 
-    def send_trajectory(self, traj: Trajectory, start: float | None = None) -> None:
-        """Play ``traj`` from where the arm is, from sim time ``start`` (None: on arrival)."""
+    def send_trajectory(
+        self, traj: Trajectory, start: float | None = None, replacing: bool = False
+    ) -> None:
+        """Play ``traj`` from where the arm is, from sim time ``start`` (None: on arrival).
+        ``replacing`` (``replaces_trajectories`` only): it replaces the playing one; rejected,
+        the playing one goes on as the newest."""
 
     def send_gripper(
         self, opening: float, effort: float, at: float | None = None, movable: bool = False
@@ -996,7 +1000,7 @@ class ThrowSequence:
                 self.timing["swing"] = f"refused ({exc.reason}): {exc}"
                 self.log("warning", f"swing correction refused ({exc.reason}): {exc}")
                 return
-            self.robot.send_trajectory(turned, start)
+            self.robot.send_trajectory(turned, start, replacing=True)
             self.playing = turned
             self.timing["swing"] = "turned"
             self.log(
@@ -1273,10 +1277,10 @@ class ThrowSequence:
                 return False
             if state is None or state.stamp < end:
                 return False
-            target = self.playing.end
-            return bool(
-                np.max(np.abs(state.q - target)) < tolerance and np.max(np.abs(state.qd)) < settled
-            )
+            # at the end of the trajectory sent, or of its replacement (a rejected replacement
+            # leaves the first playing)
+            off = min(np.max(np.abs(state.q - t.end)) for t in (traj, self.playing))
+            return bool(off < tolerance and np.max(np.abs(state.qd)) < settled)
 
         timeout = self.param("motion_timeout")
         done = await self._wait(arrived, end + timeout, self._wall_timeout(traj.duration))

@@ -165,8 +165,12 @@ class UrRobot:
         return self.node.stop_wrench_record()
 
     # --- the arm ------------------------------------------------------------------------------
-    def send_trajectory(self, traj: Trajectory, start: float | None = None) -> None:
-        """Send ``traj`` as a FollowJointTrajectory goal (stamp ``start``; zero: on arrival)."""
+    def send_trajectory(
+        self, traj: Trajectory, start: float | None = None, replacing: bool = False
+    ) -> None:
+        """Send ``traj`` as a FollowJointTrajectory goal (stamp ``start``; zero: on arrival).
+        ``replacing``: it replaces the playing goal (a stamp already past); if the controller
+        rejects it, the playing goal goes on and stays the newest (no failure)."""
         goal = FollowJointTrajectory.Goal()
         goal.trajectory = JointTrajectory(joint_names=list(self.node.joint_names))
         if start is not None:
@@ -181,6 +185,11 @@ class UrRobot:
         ]
         # the controller's own deadline for the end: the slack the sequence allows a move
         goal.goal_time_tolerance = to_duration(self.node.get_parameter("motion_timeout").value)
+        playing = (
+            (self.trajectory_number, self.trajectory_handle, self.finished, self.failure)
+            if replacing
+            else None
+        )
         self.trajectory_number += 1
         number = self.trajectory_number
         self.finished, self.failure = False, None
@@ -192,7 +201,9 @@ class UrRobot:
             self._cancel_previous()
             return
         future = self.trajectory_client.send_goal_async(goal)
-        future.add_done_callback(lambda f: self._on_trajectory_answer(number, traj.name, f))
+        future.add_done_callback(
+            lambda f: self._on_trajectory_answer(number, traj.name, f, playing)
+        )
 
     def trajectory_finished(self) -> bool:
         """The newest goal's result said SUCCEEDED."""
@@ -208,11 +219,17 @@ class UrRobot:
         if handle is not None:
             handle.cancel_goal_async()
 
-    def _on_trajectory_answer(self, number: int, name: str, future) -> None:
+    def _on_trajectory_answer(self, number: int, name: str, future, playing=None) -> None:
         handle = future.result()
         if number != self.trajectory_number:
             if handle is not None and handle.accepted:
                 handle.cancel_goal_async()  # a newer goal went out meanwhile: this one is void
+            return
+        if playing is not None and (handle is None or not handle.accepted):
+            # a rejected replacement: the goal it was to replace plays on, the newest again
+            self.trajectory_number, self.trajectory_handle, self.finished, self.failure = playing
+            self.node.get_logger().warning(f"{name} rejected: the playing trajectory goes on")
+            self.node._check_waits()
             return
         # The new goal is answered: the one before it (a move a hold replaces) is cancelled now,
         # not before, so the controller goes from it straight into the new goal.

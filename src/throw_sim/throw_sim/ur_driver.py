@@ -194,9 +194,11 @@ class URDriver:
         stamp_s = _seconds(traj.header.stamp)
         joined = jtc.join(stamp_s, self.arrival_time())
         q_now, qd_now = self.runner.arm_state() if joined is None else self._join_state(joined)
-        if joined is not None and any(p.time > joined - stamp_s for p in points):
-            # the controller does not replay points already past: from the arm to the next
-            points = [p for p in points if p.time > joined - stamp_s]
+        # the controller does not replay points already past, nor one it cannot reach before
+        # its next cycle: it goes from where the arm is to the next after that
+        soonest = None if joined is None else joined - stamp_s + self.runner.world.dt
+        if soonest is not None and any(p.time > soonest for p in points):
+            points = [p for p in points if p.time > soonest]
         try:
             jtc.check_goal(
                 list(traj.joint_names),
