@@ -32,8 +32,9 @@ from throw_executor.sequence import (
 from throw_executor.wrench import WrenchRecord
 
 CFG = load_config()
-# One decision per throw (refine_lead 0): the refining decision's tests below turn it on.
-DEFAULTS = dict(node_defaults("executor_node", SPECS), refine_lead=0.0)
+# One decision per throw (refine_lead 0) and no swing correction: the tests of each below turn
+# it on.
+DEFAULTS = dict(node_defaults("executor_node", SPECS), refine_lead=0.0, swing_correction=False)
 # the refining tests' lead: the YAML's, or 0.4 s where the YAML turns refining off
 REFINE = node_defaults("executor_node", SPECS)["refine_lead"] or 0.4
 KERNEL = ThrowKernel(CFG["robot"], CFG["throw"])
@@ -1188,13 +1189,14 @@ def test_a_refined_correction_too_wide_for_the_lead_moves_there_and_asks_again()
 
 
 # --- the swing correction (swing_correction) ----------------------------------------------------
-def swinging_throw(velocity, **params):
+def swinging_throw(velocity, aimed_along_path=False, **params):
     """A throw at a basket tracked moving at ``velocity`` (the decision's start_slack 0: a moving
     target) on a WeighingRobot, whose arm plays the trajectories' samples. Returns (robot,
     outcome, sequence)."""
     robot = WeighingRobot(mass=0.35)
     robot.world.objects[1].velocity = np.asarray(velocity, dtype=float)
-    robot.decisions = [decision(t_r=0.7)]
+    robot.decisions = [decision(t_r=0.7, aimed_along_path=aimed_along_path)]
+    params.setdefault("swing_correction", True)
     outcome, seq, _ = run(robot, **params)
     return robot, outcome, seq
 
@@ -1233,11 +1235,13 @@ def test_a_moving_basket_seen_late_turns_the_pan_during_the_swing_by_a_replaceme
 
 
 def test_no_swing_correction_for_a_basket_where_the_decision_aimed_or_when_switched_off():
-    for velocity, params, why in (
-        ((0.0, 0.0, 0.0), {}, "no turn"),  # at rest where it was aimed at
-        ((0.0, 0.25, 0.0), {"swing_correction": False}, "off"),
+    for velocity, params, why, along_path in (
+        ((0.0, 0.0, 0.0), {}, "no turn", False),  # at rest where it was aimed at
+        ((0.0, 0.25, 0.0), {"swing_correction": False}, "off", False),
+        # aimed along a to-and-fro path: a constant-velocity look would undo its reversal
+        ((0.0, 0.25, 0.0), {}, "off: the aim followed the basket's path", True),
     ):
-        robot, outcome, seq = swinging_throw(velocity, **params)
+        robot, outcome, seq = swinging_throw(velocity, along_path, **params)
         assert outcome.success, outcome.message
         assert "swing correction" not in robot.sent() and seq.timing["swing"].startswith(why)
 
@@ -1252,6 +1256,6 @@ def test_a_basket_lost_when_the_turn_is_due_leaves_the_throw_as_decided():
             lambda r: setattr(r.world, "basket_tracked", False),
         )
     )
-    outcome, seq, _ = run(robot)
+    outcome, seq, _ = run(robot, swing_correction=True)
     assert outcome.success and "swing correction" not in robot.sent()
     assert seq.timing["swing"].startswith("not corrected")

@@ -594,6 +594,7 @@ class ExecutorNode(Node):
             float(plan.t_r),
             float(plan.pan),
             float(plan.start_slack),
+            bool(plan.aimed_along_path),
         )
 
     async def _call(self, client, request, name: str, timeout: float):

@@ -165,6 +165,8 @@ class Decision:
     pan: float = 0.0
     # s the kernel may start before the request + the lead time (PlanThrow start_slack)
     start_slack: float = 0.0
+    # the aim followed the basket's path, not its constant velocity (PlanThrow aimed_along_path)
+    aimed_along_path: bool = False
 
     @property
     def params(self) -> KernelParams:
@@ -613,7 +615,7 @@ class ThrowSequence:
         self.robot.check_throw(strict=True)
         moving = refining or not plan.start_slack >= self.lead_time * (1 - 1e-9)
         correct = self._swing_correction(
-            planner, goal, throw, start, params, plan.pan, moving, obstacle
+            planner, goal, throw, start, params, plan.pan, moving, obstacle, plan.aimed_along_path
         )
         await self._run(throw, stamp=start, release_at=sent, before_end=correct)
         timing["thrown"] = self.robot.now()
@@ -948,14 +950,20 @@ class ThrowSequence:
         pan: float,
         moving: bool,
         obstacle: Box | None,
+        along_path: bool = False,
     ):
         """The swing correction (``swing_correction``) of a throw at a moving target, as
         ``_run``'s ``before_end``: ``swing_look_ahead`` before the turn's window (throw_core
         SwingCorrection) the world model is asked, and the throw replaced by one whose pan turns
         onto the target seen then. A stale or lost target, a turn of nothing or one the planner
-        refuses leave the throw as decided (timing ``swing``: what happened)."""
+        refuses leave the throw as decided (timing ``swing``: what happened), and so does an aim
+        that followed the basket's path (``along_path``: a to-and-fro basket's reversal, which a
+        constant-velocity look would undo; results/refine/swing)."""
         self.timing["swing"] = "off"
         if not self.param("swing_correction") or not moving:
+            return None
+        if along_path:
+            self.timing["swing"] = "off: the aim followed the basket's path"
             return None
         if not getattr(self.robot, "replaces_trajectories", False):
             self.timing["swing"] = "off: this robot cannot replace a playing trajectory"

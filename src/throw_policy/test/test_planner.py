@@ -383,6 +383,7 @@ def test_the_wait_refuses_a_manoeuvring_basket_and_aims_a_to_and_fro_one_along_i
     # after the second: thrown, aimed along the path
     assert answers[6.5] == "path"
     plan = planner.plan(world(7.0), now=7.0)
+    assert plan.aimed_along_path  # the executor's swing correction leaves this aim alone
     landing = 7.0 + 1.15 + planner.aim_lead(plan.goal_at_start)
     x, _ = basket_travel(speed, half, landing - 1.0)  # reversed at 8.5 s, before the landing
     assert (

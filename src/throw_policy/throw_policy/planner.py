@@ -107,6 +107,7 @@ class ThrowPlan:
     landing_sigma: float | None = None  # m, see landing_sigma (None: no covariance)
     start_slack: float = 0.0  # s the kernel may start sooner (start_slack)
     wait: str | None = None  # the wait rule's answer (basket_wait's Decision.code), None: off
+    aimed_along_path: bool = False  # the aim is the wait's path or confined target (wait_target)
 
 
 def start_slack(velocity, shift_tolerance: float, lead_time: float) -> float:
@@ -271,7 +272,7 @@ class ThrowPlanner:
         goal = position + velocity * (kernel_start - world.stamp)
         goal[2] = self.basket_centre_height
         velocity = np.array([velocity[0], velocity[1], 0.0])
-        wait = None
+        wait, along_path = None, False
         if self.watch is not None and wanted == world.basket_id:
             self.observe(world)
             decision, path, confined = self.check_wait(now, goal, lead)
@@ -281,6 +282,7 @@ class ThrowPlanner:
                 xy, vxy = target
                 goal = np.array([xy[0], xy[1], goal[2]])
                 velocity = np.array([vxy[0], vxy[1], 0.0])
+                along_path = True
         if not self.in_envelope(goal[:2], velocity[:2]):
             raise Refusal(
                 "outside_envelope",
@@ -310,6 +312,7 @@ class ThrowPlanner:
             sigma,
             start_slack=start_slack(velocity, self.shift_tolerance, lead),
             wait=wait,
+            aimed_along_path=along_path,
         )
 
     def aim_lead(self, goal) -> float:

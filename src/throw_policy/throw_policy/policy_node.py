@@ -246,6 +246,7 @@ class PolicyNode(Node):
         response.aim.x, response.aim.y, response.aim.z = (float(v) for v in plan.aim)
         response.state = [float(v) for v in plan.state]
         response.start_slack = float(plan.start_slack)
+        response.aimed_along_path = bool(plan.aimed_along_path)
         return response
 
     def _refuse(self, response, exc: Refusal):

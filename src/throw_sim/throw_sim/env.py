@@ -172,6 +172,7 @@ class ThrowEnv(gym.Env):
         # here its true position and velocity then, as the decision's are.
         self.swing = SwingCorrection.from_config(self.cfg["throw"]) if swing_correction else None
         self.moving = False
+        self.aimed_along_path = False
         self.waited = 0.0
         self.wait_decision = None
         self.use_objects(objects)
@@ -298,6 +299,9 @@ class ThrowEnv(gym.Env):
             xy, vxy = target
             goal = np.array([xy[0], xy[1], goal[2]])
             velocity = np.array([vxy[0], vxy[1], 0.0])
+        # an aim along the watch's path is left as it is by the swing correction (the executor's
+        # rule: PlanThrow aimed_along_path)
+        self.aimed_along_path = target is not None
         self._aim = (goal, velocity)
         obs = pre_throw_state(
             self.kernel,
@@ -399,7 +403,7 @@ class ThrowEnv(gym.Env):
         """The after-step hook that turns the pan during the swing (``swing``), or None."""
         window = (
             None
-            if self.swing is None or not self.moving
+            if self.swing is None or not self.moving or self.aimed_along_path
             else self.swing.window(params.t_r + latency)
         )
         if window is None:
