@@ -42,3 +42,14 @@ def test_the_refining_lead_reaches_the_executor_its_yaml_the_default():
     assert f"refine_lead:={float(default)}" in executor
     args = evaluate.parse_args(["--tasks", "2", "--refine-lead", "0"])
     assert "refine_lead:=0.0" in evaluate.stack_overrides(args, 2)["executor_node"]
+
+
+def test_the_swing_correction_reaches_the_executor_its_yaml_the_default():
+    from throw_core.parameters import node_defaults
+    from throw_executor.executor_node import SPECS
+
+    default = node_defaults("executor_node", SPECS)["swing_correction"]
+    executor = evaluate.stack_overrides(evaluate.parse_args(["--tasks", "2"]), 2)["executor_node"]
+    assert f"swing_correction:={str(default).lower()}" in executor
+    args = evaluate.parse_args(["--tasks", "2", "--no-swing-correction"])
+    assert "swing_correction:=false" in evaluate.stack_overrides(args, 2)["executor_node"]

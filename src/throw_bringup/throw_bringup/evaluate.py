@@ -413,7 +413,13 @@ def summarise(records: list[dict], args) -> dict:
         protocol["hardware"] = sorted({r.get("hardware", "sim") for r in records})
     if any("basket_motion" in r for r in records):  # runs before the option: all straight
         protocol["basket_motion"] = sorted({r.get("basket_motion", "straight") for r in records})
-    for key in ("basket_filter", "predictable_sigma_max", "basket_wait", "refine_lead"):
+    for key in (
+        "basket_filter",
+        "predictable_sigma_max",
+        "basket_wait",
+        "refine_lead",
+        "swing_correction",
+    ):
         if any(key in r for r in records):
             protocol[key] = sorted({r.get(key) for r in records}, key=str)
     return {
@@ -556,6 +562,13 @@ def parse_args(argv=None, settings: dict | None = None):
         "decision with the whole lead); default: config/executor_node.yaml's",
     )
     parser.add_argument(
+        "--swing-correction",
+        action=argparse.BooleanOptionalAction,
+        default=node_defaults("executor_node", EXECUTOR_SPECS)["swing_correction"],
+        help="the executor's swing correction at a moving basket (swing_correction); default: "
+        "config/executor_node.yaml's",
+    )
+    parser.add_argument(
         "--no-latency-calibration",
         action="store_true",
         help="the executor stamps the release by the trained gripper latency, not the measured "
@@ -610,6 +623,7 @@ def stack_overrides(args, first_task: int) -> dict[str, list[str]]:
             f"gripper_latency_calibration:={str(not args.no_latency_calibration).lower()}",
             f"hardware:={args.hardware}",
             f"refine_lead:={float(args.refine_lead)}",
+            f"swing_correction:={str(bool(args.swing_correction)).lower()}",
         ],
     }
 
@@ -700,6 +714,7 @@ class Suite:
             "hardware": args.hardware,
             "basket_motion": args.basket_motion,
             "refine_lead": float(args.refine_lead),  # the executor's, for a moving basket
+            "swing_correction": bool(args.swing_correction),
         }
         if getattr(args, "basket_filter", None):
             record["basket_filter"] = args.basket_filter

@@ -394,6 +394,8 @@ def full_stack_followups(results: Path) -> list[str]:
         refine = [lead for lead in proto.get("refine_lead", []) if lead]
         if refine:  # the executor's refining decision (runs before it: none)
             basket += " + refine " + "/".join(f"{lead:g}" for lead in refine) + " s"
+        if proto.get("swing_correction") == [True]:  # runs before it: none
+            basket += " + swing correction"
         for task, row in sorted(summary["tasks"].items()):
             dev = row.get("release_deviation_ms")
             out.append(
