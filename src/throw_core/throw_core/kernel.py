@@ -226,9 +226,9 @@ class SwingCorrection:
     ``before_release`` s before the release the basket is looked at again and the pan turns, on
     a quintic that ends at rest at the release, onto the kernel's aim rule for what is seen then
     (at most ``max_turn`` rad). The object leaves with the kernel's velocity in the turned
-    plane. A basket that turns or stops after the decision is met ~1 s later than the decision
-    saw it (results/refine/swing.py). The range (t_r, the swing) is kept. The env and the
-    executor both play it with these methods."""
+    plane, and a basket that turned or stopped since the decision is aimed at from ~0.75 s
+    before the landing instead of ~1.3 s (results/refine/swing). The range (t_r, the swing) is
+    kept. The env and the executor both play it with these methods."""
 
     before_release: float  # s
     max_turn: float  # rad
