@@ -125,8 +125,17 @@ def load_config(
 # What a trained policy depends on: the world's physics and the env's kernel, tasks and rewards.
 # Not the camera, the sim node's pick area or the analytic baseline's settings.
 SCENE_KEYS_OF_THE_ENV = ("physics", "table", "basket", "obstacle", "settle")
-# object_features: only the object-aware env reads it (its models' cards hash it apart)
-THROW_KEYS_NOT_OF_THE_ENV = ("analytic", "sim", "stack", "trajectory_limits", "object_features")
+# object_features: only the object-aware env reads it (its models' cards hash it apart);
+# swing_correction: the env plays it only when evaluated so (ThrowEnv swing_correction), no model
+# trained with it
+THROW_KEYS_NOT_OF_THE_ENV = (
+    "analytic",
+    "sim",
+    "stack",
+    "trajectory_limits",
+    "object_features",
+    "swing_correction",
+)
 
 
 def _short_hash(value: object) -> str:
