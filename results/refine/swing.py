@@ -6,10 +6,13 @@ seeds. With ``--correct-before C`` the kernel is played as decided, except that 
 the release the pan is re-aimed at the basket's constant-velocity prediction from its TRUE
 position and velocity then (no tracking lag or noise: an upper bound for a tracker), turning
 along a quintic that ends at rest at the release, so that the object leaves with the kernel's
-velocity in the new plane. The range (t_r, the swing) is not corrected. Turns larger than
-``--max-turn`` are clipped.
+velocity in the new plane. Turns larger than ``--max-turn`` are clipped. The range is not
+corrected, unless ``--range``: the release time then moves too, by up to ``--max-shift`` s, to
+the one whose ballistic landing (throw_policy.select.ThrowFeatures) lies as far along the throw
+from the basket seen then as the decision's did from the basket it predicted (the policy's own
+offset kept).
 
-    python results/refine/swing.py --lead 0.4 --correct-before 0.25 --json OUT.json
+    python results/refine/swing.py --lead 0.4 --correct-before 0.25 [--range] --json OUT.json
 """
 
 from __future__ import annotations
@@ -21,10 +24,39 @@ import numpy as np
 from tqdm import tqdm
 
 from throw_core.config import load_config, select_objects
-from throw_core.kernel import PAN, quintic_scalar
+from throw_core.kernel import PAN, SHOULDER, quintic_scalar
 from throw_policy.agents import load_controller
 from throw_policy.evaluate import OBJECT_SEED_STRIDE
 from throw_sim.env import ThrowEnv
+from throw_sim.world import FlightWatch
+
+
+def throw(world, params, pan, release, hook):
+    """ThrowWorld.throw, with the release time read from ``release["at"]`` as it plays (the hook
+    may move it)."""
+    q0, qd0 = world.kernel.sample(params, pan, 0.0)
+    world.grasp_in_hand(q0)
+    world._command_arm(q0, qd0)
+    kernel_end = world.kernel.duration(params)
+    world._max_joint_speed = 0.0
+
+    def drive_arm():
+        if world.time > 0:
+            hook(world)
+        q, qd = quintic_scalar(
+            params.j_i, params.j_f, params.tau, min(world.time + world.dt, kernel_end)
+        )
+        world._command_joint(SHOULDER, q, qd)
+
+    watch = FlightWatch(world, 0)
+    while world.time < release["at"] - 1e-9:
+        drive_arm()
+        world._step()
+        world._track_joint_speed()
+        watch.observe(released=False)
+    world.let_go()
+    world._command_fingers(world.finger_open)
+    return world.watch_flight(watch, drive_arm)
 
 
 def main(argv=None) -> int:
@@ -35,6 +67,8 @@ def main(argv=None) -> int:
     parser.add_argument("--lead", type=float, default=0.4)
     parser.add_argument("--correct-before", type=float, default=None, help="s before release")
     parser.add_argument("--max-turn", type=float, default=0.3, help="rad")
+    parser.add_argument("--range", action="store_true", help="move the release time too")
+    parser.add_argument("--max-shift", type=float, default=0.08, help="s, the release's")
     parser.add_argument("--basket-motion", default="hand")
     parser.add_argument("--wait", action="store_true", help="the decision waits (basket_wait)")
     parser.add_argument("--json", required=True)
@@ -52,30 +86,50 @@ def main(argv=None) -> int:
     policy = load_controller(args.algo, cfg, env.kernel, None, 2)
     kernel, world = env.kernel, env.world
     latency = float(cfg["throw"]["gripper"]["open_latency"])
+    from throw_policy.select import ThrowFeatures
+
+    features = ThrowFeatures(kernel, cfg)
     rows = []
     for index, name in enumerate(tqdm(sorted(chosen), desc="objects")):
         for k in range(args.per_object):
             seed = index * OBJECT_SEED_STRIDE + k
             obs, _ = env.reset(seed=seed)
-            params = kernel.params_from_action(policy.act(obs))
+            action = policy.act(obs)
+            params = kernel.params_from_action(action)
             goal, velocity = env._aim
             _, pan0 = kernel.aim_and_pan(goal, velocity, params.t_r)
-            release = params.t_r + latency
-            start = release - (args.correct_before or 0.0)
+            release = {"at": params.t_r + latency, "t_r": params.t_r}
+            start = release["at"] - (args.correct_before or 0.0)
             turn = {"pan": pan0}
 
-            def hook(w, params=params, pan0=pan0, release=release, start=start, turn=turn):
+            def hook(w, params=params, pan0=pan0, start=start, turn=turn, obs=obs, action=action):
                 if args.correct_before is None or start <= 0.0 or w.time < start:
                     return
                 if "target" not in turn:  # the basket now, carried back to the kernel's start
                     b, v = w.basket_centre(w.time), w.basket_velocity(w.time)
-                    _, pan = kernel.aim_and_pan(b - v * w.time, v, params.t_r)
+                    at_start = b - v * w.time
+                    if args.range and params.t_r + latency - w.time > 0.03:
+                        seen = np.array(obs, dtype=float)
+                        seen[5:7], seen[8:10] = at_start[:2], v[:2]
+                        intended = features.features(obs, action[None])[0, 0]
+                        shifts = np.linspace(-args.max_shift, args.max_shift, 33)
+                        t_rs = params.t_r + shifts
+                        ok = (t_rs + latency > w.time + 0.02) & (t_rs < 0.95 * params.tau)
+                        acts = np.array(
+                            [kernel.action_from_params(params.j_i, params.j_f, params.tau, t)
+                             for t in t_rs[ok]]
+                        )  # fmt: skip
+                        along = features.features(seen, acts)[:, 0]
+                        best = t_rs[ok][int(np.argmin(np.abs(along - intended)))]
+                        release["t_r"], release["at"] = float(best), float(best) + latency
+                    _, pan = kernel.aim_and_pan(at_start, v, release["t_r"])
                     delta = np.arctan2(np.sin(pan - pan0), np.cos(pan - pan0))
                     turn["target"] = pan0 + float(np.clip(delta, -args.max_turn, args.max_turn))
-                q, qd = quintic_scalar(pan0, turn["target"], release - start, w.time - start)
+                    turn["end"] = max(release["at"], w.time + 0.05)
+                q, qd = quintic_scalar(pan0, turn["target"], turn["end"] - start, w.time - start)
                 w._command_joint(PAN, q, qd)
 
-            outcome = world.throw(params, pan0, latency, after_step=hook)
+            outcome = throw(world, params, pan0, release, hook)
             rows.append(
                 {
                     "seed": seed,
@@ -83,6 +137,7 @@ def main(argv=None) -> int:
                     "success": bool(outcome.success),
                     "category": outcome.category,
                     "turn": float(turn.get("target", pan0) - pan0),
+                    "release_shift": release["t_r"] - params.t_r,
                     "max_joint_speed": float(world._max_joint_speed),
                 }
             )
