@@ -313,12 +313,13 @@ def test_a_rejected_replacement_leaves_the_playing_goal_running_and_the_newest(w
     driver.mode = "hang"  # the throw, still playing
     robot.send_trajectory(Trajectory("throw", np.array([5.0]), READY[None, :], np.zeros((1, 6))))
     assert spin_until(wired, lambda: robot.trajectory_handle is not None and driver.hanging)
-    playing = robot.trajectory_handle
+    playing, number = robot.trajectory_handle, robot.trajectory_number
     driver.mode = "reject"
     turned = Trajectory("swing correction", np.array([5.0]), READY[None, :], np.zeros((1, 6)))
     robot.send_trajectory(turned, 1.0, replacing=True)
-    assert spin_until(wired, lambda: len(driver.goals) == 2)
-    wired["executor"].spin_once(timeout_sec=0.05)
+    assert robot.trajectory_number == number + 1
+    # the rejection answered: the playing goal is the newest again (not a moment waited out)
+    assert spin_until(wired, lambda: robot.trajectory_number == number)
     assert robot.trajectory_failure() is None and robot.trajectory_handle is playing
     assert bytes(playing.goal_id.uuid) not in driver.cancels
     robot.send_trajectory(turned, 1.0)  # not a replacement: its rejection is a failure
