@@ -158,8 +158,9 @@ executor_node:
     # A moving basket looked at again during the swing: swing_look_ahead before the turn begins
     # (throw.yaml swing_correction: 0.25 s before the release) the executor asks the world model
     # and replaces the playing throw with one whose pan turns onto the basket seen then, ending at
-    # rest at the release (a FollowJointTrajectory goal stamped as the first: joined mid-swing).
-    # Task 2, hand basket, the env: 57 -> 77 of 100 (results/refine/swing).
+    # rest at the release (a FollowJointTrajectory goal stamped as the first: joined mid-swing);
+    # the release, and the open command stamped for it, move to keep the decision's range.
+    # Task 2, hand basket, the env: 57 -> 77 of 100 with the pan alone (results/refine/swing).
     swing_correction: true
     swing_look_ahead: 0.06        # s of sim time
     decision_retries: 5           # times an answer that left too little of the lead time for the wind-up is asked again

@@ -28,10 +28,15 @@ kernel:
 # seen before_release s before the release, ending at rest at it (throw_core.kernel
 # SwingCorrection; the executor's swing_correction switch, the env's and evaluate's option).
 # 0.25 s: what the env lands most with (results/refine/swing.py: 0.35 s landed 2 fewer of 100);
-# 17 deg at most: a quintic turn of 0.3 rad in 0.25 s peaks at 2.3 rad/s, under the pan's 3.14.
+# 17 deg at most: a quintic turn of 0.3 rad in 0.25 s peaks at 2.3 rad/s, under the pan's 3.14
+# (a release moved sooner is not taken where it would turn the pan faster than its limit).
+# The release moves too, by up to max_release_shift, to keep the decision's range to the basket
+# seen (the ballistic landing, throw_core.ballistic): 0.08 s, what results/refine/swing.py
+# --range measured with; 0 turns the pan alone.
 swing_correction:
   before_release: 0.25             # s
   max_turn_deg: 17.0
+  max_release_shift: 0.08          # s
 gripper:
   open_latency: 0.02               # s from the open command to the fingers letting go
   grasp_jitter: 0.01               # m (std) of the grasp point around the intended one, per throw

@@ -24,39 +24,10 @@ import numpy as np
 from tqdm import tqdm
 
 from throw_core.config import load_config, select_objects
-from throw_core.kernel import PAN, SHOULDER, quintic_scalar
+from throw_core.kernel import PAN, quintic_scalar
 from throw_policy.agents import load_controller
 from throw_policy.evaluate import OBJECT_SEED_STRIDE
 from throw_sim.env import ThrowEnv
-from throw_sim.world import FlightWatch
-
-
-def throw(world, params, pan, release, hook):
-    """ThrowWorld.throw, with the release time read from ``release["at"]`` as it plays (the hook
-    may move it)."""
-    q0, qd0 = world.kernel.sample(params, pan, 0.0)
-    world.grasp_in_hand(q0)
-    world._command_arm(q0, qd0)
-    kernel_end = world.kernel.duration(params)
-    world._max_joint_speed = 0.0
-
-    def drive_arm():
-        if world.time > 0:
-            hook(world)
-        q, qd = quintic_scalar(
-            params.j_i, params.j_f, params.tau, min(world.time + world.dt, kernel_end)
-        )
-        world._command_joint(SHOULDER, q, qd)
-
-    watch = FlightWatch(world, 0)
-    while world.time < release["at"] - 1e-9:
-        drive_arm()
-        world._step()
-        world._track_joint_speed()
-        watch.observe(released=False)
-    world.let_go()
-    world._command_fingers(world.finger_open)
-    return world.watch_flight(watch, drive_arm)
 
 
 def main(argv=None) -> int:
@@ -129,7 +100,10 @@ def main(argv=None) -> int:
                 q, qd = quintic_scalar(pan0, turn["target"], turn["end"] - start, w.time - start)
                 w._command_joint(PAN, q, qd)
 
-            outcome = throw(world, params, pan0, release, hook)
+            # the release read from ``release["at"]`` as the throw plays: the hook may move it
+            outcome = world.throw(
+                params, pan0, latency, after_step=hook, release=lambda r=release: r["at"]
+            )
             rows.append(
                 {
                     "seed": seed,

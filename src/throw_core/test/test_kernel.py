@@ -96,7 +96,7 @@ def test_dh_reach_matches_the_ur5e_datasheet(kernel):
 def test_the_swing_correction_aims_at_the_basket_seen_late_and_ends_at_rest(kernel, cfg):
     from throw_core.kernel import SwingCorrection
 
-    swing = SwingCorrection.from_config(cfg["throw"])
+    swing = SwingCorrection.from_config(cfg)
     params = kernel.params_from_action([0.0, 0.0, 0.0, 0.5])
     goal, velocity = np.array([1.2, 0.1, 0.0]), np.array([0.0, 0.2, 0.0])
     _, pan = kernel.aim_and_pan(goal, velocity, params.t_r)

@@ -10,11 +10,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
 
 from .kinematics import DHTable, forward_kinematics, joint_axis_jacobian_column
+
+if TYPE_CHECKING:
+    from .ballistic import BallisticRelease
 
 SHOULDER = 1  # index of the shoulder-lift joint
 PAN = 0
@@ -220,31 +224,64 @@ class ThrowKernel:
         )
 
 
+# s between the release moments the swing correction weighs: under the sim's 1/240 s step
+RELEASE_SHIFT_STEP = 0.004
+
+
+@dataclass(frozen=True)
+class SwingTurn:
+    """What the swing correction does to a throw: the release's t_r (the decision's unless it
+    moved), the pan turned to, and the window (s after the kernel's start) the pan turns over,
+    ending at rest at the release."""
+
+    t_r: float
+    pan: float
+    window: tuple[float, float]
+
+
 @dataclass(frozen=True)
 class SwingCorrection:
-    """The pan re-aimed while the shoulder swings (throw.yaml ``swing_correction``): at
+    """The throw re-aimed while the shoulder swings (throw.yaml ``swing_correction``): at
     ``before_release`` s before the release the basket is looked at again and the pan turns, on
     a quintic that ends at rest at the release, onto the kernel's aim rule for what is seen then
-    (at most ``max_turn`` rad). The object leaves with the kernel's velocity in the turned
-    plane, and a basket that turned or stopped since the decision is aimed at from ~0.75 s
-    before the landing instead of ~1.3 s (results/refine/swing). The range (t_r, the swing) is
-    kept. The env and the executor both play it with these methods."""
+    (at most ``max_turn`` rad, and no faster than ``pan_speed_limit``). The object leaves with
+    the kernel's velocity in the turned plane, and a basket that turned or stopped since the
+    decision is aimed at from ~0.75 s before the landing instead of ~1.3 s
+    (results/refine/swing). The range follows too: the release moves, by up to
+    ``max_release_shift`` s, to where the ballistic landing (ballistic.BallisticRelease) lies
+    as far along the throw from the basket seen as the decision's did from the basket it aimed
+    at (the policy's own offset kept; 0 keeps t_r). The env and the executor both play it with
+    these methods."""
 
     before_release: float  # s
     max_turn: float  # rad
+    max_release_shift: float = 0.0  # s
+    pan_speed_limit: float = math.inf  # rad/s
 
     def __post_init__(self):
-        if not self.before_release > 0.0 or not self.max_turn >= 0.0:
+        if (
+            not self.before_release > 0.0
+            or not self.max_turn >= 0.0
+            or not 0.0 <= self.max_release_shift < self.before_release
+            or not self.pan_speed_limit > 0.0
+        ):
             raise ValueError(
-                f"swing_correction: before_release must be > 0 s and max_turn >= 0 rad, got "
-                f"{self.before_release!r}, {self.max_turn!r}"
+                f"swing_correction: before_release must be > 0 s, max_turn >= 0 rad, "
+                f"max_release_shift in [0, before_release) s and the pan's speed limit > 0, got "
+                f"{self.before_release!r}, {self.max_turn!r}, {self.max_release_shift!r}, "
+                f"{self.pan_speed_limit!r}"
             )
 
     @classmethod
-    def from_config(cls, throw_cfg: dict) -> SwingCorrection:
-        """From throw.yaml's ``swing_correction``."""
-        c = throw_cfg["swing_correction"]
-        return cls(float(c["before_release"]), math.radians(float(c["max_turn_deg"])))
+    def from_config(cls, cfg: dict) -> SwingCorrection:
+        """From throw.yaml's ``swing_correction`` and the pan's speed limit (robot.yaml)."""
+        c = cfg["throw"]["swing_correction"]
+        return cls(
+            float(c["before_release"]),
+            math.radians(float(c["max_turn_deg"])),
+            float(c["max_release_shift"]),
+            float(cfg["robot"]["ur5e"]["velocity_limit"][PAN]),
+        )
 
     def window(self, release: float) -> tuple[float, float] | None:
         """(start, end) s after the kernel's start over which the pan turns, for a release
@@ -278,3 +315,55 @@ class SwingCorrection:
         ``pan`` to ``target`` over ``window``."""
         start, end = window
         return quintic(pan, target, end - start, np.asarray(t, dtype=float) - start)
+
+    def corrected(
+        self,
+        ballistic: BallisticRelease,
+        params: KernelParams,
+        pan: float,
+        latency: float,
+        decided: tuple[npt.ArrayLike, npt.ArrayLike],
+        seen: tuple[npt.ArrayLike, npt.ArrayLike],
+        seen_at: float,
+        earliest: float,
+    ) -> SwingTurn | None:
+        """The correction of the throw ``params`` decided with ``pan`` at the basket ``decided``
+        (position, velocity at the kernel's start: the state's goal), the basket ``seen``
+        (position, velocity) ``seen_at`` s after the kernel's start; the release is t_r +
+        ``latency``, and not sooner than ``earliest`` (s after the kernel's start). None when
+        the window would begin before the kernel does."""
+        kernel = ballistic.kernel
+        window = self.window(params.t_r + latency)
+        if window is None:
+            return None
+        start = window[0]
+        steps = int(round(self.max_release_shift / RELEASE_SHIFT_STEP))
+        shifts = RELEASE_SHIFT_STEP * np.arange(-steps, steps + 1)
+        shifts = shifts[np.argsort(np.abs(shifts), kind="stable")]  # ties: the smaller shift
+        low, high = kernel.release_fraction_range * params.tau
+        t_rs, pans = [], []
+        for t_r in params.t_r + shifts:
+            if t_r != params.t_r and not (low <= t_r <= high and t_r + latency >= earliest):
+                continue
+            target = self.target_pan(kernel, t_r, pan, seen[0], seen[1], seen_at)
+            duration = t_r + latency - start
+            if QUINTIC_PEAK_RATE * abs(target - pan) > self.pan_speed_limit * duration:
+                if t_r == params.t_r:  # the decision's release: the turn slowed to fit
+                    room = self.pan_speed_limit * duration / QUINTIC_PEAK_RATE
+                    target = pan + math.copysign(room, target - pan)
+                else:
+                    continue
+            t_rs.append(t_r)
+            pans.append(target)
+        if len(t_rs) > 1:
+            shape = (params.j_i, params.j_f, params.tau)
+            intended = ballistic.along_error(
+                *shape, params.t_r, pan, decided[0], decided[1], latency
+            )[0]
+            velocity = np.asarray(seen[1], dtype=float)
+            at_start = np.asarray(seen[0], dtype=float) - velocity * seen_at
+            along = ballistic.along_error(*shape, t_rs, pans, at_start, velocity, latency)
+            best = int(np.argmin(np.abs(along - intended)))
+        else:
+            best = 0
+        return SwingTurn(float(t_rs[best]), float(pans[best]), (start, t_rs[best] + latency))

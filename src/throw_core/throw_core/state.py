@@ -55,6 +55,19 @@ STATE_NAMES = (
 )
 
 
+# where the basket is in the state (``build_state``'s layout above)
+GOAL_POSITION, GOAL_VELOCITY = slice(5, 8), slice(8, 11)
+
+
+def state_goal(state: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    """The basket's position and velocity in a state (19-D or 24-D): the goal a decision aimed
+    at. Raises ValueError on a state too short to hold them."""
+    s = np.asarray(state, dtype=float).reshape(-1)
+    if len(s) < STATE_SIZE:
+        raise ValueError(f"state: {len(s)} entries, a state has at least {STATE_SIZE}")
+    return s[GOAL_POSITION].copy(), s[GOAL_VELOCITY].copy()
+
+
 def object_features(
     perceived_size: npt.ArrayLike, grasp_width: float, held_mass: float
 ) -> np.ndarray:

@@ -15,7 +15,7 @@ import pytest
 from throw_core.config import load_config
 from throw_core.kernel import KernelParams, SwingCorrection, ThrowKernel
 from throw_core.kinematics import forward_kinematics, tool_pose
-from throw_core.state import held_mass
+from throw_core.state import held_mass, pre_throw_state
 from throw_core.parameters import node_defaults
 from throw_core.reasons import REASONS
 from throw_executor.executor_node import SPECS
@@ -142,6 +142,8 @@ class FakeRobot:
 
     def send_gripper(self, opening, effort, at=None, movable=False) -> None:
         self.gripper.append((self.t, opening, at))
+        # a new command calls off one stamped for later (sequence.Robot's rule)
+        self.pending = [(a, o) for a, o in self.pending if a - self.latency <= self.t]
         self.pending.append(((self.t if at is None else at) + self.latency, opening))
 
     def gripper_sent_at(self):
@@ -1212,7 +1214,7 @@ def test_a_moving_basket_seen_late_turns_the_pan_during_the_swing_by_a_replaceme
     (_, stamp, throw), (sent_at, restamp, turned) = robot.trajectories[-3:-1]
     assert restamp == stamp and seq.timing["swing"] == "turned"
     assert f"swing correction {seq.timing['swing_turn']:+.4f} rad" in outcome.message
-    swing = SwingCorrection.from_config(CFG["throw"])
+    swing = SwingCorrection.from_config(CFG)
     kernel_start = stamp + throw.kernel_start
     window = swing.window(0.7 + TRAINED)
     asked = kernel_start + window[0] - DEFAULTS["swing_look_ahead"]
@@ -1232,6 +1234,42 @@ def test_a_moving_basket_seen_late_turns_the_pan_during_the_swing_by_a_replaceme
     assert np.allclose(turned.positions[before], throw.positions[same][before])
     assert np.allclose(turned.positions[:, 1:], throw.positions[same][:, 1:])  # the swing kept
     assert robot.q[0] != pytest.approx(pan, abs=0.01)  # the arm went on to the turned end
+
+
+def test_a_basket_seen_farther_along_the_throw_moves_the_release_and_its_open_command():
+    """The decision aimed at the basket at rest (its state says where); when the turn is due the
+    basket is seen moving away along the throw: the release moves (throw_core SwingCorrection's
+    range), the open command is sent again for the moved moment, the pan's turn ends at rest
+    there, and the outcome reports the moved release."""
+    robot = WeighingRobot(mass=0.35)
+    heading = np.asarray(BASKET) / np.linalg.norm(BASKET)
+    robot.world.objects[1].velocity = np.array([*(0.1 * heading), 0.0])
+    goal = np.array([*BASKET, CFG["throw"]["analytic"]["target_height"]])
+    ready = math.radians(CFG["throw"]["kernel"]["ready_shoulder_deg"])
+    state = pre_throw_state(KERNEL, ready, goal, np.zeros(3))
+    robot.decisions = [decision(t_r=0.7, state=state)]
+    outcome, seq, _ = run(robot, swing_correction=True)
+    assert outcome.success, outcome.message
+    shift = seq.timing["release_shift"]
+    assert shift != 0.0 and abs(shift) <= SwingCorrection.from_config(CFG).max_release_shift
+    assert f"release moved {shift:+.3f} s" in outcome.message
+    opens = [(sent_at, at) for sent_at, opening, at in robot.gripper if at is not None]
+    (_, first), (moved_at, moved) = opens[-2:]
+    assert moved == pytest.approx(first + shift) and moved_at < first  # sent before either
+    assert outcome.release_commanded == pytest.approx(moved)
+    kernel_start = seq.timing["kernel_start"]
+    assert outcome.release_planned == pytest.approx(kernel_start + 0.7 + shift + TRAINED)
+    if "swing correction" in robot.sent():  # the pan turned too: it ends at rest at the release
+        turned = robot.trajectories[-2][2]
+        k = turned.times - turned.kernel_start
+        at = np.argmin(np.abs(k - (0.7 + shift + TRAINED)))
+        assert turned.velocities[at, 0] == pytest.approx(0.0, abs=0.05)
+    # without the decision's state the range is not known: the pan alone turns
+    robot = WeighingRobot(mass=0.35)
+    robot.world.objects[1].velocity = np.array([*(0.1 * heading), 0.0])
+    robot.decisions = [decision(t_r=0.7)]
+    outcome, seq, _ = run(robot, swing_correction=True)
+    assert outcome.success and "release_shift" not in seq.timing
 
 
 def test_no_swing_correction_for_a_basket_where_the_decision_aimed_or_when_switched_off():

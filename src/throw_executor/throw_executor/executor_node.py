@@ -244,9 +244,9 @@ SPECS: dict[str, Spec] = {
         0.5,
     ),
     "swing_correction": Spec(
-        "true: a moving basket is looked at again during the swing and the pan turned onto it "
-        "(throw.yaml swing_correction: when, how far), the throw's trajectory replaced while it "
-        "plays"
+        "true: a moving basket is looked at again during the swing, the pan turned onto it and "
+        "the release moved to keep the range (throw.yaml swing_correction: when, how far), the "
+        "throw's trajectory replaced and the open command sent again while it plays"
     ),
     "swing_look_ahead": Spec(
         "s before the swing correction's turn begins that the world model is asked (the "
@@ -595,6 +595,7 @@ class ExecutorNode(Node):
             float(plan.pan),
             float(plan.start_slack),
             bool(plan.aimed_along_path),
+            np.asarray(plan.state, dtype=float) if len(plan.state) else None,
         )
 
     async def _call(self, client, request, name: str, timeout: float):

@@ -38,13 +38,15 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Awaitable, Callable, Protocol
 
 import numpy as np
 
+from throw_core.ballistic import BallisticRelease
 from throw_core.kernel import KernelParams, SwingCorrection, ThrowKernel
 from throw_core.reasons import CONSECUTIVE_WAITS, NONE, RETRIED_BY, Failure, check
+from throw_core.state import STATE_SIZE, state_goal
 
 from .latency import GripperLatencyProbe
 from .planning import (
@@ -167,6 +169,8 @@ class Decision:
     start_slack: float = 0.0
     # the aim followed the basket's path, not its constant velocity (PlanThrow aimed_along_path)
     aimed_along_path: bool = False
+    # the policy's input state (PlanThrow state): the basket it aimed at is in it; None: not sent
+    state: np.ndarray | None = None
 
     @property
     def params(self) -> KernelParams:
@@ -325,7 +329,8 @@ class ThrowSequence:
         self.log = log or (lambda level, text: None)
         self.wall_clock = wall_clock
         self.kernel = ThrowKernel(cfg["robot"], cfg["throw"])
-        self.swing = SwingCorrection.from_config(cfg["throw"])
+        self.swing = SwingCorrection.from_config(cfg)
+        self.ballistic = BallisticRelease(self.kernel, cfg)  # the swing correction's range
         # From the decision to the kernel's start: shared with the policy (config/throw.yaml).
         self.lead_time = float(cfg["throw"]["stack"]["wind_up_time"])
         # The open latency the policies were trained with: the release they planned is t_r after
@@ -614,11 +619,26 @@ class ThrowSequence:
         # Last look before the wind-up: a controller scaled below full speed would play it slower.
         self.robot.check_throw(strict=True)
         moving = refining or not plan.start_slack >= self.lead_time * (1 - 1e-9)
+        # the basket the decision aimed at, at the kernel's start (the state's goal is at the
+        # planned start, ``advance`` s later)
+        decided = None
+        if plan.state is not None and len(plan.state) >= STATE_SIZE:
+            position, velocity = state_goal(plan.state)
+            decided = (position - velocity * advance, velocity)
         correct = self._swing_correction(
-            planner, goal, throw, start, params, plan.pan, moving, obstacle, plan.aimed_along_path
-        )
+            planner, goal, throw, start, params, plan.pan, moving, obstacle, plan.aimed_along_path,
+            decided, sent,
+        )  # fmt: skip
         await self._run(throw, stamp=start, release_at=sent, before_end=correct)
         timing["thrown"] = self.robot.now()
+        # the swing correction may have turned the pan and moved the release (and its open
+        # command): the result reports the throw played
+        shift = timing.get("release_shift", 0.0)
+        sent, planned = sent + shift, planned + shift
+        timing["release_planned"] = planned
+        outcome.t_r += shift
+        if timing.get("swing") == "turned":
+            outcome.pan += timing["swing_turn"]
         self.holding, self.release_scheduled = False, False
         # when the open actually took effect: its stamp, or when the robot sent it (ur profile)
         went_out = self.robot.gripper_sent_at()
@@ -637,11 +657,14 @@ class ThrowSequence:
         self._feedback("returning", 1.0)
         outcome.message = (
             f"thrown: kernel started at {kernel_start:.3f} s (sim), open commanded "
-            f"{sent - kernel_start:.3f} s into it (t_r {params.t_r:.3f} s), cycle "
+            f"{sent - kernel_start:.3f} s into it (t_r {outcome.t_r:.3f} s), cycle "
             f"{timing['home'] - timing['accepted']:.2f} s"
         )
-        if timing.get("swing") == "turned":
-            outcome.message += f"; swing correction {timing['swing_turn']:+.4f} rad"
+        if timing.get("swing") in ("turned", "release moved"):
+            outcome.message += (
+                f"; swing correction {timing['swing_turn']:+.4f} rad, release moved "
+                f"{timing.get('release_shift', 0.0):+.3f} s"
+            )
 
     async def _pick(
         self, planner: MotionPlanner, pick, label: str, obstacle: Box | None
@@ -951,11 +974,16 @@ class ThrowSequence:
         moving: bool,
         obstacle: Box | None,
         along_path: bool = False,
+        decided: tuple[np.ndarray, np.ndarray] | None = None,
+        open_at: float | None = None,
     ):
         """The swing correction (``swing_correction``) of a throw at a moving target, as
         ``_run``'s ``before_end``: ``swing_look_ahead`` before the turn's window (throw_core
         SwingCorrection) the world model is asked, and the throw replaced by one whose pan turns
-        onto the target seen then. A stale or lost target, a turn of nothing or one the planner
+        onto the target seen then; with ``decided`` (the basket the decision aimed at, at the
+        kernel's start) the release moves too, to keep the decision's range, and the open
+        command stamped for ``open_at`` is sent again, moved as much (timing
+        ``release_shift``). A stale or lost target, a turn of nothing or one the planner
         refuses leave the throw as decided (timing ``swing``: what happened), and so does an aim
         that followed the basket's path (``along_path``: a to-and-fro basket's reversal, which a
         constant-velocity look would undo; results/refine/swing)."""
@@ -989,35 +1017,64 @@ class ThrowSequence:
                 self.timing["swing"] = f"not corrected: {failure.message}"
                 return
             track = next(o for o in world.objects if o.id == (goal.target_id or world.basket_id))
-            turn_to = self.swing.target_pan(
-                self.kernel, params.t_r, pan, target, track.velocity, world.stamp - kernel_start
+            now = self.robot.now()
+            # the range kept only when the decision's basket is known; the release not sooner
+            # than a command sent now reaches the robot (start_margin)
+            swing = self.swing if decided is not None else replace(self.swing, max_release_shift=0)
+            turn = swing.corrected(
+                self.ballistic,
+                params,
+                pan,
+                self.trained_latency,
+                decided or (target, track.velocity),
+                (target, track.velocity),
+                world.stamp - kernel_start,
+                now + self.param("start_margin") - kernel_start,
             )
-            self.timing["swing_turn"] = turn_to - pan
-            if abs(turn_to - pan) < MIN_SWING_TURN:
+            self.timing["swing_turn"] = turn.pan - pan
+            shift = turn.t_r - params.t_r
+            turning = abs(turn.pan - pan) >= MIN_SWING_TURN
+            if not turning and shift == 0.0:
                 self.timing["swing"] = "no turn: the target is where the decision aimed"
                 return
-            now = self.robot.now()
-            # joined from what the controller commands now (interpolate_from_desired_state): the
-            # throw as sent, so that the rest goes on without a step
-            q_now, qd_now = throw.sample(now - start)
-            try:
-                turned = planner.turned_throw(
-                    throw, pan, turn_to, window, now - start, q_now, qd_now, self.held, obstacle
-                )
-            except PlanError as exc:
-                self.timing["swing"] = f"refused ({exc.reason}): {exc}"
-                self.log("warning", f"swing correction refused ({exc.reason}): {exc}")
-                return
-            self.robot.send_trajectory(turned, start, replacing=True)
-            self.playing = turned
-            self.timing["swing"] = "turned"
+            if turning:
+                # joined from what the controller commands now (interpolate_from_desired_state):
+                # the throw as sent, so that the rest goes on without a step
+                q_now, qd_now = throw.sample(now - start)
+                try:
+                    turned = planner.turned_throw(
+                        throw, pan, turn.pan, turn.window, now - start, q_now, qd_now, self.held,
+                        obstacle,
+                    )  # fmt: skip
+                except PlanError as exc:
+                    self.timing["swing"] = f"refused ({exc.reason}): {exc}"
+                    self.log("warning", f"swing correction refused ({exc.reason}): {exc}")
+                    return
+                self.robot.send_trajectory(turned, start, replacing=True)
+                self.playing = turned
+            self.timing["swing"] = "turned" if turning else "release moved"
+            if shift != 0.0 and open_at is not None:
+                self._move_release(open_at, shift)
             self.log(
                 "info",
-                f"swing correction: pan turned {turn_to - pan:+.4f} rad onto the basket seen "
-                f"{kernel_start + window[1] - world.stamp:.3f} s before the release",
+                f"swing correction: pan turned {turn.pan - pan:+.4f} rad onto the basket seen "
+                f"{kernel_start + turn.window[1] - world.stamp:.3f} s before the release, the "
+                f"release moved {self.timing.get('release_shift', 0.0):+.3f} s",
             )
 
         return correct
+
+    def _move_release(self, open_at: float, shift: float) -> None:
+        """The open command stamped for ``open_at`` sent again for ``shift`` s later (it calls
+        the pending one off); refused, the first is sent again as it was (timing
+        ``release_shift`` says which went out)."""
+        try:
+            self._gripper(self.param("gripper_open"), at=open_at + shift)
+        except Failure as exc:
+            self.log("warning", f"the moved release was refused, it stays where it was: {exc}")
+            self._gripper(self.param("gripper_open"), at=open_at)
+            return
+        self.timing["release_shift"] = shift
 
     def _throw_trajectory(
         self,

@@ -227,8 +227,9 @@ def main(argv=None) -> int:
     parser.add_argument(
         "--swing-correction",
         action="store_true",
-        help="a moving basket looked at again during the swing, the pan turned onto it "
-        "(throw.yaml swing_correction; the executor's switch of that name)",
+        help="a moving basket looked at again during the swing, the pan turned onto it and "
+        "the release moved to keep the range (throw.yaml swing_correction; the executor's "
+        "switch of that name)",
     )
     args = parser.parse_args(argv)
     if args.episodes_per_object < 1:

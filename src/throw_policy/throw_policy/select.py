@@ -42,6 +42,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from throw_core.ballistic import BallisticRelease
 from throw_core.config import load_config
 from throw_core.state import OBJECT_AWARE_STATE_SIZE, OBJECT_FEATURE_NAMES, STATE_SIZE
 
@@ -186,15 +187,9 @@ class ThrowFeatures:
 
     def __init__(self, kernel, cfg: dict):
         self.kernel = kernel
-        self.latency = float(cfg["throw"]["gripper"]["open_latency"])
-        self.gravity = -float(cfg["scene"]["physics"]["gravity"])
-        self.target_height = float(cfg["throw"]["analytic"]["target_height"])
+        self.ballistic = BallisticRelease(kernel, cfg)  # the release and the flight (throw_core)
+        self.gravity = self.ballistic.gravity
         self.obstacle_half_height = float(cfg["scene"]["obstacle"]["size"][2]) / 2
-        # the hand at pan 0 over the shoulder's range, and its derivative
-        self.q = np.linspace(-math.pi - 0.2, 0.2, 4001)
-        tcp = np.array([kernel.tcp_position(kernel.joint_positions(0.0, q)) for q in self.q])
-        self.tcp = tcp
-        self.dtcp = np.gradient(tcp, self.q, axis=0)
 
     def _pan(self, goal, velocity, t_r):
         k = self.kernel
@@ -216,28 +211,14 @@ class ThrowFeatures:
         j_i, j_f = lerp(a[:, 0], k.j_i_range), lerp(a[:, 1], k.j_f_range)
         tau = np.maximum(lerp(a[:, 2], k.tau_range), k.min_tau(j_i, j_f))
         t_r = lerp(a[:, 3], k.release_fraction_range) * tau
-        t = t_r + self.latency
-        u = np.clip(t / tau, 0.0, 1.0)
-        q = j_i + (j_f - j_i) * (10 * u**3 - 15 * u**4 + 6 * u**5)
-        qd = (j_f - j_i) / tau * (30 * u**2 - 60 * u**3 + 30 * u**4)
-        pos0 = np.stack([np.interp(q, self.q, self.tcp[:, i]) for i in range(3)], 1)
-        vel0 = np.stack([np.interp(q, self.q, self.dtcp[:, i]) for i in range(3)], 1) * qd[:, None]
-        pan = self._pan(obs[5:7], obs[8:10], t_r)
-        c, s = np.cos(pan), np.sin(pan)
-
-        def turn(v):  # about z by the pan
-            return np.stack([c * v[:, 0] - s * v[:, 1], s * v[:, 0] + c * v[:, 1], v[:, 2]], 1)
-
-        return turn(pos0), turn(vel0), t
+        return self.ballistic.release(j_i, j_f, tau, t_r, self._pan(obs[5:7], obs[8:10], t_r))
 
     def features(self, obs, actions) -> np.ndarray:
         """The critic's inputs (n, SIZE) for one 24-D state and candidate actions (n, 4)."""
         obs = np.asarray(obs, dtype=float).reshape(-1)
         pos, vel, t = self.release(obs, actions)
         g = self.gravity
-        drop = np.maximum(pos[:, 2] - self.target_height, 0.0)
-        flight = (vel[:, 2] + np.sqrt(vel[:, 2] ** 2 + 2 * g * drop)) / g
-        land = pos[:, :2] + vel[:, :2] * flight[:, None]
+        land, flight = self.ballistic.flight(pos, vel)
         basket = obs[5:7] + obs[8:10] * (t + flight)[:, None]
         speed_h = np.linalg.norm(vel[:, :2], axis=1)
         ahead = vel[:, :2] / np.maximum(speed_h, 1e-6)[:, None]

@@ -382,23 +382,31 @@ def test_a_hand_basket_moves_in_the_throw_as_its_motion_says(cfg):
 
 def test_the_swing_correction_turns_the_pan_onto_the_basket_seen_late(cfg):
     """A hand basket's pan turns during the swing onto the basket as it is then, within the
-    bound; without the switch it does not turn. (The straight basket's prediction is exact in
-    the env: it has nothing to correct.)"""
+    bound, and the release moves to keep the range; without the switch neither. (The straight
+    basket's prediction is exact in the env: it has nothing to correct.)"""
     from throw_core.kernel import PAN, SwingCorrection
 
-    swing = SwingCorrection.from_config(cfg["throw"])
+    swing = SwingCorrection.from_config(cfg)
     action = np.array([0.0, 0.0, -0.5, 0.8], dtype=np.float32)  # a late release: a window
     env = ThrowEnv(task=2, objects="seen", cfg=cfg, basket_motion="hand", decision_lead=0.4,
                    swing_correction=True)  # fmt: skip
     plain = ThrowEnv(task=2, objects="seen", cfg=cfg, basket_motion="hand", decision_lead=0.4)
     try:
-        turns = []
+        turns, shifts = [], []
         for seed in range(6):
             env.reset(seed=seed)
             info = env.step(action)[4]
             pan_end = env.world.pb.getJointState(env.world.robot_id, env.world.arm_joints[PAN])
             assert pan_end[0] == pytest.approx(info["pan"] + info["swing_turn"], abs=0.01)
             turns.append(abs(info["swing_turn"]))
+            # the release moved with it, within the bound, and the fingers opened then
+            shift = info["release_shift"]
+            shifts.append(abs(shift))
+            assert abs(shift) <= swing.max_release_shift + 1e-12
+            latency = env.draws.get("open_latency", env.open_latency)
+            assert info["outcome"]["release_time"] == pytest.approx(
+                info["params"]["t_r"] + latency + shift, abs=1.5 * env.world.dt
+            )
             plain.reset(seed=seed)
             assert "swing_turn" not in plain.step(action)[4]
             pan_plain = plain.world.pb.getJointState(
@@ -406,6 +414,7 @@ def test_the_swing_correction_turns_the_pan_onto_the_basket_seen_late(cfg):
             )
             assert pan_plain[0] == pytest.approx(info["pan"], abs=0.01)
         assert max(turns) > 0.03 and max(turns) <= swing.max_turn + 1e-9
+        assert max(shifts) > 0.0
         env.reset(seed=0)
         env.moving = False  # a basket at rest: nothing to correct
         assert "swing_turn" not in env.step(action)[4]

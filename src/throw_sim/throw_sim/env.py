@@ -42,6 +42,7 @@ from throw_core.config import (
     select_object_mix,
 )
 from throw_core.envelope import Envelope
+from throw_core.ballistic import BallisticRelease
 from throw_core.kernel import SwingCorrection
 from throw_core.objects import object_extent
 from throw_core.state import (
@@ -170,7 +171,7 @@ class ThrowEnv(gym.Env):
         self.wait_settings = load_wait_settings(self.cfg) if wait else None
         # A moving basket looked at again during the swing (the executor's swing_correction):
         # here its true position and velocity then, as the decision's are.
-        self.swing = SwingCorrection.from_config(self.cfg["throw"]) if swing_correction else None
+        self.swing = SwingCorrection.from_config(self.cfg) if swing_correction else None
         self.moving = False
         self.aimed_along_path = False
         self.waited = 0.0
@@ -180,6 +181,7 @@ class ThrowEnv(gym.Env):
         self.render_mode = render_mode
         self.world = ThrowWorld(self.cfg)
         self.kernel = self.world.kernel
+        self.ballistic = BallisticRelease(self.kernel, self.cfg) if self.swing else None
         throw = self.cfg["throw"]
         self.open_latency = float(throw["gripper"]["open_latency"])
         self.rewards = throw["reward"]
@@ -376,7 +378,9 @@ class ThrowEnv(gym.Env):
         _, pan = self.kernel.aim_and_pan(goal, velocity, params.t_r)
         latency = self.draws.get("open_latency", self.open_latency)
         turn = self._swing_turn(params, pan, latency)
-        outcome = self.world.throw(params, pan, latency, after_step=turn)
+        outcome = self.world.throw(
+            params, pan, latency, after_step=turn, release=None if turn is None else turn.release
+        )
         if outcome.obstacle_contact:
             reward = float(self.rewards["obstacle_contact"])
         elif outcome.success:
@@ -397,10 +401,12 @@ class ThrowEnv(gym.Env):
         }
         if turn is not None:
             info["swing_turn"] = turn.turned
+            info["release_shift"] = turn.release_shift
         return obs, reward, True, False, info
 
     def _swing_turn(self, params, pan: float, latency: float):
-        """The after-step hook that turns the pan during the swing (``swing``), or None."""
+        """The after-step hook that turns the pan, and moves the release, during the swing
+        (``swing``), or None."""
         window = (
             None
             if self.swing is None or not self.moving or self.aimed_along_path
@@ -408,26 +414,35 @@ class ThrowEnv(gym.Env):
         )
         if window is None:
             return None
-        swing, kernel = self.swing, self.kernel
+        swing, ballistic, decided = self.swing, self.ballistic, self._aim
 
         class Turn:
-            target = None
+            turn = None  # the SwingTurn, once the window began
             turned = 0.0
+            release_shift = 0.0
+
+            def release(self) -> float:
+                """The release moment (s after the kernel's start): moved by the turn."""
+                return params.t_r + latency if self.turn is None else self.turn.window[1]
 
             def __call__(self, world):
                 if world.time < window[0]:
                     return
-                if self.target is None:  # the basket as it is when the turn begins
-                    self.target = swing.target_pan(
-                        kernel,
-                        params.t_r,
+                if self.turn is None:  # the basket as it is when the turn begins
+                    self.turn = swing.corrected(
+                        ballistic,
+                        params,
                         pan,
-                        world.basket_centre(world.time),
-                        world.basket_velocity(world.time),
+                        latency,
+                        decided,
+                        (world.basket_centre(world.time), world.basket_velocity(world.time)),
                         world.time,
+                        world.time + world.dt,
                     )
-                    self.turned = self.target - pan
-                q, qd = swing.pan_at(pan, self.target, window, world.time + world.dt)
+                    self.turned = self.turn.pan - pan
+                    self.release_shift = self.turn.t_r - params.t_r
+                t = world.time + world.dt
+                q, qd = swing.pan_at(pan, self.turn.pan, self.turn.window, t)
                 world.turn_pan(float(q), float(qd))
 
         return Turn()

@@ -573,11 +573,14 @@ class ThrowWorld:
         open_latency: float,
         record_every: int = 0,
         after_step=None,
+        release=None,
     ) -> Outcome:
         """Play the kernel from rest at j_i, open at t_r (+ latency) and judge where the object
         ends.
 
-        ``after_step(world)``, if given, is called after every physics step (cameras, logging)."""
+        ``after_step(world)``, if given, is called after every physics step (cameras, logging,
+        the swing correction); ``release()``, if given, is the moment (s after the kernel's
+        start) to open at instead, read at every step: the swing correction moves it."""
         times, positions, velocities = self.kernel.trajectory(params, pan, self.dt)
         if not self.kernel.within_limits(positions, velocities):
             raise ValueError(
@@ -600,7 +603,7 @@ class ThrowWorld:
             self._command_joint(SHOULDER, q, qd)
 
         watch = FlightWatch(self, record_every)
-        while self.time < release_at - 1e-9:
+        while self.time < (release_at if release is None else release()) - 1e-9:
             drive_arm()
             self._step()
             self._track_joint_speed()
