@@ -69,10 +69,11 @@ tracking:
   #        velocity, manoeuvring and stationary (the imm_ keys below)
   # The IMM tracks a basket that moves, stops, turns and changes speed (sim_node basket_motion hand,
   # config/basket_motion.yaml) better than the cv filter, and a straight one too; on a steady turn
-  # the two are level (`python -m throw_perception.bench_tracking`: the figures, and why). The cv
-  # filter stays the default until a full-stack run has measured the IMM (perception_node
-  # basket_filter:=imm selects it for the basket). The obstacle and the objects stand until the arm
-  # takes them: the cv filter.
+  # the two are level (`python -m throw_perception.bench_tracking`: the figures, and why). Through
+  # the full stack the IMM landed fewer hand-basket throws (53 against 61 of 100,
+  # results/stack_ur_task2_hand_range_imm), so the cv filter stays the default (perception_node
+  # basket_filter:=imm selects the IMM for the basket). The obstacle and the objects stand until
+  # the arm takes them: the cv filter.
   filter: {basket: cv, obstacle: cv, object: cv}
   process_accel_std: 0.5    # m/s^2 white-noise acceleration of the cv filter (assumed: a basket carried
                             # by hand turns and speeds up at this order); smaller lags a manoeuvre,

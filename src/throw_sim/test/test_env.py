@@ -421,3 +421,24 @@ def test_the_swing_correction_turns_the_pan_onto_the_basket_seen_late(cfg):
     finally:
         env.close()
         plain.close()
+
+
+def test_the_swing_corrections_look_can_be_a_trackers(cfg):
+    """``swing_look`` says what the correction sees: a look that shows the basket where the
+    decision predicted it turns nothing and moves no release."""
+
+    def as_decided(world, t):
+        goal, velocity = env._aim
+        return goal + velocity * t, velocity
+
+    action = np.array([0.0, 0.0, -0.5, 0.8], dtype=np.float32)
+    env = ThrowEnv(task=2, objects="seen", cfg=cfg, basket_motion="hand", decision_lead=0.4,
+                   swing_correction=True, swing_look=as_decided)  # fmt: skip
+    try:
+        for seed in range(3):
+            env.reset(seed=seed)
+            info = env.step(action)[4]
+            assert info["swing_turn"] == pytest.approx(0.0, abs=1e-9)
+            assert info["release_shift"] == 0.0
+    finally:
+        env.close()

@@ -148,6 +148,7 @@ class ThrowEnv(gym.Env):
         wait: bool = False,
         decision_lead: float = 0.0,
         swing_correction: bool = False,
+        swing_look=None,
     ):
         super().__init__()
         if task not in (1, 2, 3):
@@ -170,8 +171,11 @@ class ThrowEnv(gym.Env):
             raise ValueError(f"decision_lead must be >= 0 s, got {decision_lead!r}")
         self.wait_settings = load_wait_settings(self.cfg) if wait else None
         # A moving basket looked at again during the swing (the executor's swing_correction):
-        # here its true position and velocity then, as the decision's are.
+        # here its true position and velocity then, as the decision's are, unless
+        # ``swing_look(world, t)`` says what is seen at t (position, velocity: a tracker's
+        # what-if, results/refine/swing_tracked.py).
         self.swing = SwingCorrection.from_config(self.cfg) if swing_correction else None
+        self.swing_look = swing_look or (lambda w, t: (w.basket_centre(t), w.basket_velocity(t)))
         self.moving = False
         self.aimed_along_path = False
         self.waited = 0.0
@@ -414,7 +418,7 @@ class ThrowEnv(gym.Env):
         )
         if window is None:
             return None
-        swing, ballistic, decided = self.swing, self.ballistic, self._aim
+        swing, ballistic, decided, look = self.swing, self.ballistic, self._aim, self.swing_look
 
         class Turn:
             turn = None  # the SwingTurn, once the window began
@@ -435,7 +439,7 @@ class ThrowEnv(gym.Env):
                         pan,
                         latency,
                         decided,
-                        (world.basket_centre(world.time), world.basket_velocity(world.time)),
+                        look(world, world.time),
                         world.time,
                         world.time + world.dt,
                     )

@@ -1,0 +1,118 @@
+"""How much of the swing correction's gain does perception's basket tracker keep? (issue 13)
+
+A what-if in the training env. The swing correction (``ThrowEnv(swing_correction=True)``: the
+pan turned and the release moved, throw.yaml ``swing_correction``) sees the basket at its look
+through perception's tracker instead of as it truly is. Detections of the true basket centre
+come at ``--fps`` with ``--noise`` m of Gaussian noise per axis, from ``--history`` s before the
+look. perception's WorldModel folds them in (perception.yaml ``tracking``, its basket filter
+``--filter``). The newest frame is ``--age`` s old at the look, and the track is predicted to
+the look. ``--filter truth`` is the env's own look. The decision is the env's as always. Task 2,
+unseen objects, evaluate's throws (20 per object, the same seeds).
+
+    python results/refine/swing_tracked.py --filter {truth,cv,imm} [--wait] \
+        [--randomization full_stack_calibrated] --json OUT.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import json
+
+import numpy as np
+from tqdm import tqdm
+
+from throw_core.config import load_config, select_objects
+from throw_perception.bench_tracking import detection
+from throw_perception.config import load_perception_config
+from throw_perception.tracking import WorldModel
+from throw_policy.agents import load_controller
+from throw_policy.evaluate import OBJECT_SEED_STRIDE
+from throw_sim.env import ThrowEnv
+
+
+def tracked_look(tracking: dict, kind: str, fps: float, noise: float, age: float, history: float):
+    """A ``swing_look(world, t)`` that sees the basket through a fresh WorldModel."""
+    settings = copy.deepcopy(tracking)
+    settings["filter"] = dict(settings["filter"], basket=kind)
+    std = float(settings["measurement_std"]["basket"])
+    rng = np.random.default_rng(0)  # one stream over the run: the same throws, the same noise
+
+    def look(world, t: float):
+        model = WorldModel(settings)
+        for stamp in np.arange(t - history, t - age + 1e-9, 1.0 / fps):
+            seen = world.basket_centre(float(stamp)) + rng.normal(0.0, noise, 3)
+            model.update([detection(seen, std=std)], float(stamp))
+        track = model.basket(t)
+        if track is None:  # lost: the truth would be a lie, so the decision's aim stands
+            return world.basket_centre(t), world.basket_velocity(t)
+        velocity = np.array([track.velocity[0], track.velocity[1], 0.0])
+        return np.asarray(track.position, dtype=float), velocity
+
+    return look
+
+
+def main(argv=None) -> int:
+    """Run, print and write the JSON."""
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--filter", choices=("truth", "cv", "imm"), required=True)
+    parser.add_argument("--algo", default="sac_motion")
+    parser.add_argument("--per-object", type=int, default=20)
+    parser.add_argument("--lead", type=float, default=0.4)
+    parser.add_argument("--basket-motion", default="hand")
+    parser.add_argument("--wait", action="store_true", help="the decision waits (basket_wait)")
+    parser.add_argument("--randomization", help="a config/randomization.yaml profile")
+    parser.add_argument("--fps", type=float, default=30.0)
+    parser.add_argument("--noise", type=float, default=0.003, help="m per axis")
+    parser.add_argument(
+        "--age", type=float, default=0.04, help="s, the newest frame's at the look"
+    )
+    parser.add_argument("--history", type=float, default=4.0, help="s of frames before the look")
+    parser.add_argument("--json", required=True)
+    args = parser.parse_args(argv)
+    cfg = load_config()
+    chosen = select_objects(cfg["objects"], "unseen")
+    look = None
+    if args.filter != "truth":
+        tracking = load_perception_config()["tracking"]
+        look = tracked_look(tracking, args.filter, args.fps, args.noise, args.age, args.history)
+    env = ThrowEnv(
+        task=2,
+        objects=chosen,
+        cfg=cfg,
+        basket_motion=args.basket_motion,
+        wait=args.wait,
+        decision_lead=args.lead,
+        swing_correction=True,
+        swing_look=look,
+        randomization=args.randomization,
+    )
+    policy = load_controller(args.algo, cfg, env.kernel, None, 2)
+    rows = []
+    for index, name in enumerate(tqdm(sorted(chosen), desc="objects")):
+        env.use_objects({name: chosen[name]})
+        for k in range(args.per_object):
+            seed = index * OBJECT_SEED_STRIDE + k
+            obs, _ = env.reset(seed=seed)
+            info = env.step(policy.act(obs))[4]
+            rows.append(
+                {
+                    "seed": seed,
+                    "object": name,
+                    "success": bool(info["is_success"]),
+                    "category": info["outcome"]["category"],
+                    "turn": float(info.get("swing_turn", 0.0)),
+                    "release_shift": float(info.get("release_shift", 0.0)),
+                }
+            )
+    env.close()
+    landed = float(np.mean([r["success"] for r in rows]))
+    result = {"args": vars(args), "landed": landed, "throws": len(rows), "rows": rows}
+    with open(args.json, "w") as f:
+        json.dump(result, f)
+    print(json.dumps({"landed": landed, "throws": len(rows)}))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
