@@ -116,12 +116,18 @@ def main(argv=None) -> int:
                 }
             )
     env.close()
+    write_rows(args, rows)
+    return 0
+
+
+def write_rows(args, rows: list[dict]) -> None:
+    """Write the run (its arguments, the share landed, each throw) to ``args.json`` and print
+    the share landed."""
     landed = float(np.mean([r["success"] for r in rows]))
     result = {"args": vars(args), "landed": landed, "throws": len(rows), "rows": rows}
     with open(args.json, "w") as f:
         json.dump(result, f)
     print(json.dumps({"landed": landed, "throws": len(rows)}))
-    return 0
 
 
 if __name__ == "__main__":

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import copy
-import json
 
 import numpy as np
 from tqdm import tqdm
@@ -29,6 +28,8 @@ from throw_perception.tracking import WorldModel
 from throw_policy.agents import load_controller
 from throw_policy.evaluate import OBJECT_SEED_STRIDE
 from throw_sim.env import ThrowEnv
+
+from swing import write_rows  # results/refine/swing.py, beside this script
 
 
 def tracked_look(tracking: dict, kind: str, fps: float, noise: float, age: float, history: float):
@@ -106,11 +107,7 @@ def main(argv=None) -> int:
                 }
             )
     env.close()
-    landed = float(np.mean([r["success"] for r in rows]))
-    result = {"args": vars(args), "landed": landed, "throws": len(rows), "rows": rows}
-    with open(args.json, "w") as f:
-        json.dump(result, f)
-    print(json.dumps({"landed": landed, "throws": len(rows)}))
+    write_rows(args, rows)
     return 0
 
 

@@ -49,19 +49,19 @@ def test_the_flight_is_a_projectile_down_to_the_target_height(ballistic):
 def test_the_along_error_is_the_landing_beyond_the_basket_where_it_will_be(kernel, ballistic):
     params = kernel.params_from_action([0.0, 0.0, 0.0, 0.5])
     pan = 0.2
-    shape = (params.j_i, params.j_f, params.tau, params.t_r, pan)
-    position, velocity, t = ballistic.release(*shape)
+    release = ballistic.release(params.j_i, params.j_f, params.tau, params.t_r, pan)
+    position, velocity, t = release
     land, flight = ballistic.flight(position, velocity)
     heading = velocity[0, :2] / np.linalg.norm(velocity[0, :2])
-    assert ballistic.along_error(*shape, land[0], np.zeros(2))[0] == pytest.approx(0.0, abs=1e-9)
+    assert ballistic.along_error(release, land[0], np.zeros(2))[0] == pytest.approx(0.0, abs=1e-9)
     farther = land[0] + 0.1 * heading
-    assert ballistic.along_error(*shape, farther, np.zeros(2))[0] == pytest.approx(-0.1)
+    assert ballistic.along_error(release, farther, np.zeros(2))[0] == pytest.approx(-0.1)
     side = land[0] + 0.1 * np.array([-heading[1], heading[0]])  # beside it: no along error
-    assert ballistic.along_error(*shape, side, np.zeros(2))[0] == pytest.approx(0.0, abs=1e-9)
+    assert ballistic.along_error(release, side, np.zeros(2))[0] == pytest.approx(0.0, abs=1e-9)
     # a basket moving along the throw is met where it is at the landing
     v = 0.3 * heading
     back = land[0] - v * (t[0] + flight[0])
-    assert ballistic.along_error(*shape, back, v)[0] == pytest.approx(0.0, abs=1e-9)
+    assert ballistic.along_error(release, back, v)[0] == pytest.approx(0.0, abs=1e-9)
 
 
 def range_case(kernel, ballistic, swing, along):
@@ -95,10 +95,14 @@ def test_the_release_moves_to_keep_the_decisions_range_to_the_basket_seen(kernel
     # bound, so that the landing lies where the decision's did from its basket
     params, pan, latency, decided, seen, seen_at, turn = range_case(kernel, ballistic, swing, 0.08)
     shape = (params.j_i, params.j_f, params.tau)
-    intended = ballistic.along_error(*shape, params.t_r, pan, *decided, latency)[0]
+
+    def along(t_r, pan_, basket):
+        return ballistic.along_error(ballistic.release(*shape, t_r, pan_, latency), *basket)[0]
+
+    intended = along(params.t_r, pan, decided)
     at_start = (seen[0] - seen[1] * seen_at, seen[1])
-    kept = ballistic.along_error(*shape, params.t_r, turn.pan, *at_start, latency)[0]
-    moved = ballistic.along_error(*shape, turn.t_r, turn.pan, *at_start, latency)[0]
+    kept = along(params.t_r, turn.pan, at_start)
+    moved = along(turn.t_r, turn.pan, at_start)
     assert kept == pytest.approx(intended - 0.08, abs=0.01)  # unmoved it would land 8 cm short
     assert abs(moved - intended) < 0.01
     assert 0.0 < abs(turn.t_r - params.t_r) <= swing.max_release_shift + 1e-12

@@ -73,19 +73,15 @@ class BallisticRelease:
 
     def along_error(
         self,
-        j_i: npt.ArrayLike,
-        j_f: npt.ArrayLike,
-        tau: npt.ArrayLike,
-        t_r: npt.ArrayLike,
-        pan: npt.ArrayLike,
+        release: tuple[np.ndarray, np.ndarray, np.ndarray],
         basket: npt.ArrayLike,
         velocity: npt.ArrayLike,
-        latency: float | None = None,
     ) -> np.ndarray:
-        """How far (m, n,) each throw lands beyond the basket along its horizontal heading: the
-        basket at ``basket`` (x, y) at the kernel's start moving at ``velocity`` (x, y),
+        """How far (m, n,) each throw lands beyond the basket along its horizontal heading, for
+        throws released as ``release`` says (``release()``'s positions, velocities, moments):
+        the basket at ``basket`` (x, y) at the kernel's start moving at ``velocity`` (x, y),
         where it is when the throw comes down."""
-        position, v, t = self.release(j_i, j_f, tau, t_r, pan, latency)
+        position, v, t = release
         land, flight = self.flight(position, v)
         at = (
             np.asarray(basket, dtype=float)[:2]

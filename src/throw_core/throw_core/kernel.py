@@ -357,12 +357,12 @@ class SwingCorrection:
             pans.append(target)
         if len(t_rs) > 1:
             shape = (params.j_i, params.j_f, params.tau)
-            intended = ballistic.along_error(
-                *shape, params.t_r, pan, decided[0], decided[1], latency
-            )[0]
+            decision = ballistic.release(*shape, params.t_r, pan, latency)
+            intended = ballistic.along_error(decision, decided[0], decided[1])[0]
             velocity = np.asarray(seen[1], dtype=float)
             at_start = np.asarray(seen[0], dtype=float) - velocity * seen_at
-            along = ballistic.along_error(*shape, t_rs, pans, at_start, velocity, latency)
+            candidates = ballistic.release(*shape, t_rs, pans, latency)
+            along = ballistic.along_error(candidates, at_start, velocity)
             best = int(np.argmin(np.abs(along - intended)))
         else:
             best = 0
