@@ -1282,6 +1282,8 @@ def test_no_swing_correction_for_a_basket_where_the_decision_aimed_or_when_switc
         robot, outcome, seq = swinging_throw(velocity, along_path, **params)
         assert outcome.success, outcome.message
         assert "swing correction" not in robot.sent() and seq.timing["swing"].startswith(why)
+        # the result says why a moving basket's throw was left alone
+        assert ("no swing correction (" + why in outcome.message) == (why != "off")
 
 
 def test_a_basket_lost_when_the_turn_is_due_leaves_the_throw_as_decided():

@@ -660,11 +660,14 @@ class ThrowSequence:
             f"{sent - kernel_start:.3f} s into it (t_r {outcome.t_r:.3f} s), cycle "
             f"{timing['home'] - timing['accepted']:.2f} s"
         )
-        if timing.get("swing") in ("turned", "release moved"):
+        swing = timing.get("swing", "off")
+        if swing in ("turned", "release moved"):
             outcome.message += (
                 f"; swing correction {timing['swing_turn']:+.4f} rad, release moved "
                 f"{timing.get('release_shift', 0.0):+.3f} s"
             )
+        elif swing != "off":  # a moving basket the correction left alone: why, for the record
+            outcome.message += f"; no swing correction ({swing})"
 
     async def _pick(
         self, planner: MotionPlanner, pick, label: str, obstacle: Box | None
