@@ -22,6 +22,25 @@ from .kernel import ThrowKernel
 TABLE_SAMPLES = 4001
 
 
+# the hand tables made so far, by arm geometry (DH table, posture, TCP offset)
+_HAND_TABLES: dict[tuple, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+
+
+def _hand_table(kernel: ThrowKernel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The hand at pan 0 over the shoulder's range (angles, positions, their derivative by the
+    angle) of ``kernel``'s arm: 4001 forward kinematics take ~0.25 s, so every sequence, env and
+    featurizer of a process with the same geometry shares one (read-only) table."""
+    key = (kernel.dh, tuple(float(v) for v in kernel.posture), float(kernel.tcp_offset))
+    if key not in _HAND_TABLES:
+        q = np.linspace(-math.pi - 0.2, 0.2, TABLE_SAMPLES)
+        tcp = np.array([kernel.tcp_position(kernel.joint_positions(0.0, v)) for v in q])
+        dtcp = np.gradient(tcp, q, axis=0)
+        for array in (q, tcp, dtcp):
+            array.flags.writeable = False
+        _HAND_TABLES[key] = (q, tcp, dtcp)
+    return _HAND_TABLES[key]
+
+
 class BallisticRelease:
     """The kernel's release and the ballistic landing for one robot and throw config."""
 
@@ -31,9 +50,7 @@ class BallisticRelease:
         self.gravity = -float(cfg["scene"]["physics"]["gravity"])  # m/s^2, > 0
         self.target_height = float(cfg["throw"]["analytic"]["target_height"])
         # the hand at pan 0 over the shoulder's range, and its derivative by the shoulder angle
-        self.q = np.linspace(-math.pi - 0.2, 0.2, TABLE_SAMPLES)
-        self.tcp = np.array([kernel.tcp_position(kernel.joint_positions(0.0, q)) for q in self.q])
-        self.dtcp = np.gradient(self.tcp, self.q, axis=0)
+        self.q, self.tcp, self.dtcp = _hand_table(kernel)
 
     def release(
         self,
