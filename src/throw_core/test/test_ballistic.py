@@ -111,6 +111,9 @@ def test_the_release_moves_to_keep_the_decisions_range_to_the_basket_seen(kernel
     # far beyond what the bound can reach: the bound
     _, _, _, _, _, _, far = range_case(kernel, ballistic, swing, 1.0)
     assert abs(far.t_r - params.t_r) == pytest.approx(swing.max_release_shift)
+    # without the decision's basket the range is not known: the release stays
+    unknown = swing.corrected(ballistic, params, pan, latency, None, seen, seen_at, seen_at)
+    assert unknown.t_r == params.t_r and unknown.pan == pytest.approx(turn.pan, abs=0.02)
     # without a shift allowed, the pan alone turns
     pan_only = SwingCorrection(swing.before_release, swing.max_turn)
     _, _, _, _, _, _, alone = range_case(kernel, ballistic, pan_only, 0.08)

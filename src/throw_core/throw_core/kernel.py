@@ -322,22 +322,23 @@ class SwingCorrection:
         params: KernelParams,
         pan: float,
         latency: float,
-        decided: tuple[npt.ArrayLike, npt.ArrayLike],
+        decided: tuple[npt.ArrayLike, npt.ArrayLike] | None,
         seen: tuple[npt.ArrayLike, npt.ArrayLike],
         seen_at: float,
         earliest: float,
     ) -> SwingTurn | None:
         """The correction of the throw ``params`` decided with ``pan`` at the basket ``decided``
-        (position, velocity at the kernel's start: the state's goal), the basket ``seen``
-        (position, velocity) ``seen_at`` s after the kernel's start; the release is t_r +
-        ``latency``, and not sooner than ``earliest`` (s after the kernel's start). None when
-        the window would begin before the kernel does."""
+        (position, velocity at the kernel's start: the state's goal; None: not known, so the
+        release stays), the basket ``seen`` (position, velocity) ``seen_at`` s after the
+        kernel's start; the release is t_r + ``latency``, and not sooner than ``earliest`` (s
+        after the kernel's start). None when the window would begin before the kernel does."""
         kernel = ballistic.kernel
         window = self.window(params.t_r + latency)
         if window is None:
             return None
         start = window[0]
-        steps = int(round(self.max_release_shift / RELEASE_SHIFT_STEP))
+        shift = 0.0 if decided is None else self.max_release_shift
+        steps = int(round(shift / RELEASE_SHIFT_STEP))
         shifts = RELEASE_SHIFT_STEP * np.arange(-steps, steps + 1)
         shifts = shifts[np.argsort(np.abs(shifts), kind="stable")]  # ties: the smaller shift
         low, high = kernel.release_fraction_range * params.tau

@@ -38,7 +38,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Any, Awaitable, Callable, Protocol
 
 import numpy as np
@@ -1023,13 +1023,12 @@ class ThrowSequence:
             now = self.robot.now()
             # the range kept only when the decision's basket is known; the release not sooner
             # than a command sent now reaches the robot (start_margin)
-            swing = self.swing if decided is not None else replace(self.swing, max_release_shift=0)
-            turn = swing.corrected(
+            turn = self.swing.corrected(
                 self.ballistic,
                 params,
                 pan,
                 self.trained_latency,
-                decided or (target, track.velocity),
+                decided,
                 (target, track.velocity),
                 world.stamp - kernel_start,
                 now + self.param("start_margin") - kernel_start,
