@@ -422,8 +422,16 @@ class ThrowEnv(gym.Env):
 
         class Turn:
             turn = None  # the SwingTurn, once the window began
-            turned = 0.0
-            release_shift = 0.0
+
+            @property
+            def turned(self) -> float:
+                """rad the pan turned (0 before the window)."""
+                return 0.0 if self.turn is None else self.turn.pan - pan
+
+            @property
+            def release_shift(self) -> float:
+                """s the release moved (0 before the window)."""
+                return 0.0 if self.turn is None else self.turn.t_r - params.t_r
 
             def release(self) -> float:
                 """The release moment (s after the kernel's start): moved by the turn."""
@@ -443,8 +451,6 @@ class ThrowEnv(gym.Env):
                         world.time,
                         world.time + world.dt,
                     )
-                    self.turned = self.turn.pan - pan
-                    self.release_shift = self.turn.t_r - params.t_r
                 t = world.time + world.dt
                 q, qd = swing.pan_at(pan, self.turn.pan, self.turn.window, t)
                 world.turn_pan(float(q), float(qd))
