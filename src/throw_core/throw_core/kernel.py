@@ -135,11 +135,15 @@ class ThrowKernel:
         tau = max(tau, tau_min)
         return KernelParams(j_i, j_f, tau, fraction * tau, lengthened)
 
+    def action_from_j_i(self, j_i: float) -> float:
+        """The first action entry of a shoulder start ``j_i`` (clipped to the action box)."""
+        return self._unlerp(j_i, self.j_i_range)
+
     def action_from_params(self, j_i: float, j_f: float, tau: float, t_r: float) -> np.ndarray:
         """Inverse of params_from_action (clipped to the action box)."""
         return np.array(
             [
-                self._unlerp(j_i, self.j_i_range),
+                self.action_from_j_i(j_i),
                 self._unlerp(j_f, self.j_f_range),
                 self._unlerp(tau, self.tau_range),
                 self._unlerp(t_r / tau, self.release_fraction_range),

@@ -355,6 +355,29 @@ def test_the_shortest_wind_up_is_planned_and_anything_shorter_refused(action):
         assert 0.9 < shortest < 0.99
 
 
+@pytest.mark.parametrize("joint, duration", [(1, 0.25), (1, 0.6), (0, 0.25), (1, 1.2)])
+def test_the_wind_up_reach_is_the_widest_move_windup_accepts_in_that_time(joint, duration):
+    """windup_reach against windup's own rules: the reach in ``duration`` is accepted, 2 % more
+    refused (too fast); a short wind-up's reach is the triangle's a T^2 / 4 under the joint's
+    acceleration limit, a long one's is bounded by the speed; no time, no reach."""
+    ready = PLANNER.ready_pose((1.2, 0.0))
+    reach = PLANNER.windup_reach(ready, joint, duration)
+    assert reach > 0
+    q_to = ready.copy()
+    q_to[joint] += reach
+    PLANNER.windup(ready, q_to, duration)
+    q_to[joint] = ready[joint] + 1.02 * reach
+    with pytest.raises(PlanError) as caught:
+        PLANNER.windup(ready, q_to, duration)
+    assert caught.value.reason == "too_fast"
+    accel = PLANNER.acceleration_limit[joint]
+    speed = PLANNER.settings.windup_speed_fraction * PLANNER.velocity_limit[joint]
+    assert reach <= min(accel * duration**2 / 4, speed * duration) * (1 + 1e-6)
+    if duration == 0.25:
+        assert reach == pytest.approx(accel * duration**2 / 4, rel=0.03)
+    assert PLANNER.windup_reach(ready, joint, PLANNER.dt) == 0.0
+
+
 def test_bad_grasps_and_parameters_are_refused():
     obj = object_on_table("apple", PICK["centre"])
     obj.grasp_orientation = np.array([0.0, 0.0, 0.0, 1.0])  # tool z up

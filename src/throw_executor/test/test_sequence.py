@@ -119,11 +119,13 @@ class FakeRobot:
         self.decision_time = 0.02  # sim s the policy takes to answer
         self.plan_requests: list[float] = []
         self.plan_leads: list[float] = []  # each request's lead_time (0: the whole lead)
+        self.plan_starts: list = []  # each request's start (shoulder, reach), None: any
         self.plan_measured: list[ObjectMeasurement] = []  # what each plan request carried
         self.recording: WrenchRecord | None = None
         self.events: list = []  # (condition(robot), action(robot)), each run once
         self.broken = None  # raise this from send_trajectory (a bug's stand-in)
         self.arrival_error = np.zeros(6)  # rad: where the arm stands after a move, off its end
+        self.result_lag = 0.0  # s after a trajectory's end before its result says it finished
 
     # --- sequence.Robot -----------------------------------------------------------------------
     def now(self) -> float:
@@ -151,7 +153,8 @@ class FakeRobot:
         return None if not self.gripper else self.gripper[-1][2] or self.gripper[-1][0]
 
     def trajectory_finished(self) -> bool:
-        return True
+        # the controller's result comes result_lag after the newest trajectory's planned end
+        return self.motion is None or self.t >= self.motion[0] + self.result_lag
 
     def trajectory_failure(self):
         return None
@@ -181,9 +184,12 @@ class FakeRobot:
         self.world.stamp = self.t - self.world_age
         return self.world
 
-    async def plan_throw(self, object_id, target_id, measured, wall_timeout, lead_time=0.0):
+    async def plan_throw(
+        self, object_id, target_id, measured, wall_timeout, lead_time=0.0, start=None
+    ):
         self.plan_requests.append(self.t)
         self.plan_leads.append(lead_time)
+        self.plan_starts.append(start)
         self.plan_measured.append(copy.deepcopy(measured))
         for _ in range(round(self.decision_time / DT)):
             self.step()
@@ -1101,6 +1107,39 @@ def test_a_moving_basket_is_decided_again_at_the_throws_start_with_the_short_lea
     )
     throw = robot.trajectories[-2][2]
     assert throw.positions[0] == pytest.approx(pose, abs=DEFAULTS["position_tolerance"])
+    assert seq.timing["refine_attempts"] == 1
+
+
+def test_the_refined_correction_is_planned_from_the_moves_end_as_it_comes():
+    """The second request says where the arm will be (the first answer's j_i) and how far the
+    correction's wind-up reaches in refine_lead - refine_ask_ahead - start_margin; the throw is
+    planned from the move's end posture and stamped start_margin after the move's planned end,
+    not after the controller's result (here 0.1 s late), so the wind-up gets that whole time."""
+    from throw_executor.planning import MotionPlanner, settings_from
+
+    robot = FakeRobot()
+    robot.result_lag = 0.1
+    first = decision()
+    second = decision(j_i=first.j_i + math.radians(4.0), pan=first.pan + math.radians(1.0))
+    robot.decisions = [first, second]
+    outcome, seq, _ = run(robot, refine_lead=REFINE)
+    assert outcome.success, outcome.message
+    (sent, _, to_start), (_, stamp, throw) = robot.trajectories[-3:-1]
+    assert (to_start.name, throw.name) == ("to_throw_start", "wind-up+kernel")
+    ahead, margin = DEFAULTS["refine_ask_ahead"], DEFAULTS["start_margin"]
+    end = sent + to_start.duration
+    assert stamp == pytest.approx(end + margin, abs=DT + 1e-9)
+    assert throw.kernel_start == pytest.approx(REFINE - ahead - margin, abs=DT + 1e-9)
+    planner = MotionPlanner(CFG, settings_from(DEFAULTS.__getitem__))
+    # the wind-up from the move's end posture to the second answer's start
+    params = KernelParams(second.j_i, second.j_f, second.tau, second.t_r)
+    wind = planner.windup(
+        to_start.end, KERNEL.sample(params, second.pan, 0.0)[0], throw.kernel_start
+    )
+    assert throw.positions[: len(wind.positions)] == pytest.approx(wind.positions)
+    reach = planner.windup_reach(to_start.end, 1, REFINE - ahead - margin)
+    assert robot.plan_starts == [None, (pytest.approx(first.j_i), pytest.approx(reach))]
+    assert reach > math.radians(4.0)  # the correction asked fits, and was thrown
     assert seq.timing["refine_attempts"] == 1
 
 

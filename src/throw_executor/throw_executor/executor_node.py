@@ -578,11 +578,15 @@ class ExecutorNode(Node):
         measured: ObjectMeasurement,
         wall_timeout: float,
         lead_time: float = 0.0,
+        start: tuple[float, float] | None = None,
     ) -> Decision:
         """/plan_throw with the held object as measured, as a sequence.Decision; ``lead_time``:
-        s from the request to the kernel's start (0: the policy's default, the whole lead)."""
+        s from the request to the kernel's start (0: the policy's default, the whole lead);
+        ``start``: a refining decision's (start_shoulder, start_reach), None: any start."""
         request = plan_request(object_id, target_id, measured)
         request.lead_time = float(lead_time)
+        if start is not None:
+            request.start_shoulder, request.start_reach = (float(v) for v in start)
         plan = await self._call(self.plan_client, request, "/plan_throw", wall_timeout)
         return Decision(
             bool(plan.success),

@@ -981,6 +981,32 @@ class MotionPlanner:
             low, high = (low, middle) if fits(middle) else (middle, high)
         return max(high * (1 + SHORTEST_WINDUP_MARGIN), 2 * self.dt)
 
+    def windup_reach(self, q_from, joint: int, duration: float) -> float:
+        """How far (rad) ``joint`` alone may move from ``q_from`` in a wind-up of ``duration``
+        s that ``windup`` accepts (its speed share, ramp and acceleration rules): what a
+        refining decision's correction can absorb (PlanThrow start_reach). 0 when ``duration``
+        leaves no wind-up at all."""
+        if not math.isfinite(duration) or duration <= 2 * self.dt:
+            return 0.0
+        q_from = np.asarray(q_from, dtype=float)
+
+        def fits(delta: float) -> bool:
+            q_to = q_from.copy()
+            q_to[joint] += delta
+            try:
+                self.windup(q_from, q_to, duration)
+            except PlanError:
+                return False
+            return True
+
+        # within the allowed speed over the whole duration: no wider move fits
+        low, high = 0.0, float(self.settings.windup_speed_fraction * self.velocity_limit[joint])
+        high *= duration
+        for _ in range(30):  # bisection: fits() is monotone in the distance
+            middle = 0.5 * (low + high)
+            low, high = (middle, high) if fits(middle) else (low, middle)
+        return low
+
     def windup(self, q_from, q_to, duration: float) -> Trajectory:
         """The wind-up in exactly ``duration`` seconds: a trapezoid of speed whose ramps are as
         long as ``windup_speed_fraction`` of the speed limit allows (the gentlest acceleration that

@@ -44,7 +44,7 @@ from typing import Any, Awaitable, Callable, Protocol
 import numpy as np
 
 from throw_core.ballistic import BallisticRelease
-from throw_core.kernel import KernelParams, SwingCorrection, ThrowKernel
+from throw_core.kernel import SHOULDER, KernelParams, SwingCorrection, ThrowKernel
 from throw_core.reasons import CONSECUTIVE_WAITS, NONE, RETRIED_BY, Failure, check
 from throw_core.state import STATE_SIZE, state_goal
 
@@ -304,9 +304,12 @@ class Robot(Protocol):
         measured: ObjectMeasurement,
         wall_timeout: float,
         lead_time: float = 0.0,
+        start: tuple[float, float] | None = None,
     ) -> Awaitable[Decision]:
         """The policy's decision for the held object as ``measured``, the kernel to start
-        ``lead_time`` s after the request (0: the policy's default, the whole lead); raises
+        ``lead_time`` s after the request (0: the policy's default, the whole lead); ``start``:
+        (j_i the arm will be at, how far from it the wind-up reaches) of a refining decision,
+        PlanThrow start_shoulder and start_reach (None: any start); raises
         Failure('service_unavailable') without an answer."""
 
 
@@ -859,13 +862,21 @@ class ThrowSequence:
     ):
         """The throw of a refining decision: the arm moves to the kernel's start posture of the
         latest decision (pan, j_i), the policy is asked again ``refine_ask_ahead`` before it
-        arrives with ``lead``, and the throw is its correction move (the wind-up) and kernel.
-        A correction too wide for the lead moves the arm to that decision's start and asks
-        again, ``refine_attempts`` in all; after the last, the throw is decided once more with
-        the whole lead, from where the arm is (as without refining). Returns (plan, (request,
-        answer, wall s), (throw, its start, kernel start), the lead it was decided with)."""
+        arrives with ``lead``, and the throw is its correction move (the wind-up) and kernel,
+        planned from that posture as the move's planned end comes (not after the controller's
+        result and the settling: ~0.08 s of the short lead's wind-up). The request says where
+        the arm will be and how far a correction of the lead reaches (``_decide``'s ``start``),
+        so that a policy choosing among candidate throws keeps to the ones that fit. A
+        correction too wide for the lead waits for the arrival, moves the arm to that decision's
+        start and asks again, ``refine_attempts`` in all; after the last, the throw is decided
+        once more with the whole lead, from where the arm is (as without refining). Returns
+        (plan, (request, answer, wall s), (throw, its start, kernel start), the lead it was
+        decided with)."""
         ahead = float(self.param("refine_ask_ahead"))
         attempts = int(self.param("refine_attempts"))
+        # the correction's wind-up when the answer comes before the move ends: from the end,
+        # start_margin later, to the kernel's start lead after the request
+        windup = lead - ahead - float(self.param("start_margin"))
         self.timing["refine_fell_back"] = False
         for attempt in range(attempts):
             self._checked(planner.check_params, "the throw", plan.params, plan.pan)
@@ -880,16 +891,16 @@ class ThrowSequence:
                 held=self.held,
                 obstacle=obstacle,
             )
-
-            async def decide(end: float):
-                if not await self._moving_until(end - ahead):
-                    return None
-                return await self._decide(goal, lead)
-
+            start = (plan.params.j_i, planner.windup_reach(pose, SHOULDER, windup))
+            end = self._send(traj)
+            if not await self._moving_until(end - ahead):
+                await self._arrive(traj, end)  # raises the controller's failure
             # this answer's start: the next move goes there when its correction does not fit
-            plan, t_request, t_answer, wall = await self._run(traj, before_end=decide)
+            plan, t_request, t_answer, wall = await self._decide(goal, lead, start)
+            if not await self._moving_until(end):
+                await self._arrive(traj, end)
             try:
-                planned = self._throw_of(planner, plan, t_request, lead, obstacle)
+                planned = self._throw_of(planner, plan, t_request, lead, obstacle, q_from=traj.end)
             except PlanError as exc:
                 # too_fast, or a correction wind-up whose curve passes a joint's speed limit
                 # (limits): the correction does not fit the short lead. The next attempt checks
@@ -899,6 +910,7 @@ class ThrowSequence:
                     raise Failure(exc.reason, f"throw refused ({exc.reason}): {exc}") from None
                 if attempt < attempts - 1:
                     self.log("info", f"the refined decision's correction: {exc}; moving there")
+                await self._arrive(traj, end)
                 continue
             self.timing["refine_attempts"] = attempt + 1
             return plan, (t_request, t_answer, wall), planned, lead
@@ -919,15 +931,23 @@ class ThrowSequence:
         lead: float,
         obstacle,
         slack: float | None = None,
+        q_from=None,
     ):
-        """An answer's throw from where the arm is (``_throw_trajectory``: the kernel ``lead`` s
-        after the request, or up to ``slack``, by default the answer's start_slack, sooner,
-        within that lead), as (throw, its start, kernel start); raises PlanError."""
+        """An answer's throw from where the arm is, or ``q_from`` (``_throw_trajectory``: the
+        kernel ``lead`` s after the request, or up to ``slack``, by default the answer's
+        start_slack, sooner, within that lead), as (throw, its start, kernel start); raises
+        PlanError."""
         if slack is None:
             # a slack that is not a number, or beyond the lead, is not taken
             slack = plan.start_slack if math.isfinite(plan.start_slack) else 0.0
         return self._throw_trajectory(
-            planner, plan.params, plan.pan, t_request + lead, obstacle, min(max(slack, 0.0), lead)
+            planner,
+            plan.params,
+            plan.pan,
+            t_request + lead,
+            obstacle,
+            min(max(slack, 0.0), lead),
+            q_from,
         )
 
     def _estimate_mass(self, record, start: float):
@@ -1086,16 +1106,18 @@ class ThrowSequence:
         kernel_start: float,
         obstacle: Box | None,
         slack: float = 0.0,
+        q_from=None,
     ) -> tuple[Trajectory, float, float]:
         """The wind-up and the kernel, stamped ``start_margin`` from now, as (trajectory, start,
         kernel start); planned again from a later start when planning ate into the margin's
         reserve. The kernel starts at ``kernel_start``, or up to ``slack`` s sooner (the policy's
         start_slack: a target at rest is where it was planned for at any start) when the
-        shortest wind-up allows."""
+        shortest wind-up allows. From where the arm is, or ``q_from`` (where the move playing
+        ends: the arm holds it from then)."""
         margin = self.param("start_margin")
         for _ in range(int(self.param("throw_plan_attempts"))):
             start = self.robot.now() + margin
-            q_now, _ = self._arm()
+            q_now = self._arm()[0] if q_from is None else np.asarray(q_from, dtype=float)
             chosen = kernel_start
             if slack > 0:
                 soonest = start + planner.shortest_windup(q_now, params, pan)
@@ -1116,12 +1138,14 @@ class ThrowSequence:
         raise PlanError("too_fast", "could not get the throw out within its start margin")
 
     async def _decide(
-        self, goal: Goal, lead: float | None = None
+        self, goal: Goal, lead: float | None = None, start: tuple[float, float] | None = None
     ) -> tuple[Decision, float, float, float]:
         """Ask the policy, the kernel to start ``lead`` s after the request (None: the whole lead
-        time, the policy's default); a refusal time may lift (RETRIED_BY: a transient one for
-        ``transient_wait``, a basket outside the envelope for ``envelope_wait`` s) is asked again
-        every ``decision_retry_wait``. Each wait's time runs from its first answer: a stale world
+        time, the policy's default), ``start``: (the shoulder's j_i the arm will be at, how far
+        from it the wind-up reaches, rad) of a refining decision (None: from anywhere); a
+        refusal time may lift (RETRIED_BY: a transient one for ``transient_wait``, a basket
+        outside the envelope for ``envelope_wait`` s) is asked again every
+        ``decision_retry_wait``. Each wait's time runs from its first answer: a stale world
         model after seconds of waiting for a predictable basket gets its own ``transient_wait``.
         A transient one's runs over consecutive transient answers only (CONSECUTIVE_WAITS): a
         frame late now and another seconds of waiting later are two, each with its whole
@@ -1136,6 +1160,7 @@ class ThrowSequence:
                 self.measured,
                 self.param("service_timeout"),
                 0.0 if lead is None else lead,
+                start,
             )
             t_answer, wall = self.robot.now(), self.wall_clock() - wall
             if plan.success:
@@ -1320,10 +1345,20 @@ class ThrowSequence:
         command, stamped to act then, goes out with it; ``close_at``: the close (a robot that
         times the command itself may move it later); ``before_end``: a coroutine function of the
         planned end, awaited while the arm moves (the early decision); returns its result."""
+        end = self._send(traj, stamp, release_at, close_at)
+        result = None if before_end is None else await before_end(end)
+        await self._arrive(traj, end)
+        return result
+
+    def _send(
+        self,
+        traj: Trajectory,
+        stamp: float | None = None,
+        release_at: float | None = None,
+        close_at: float | None = None,
+    ) -> float:
+        """Send a trajectory (with ``_run``'s gripper commands); returns its planned end."""
         start = self.robot.now() if stamp is None else stamp
-        end = start + traj.duration
-        tolerance = self.param("position_tolerance")
-        settled = self.param("settled_speed")
         self.robot.send_trajectory(traj, stamp)
         self.playing = traj  # what the arm must arrive at: before_end may replace it
         if release_at is not None:
@@ -1331,7 +1366,13 @@ class ThrowSequence:
             self.release_scheduled = True
         if close_at is not None:
             self._gripper(0.0, at=close_at, movable=True)
-        result = None if before_end is None else await before_end(end)
+        return start + traj.duration
+
+    async def _arrive(self, traj: Trajectory, end: float) -> None:
+        """Wait until the arm arrived at the end of ``traj`` (or of its replacement), planned
+        for ``end``; raises the controller's failure, or motion_failed when it does not arrive."""
+        tolerance = self.param("position_tolerance")
+        settled = self.param("settled_speed")
 
         def arrived() -> bool:
             if self.robot.trajectory_failure() is not None:
@@ -1362,4 +1403,3 @@ class ThrowSequence:
                 f"{np.degrees(np.max(np.abs(q - self.playing.end))):.1f} deg off "
                 f"{timeout} s after its planned end",
             )
-        return result

@@ -151,10 +151,16 @@ class UrRobot:
         return self.node.world_model(wall_timeout)
 
     def plan_throw(
-        self, object_id: int, target_id: int, measured, wall_timeout: float, lead_time: float = 0.0
+        self,
+        object_id: int,
+        target_id: int,
+        measured,
+        wall_timeout: float,
+        lead_time: float = 0.0,
+        start: tuple[float, float] | None = None,
     ):
         """The node's /plan_throw call."""
-        return self.node.plan_throw(object_id, target_id, measured, wall_timeout, lead_time)
+        return self.node.plan_throw(object_id, target_id, measured, wall_timeout, lead_time, start)
 
     def start_wrench_record(self) -> None:
         """The node records the wrist F/T (the UR driver's force_torque_sensor_broadcaster)."""

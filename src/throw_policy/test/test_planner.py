@@ -146,6 +146,38 @@ def test_a_moving_basket_is_predicted_to_the_kernel_start(setup):
         assert refused.value.reason == "bad_input" and "lead time" in str(refused.value)
 
 
+def test_a_refining_start_goes_to_the_controller_as_a_window_of_j_i_in_action_units(setup):
+    """PlanThrow start_shoulder, start_reach: the planner hands a choosing controller the j_i
+    window [shoulder - reach, shoulder + reach] in action units (act_near) and the plan says how
+    many candidates lay there; no start (or a reach of 0) asks ``act``; a start that is not a
+    number is refused as bad_input."""
+    cfg, envs, kernel, controller = setup
+
+    class Choosing(AnalyticController):
+        windows = []
+
+        def act_near(self, obs, window):
+            self.windows.append(window)
+            return self.act(obs), 7
+
+    chooser = Choosing(AnalyticThrower.from_config(kernel, cfg))
+    planner = ThrowPlanner(cfg, kernel, chooser, 0.2, lead_time=1.15, envelope_margin=0.05)
+    envs[2].reset(seed=0)
+    view = view_of(envs[2])
+    shoulder, reach = -2.4, 0.1
+    plan = planner.plan(view, now=10.0, lead_time=0.4, start=(shoulder, reach))
+    ((low, high),) = chooser.windows
+    assert kernel.params_from_action([low, 0, 0, 0]).j_i == pytest.approx(shoulder - reach)
+    assert kernel.params_from_action([high, 0, 0, 0]).j_i == pytest.approx(shoulder + reach)
+    assert plan.near_start == 7
+    assert planner.plan(view, now=10.0, lead_time=0.4, start=(shoulder, 0.0)).near_start is None
+    assert planner.plan(view, now=10.0).near_start is None and len(chooser.windows) == 1
+    for bad in ((float("nan"), 0.1), (shoulder, float("inf"))):
+        with pytest.raises(Refusal) as refused:
+            planner.plan(view, now=10.0, lead_time=0.4, start=bad)
+        assert refused.value.reason == "bad_input"
+
+
 def test_refusals_each_say_why(setup):
     cfg, envs, kernel, controller = setup
     envs[1].reset(seed=1)

@@ -269,6 +269,40 @@ def test_refusals_reach_the_caller_with_their_reason(ros):
     assert plan(client_node, executor).success  # and the node still serves
 
 
+def test_a_refining_start_reaches_the_controller_and_a_bad_one_is_refused(ros):
+    """PlanThrow start_shoulder / start_reach go to the controller as its j_i window (act_near)
+    and the answer says how many candidates lay there; a reach of 0 asks act; a reach that is
+    not a number is refused as bad_input, and the node serves on."""
+    fake, nodes, client_node, executor, _ = ros
+    node = nodes["analytic"]
+    analytic = node.planner.controller
+    windows = []
+
+    class Choosing(AnalyticController):
+        def act_near(self, obs, window):
+            windows.append(window)
+            return self.act(obs), 3
+
+    node.planner.controller = Choosing(AnalyticThrower.from_config(node.kernel, load_config()))
+    try:
+        fake.scene, fake.age = (np.array([1.2, 0.0, 0.075]), np.zeros(3), None, True), 0.0
+        request = PlanThrow.Request(lead_time=0.4, start_shoulder=-2.4, start_reach=0.1)
+        response = plan(client_node, executor, request=request)
+        assert response.success and "3 candidates near the start" in response.message
+        ((low, high),) = windows
+        kernel = node.kernel
+        assert kernel.params_from_action([low, 0, 0, 0]).j_i == pytest.approx(-2.5)
+        assert kernel.params_from_action([high, 0, 0, 0]).j_i == pytest.approx(-2.3)
+        response = plan(client_node, executor, request=PlanThrow.Request(lead_time=0.4))
+        assert response.success and "near the start" not in response.message
+        bad = PlanThrow.Request(lead_time=0.4, start_shoulder=-2.4, start_reach=float("nan"))
+        response = plan(client_node, executor, request=bad)
+        assert not response.success and response.reason == "bad_input"
+        assert plan(client_node, executor).success
+    finally:
+        node.planner.controller = analytic
+
+
 def test_the_model_is_switched_on_set_and_a_bad_one_refused_with_the_reason(ros, tmp_path):
     _, nodes, _, _, _ = ros
     node = nodes["missing"]

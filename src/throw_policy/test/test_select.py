@@ -9,7 +9,7 @@ import torch
 
 from throw_core.state import OBJECT_AWARE_STATE_SIZE, STATE_SIZE
 from throw_policy import select
-from throw_policy.agents import SelectController
+from throw_policy.agents import Controller, SelectController
 
 TARGET = torch.tensor([0.3, -0.2, 0.5, 0.1])
 
@@ -89,6 +89,48 @@ def test_with_a_landing_critic_it_throws_the_most_likely_candidate():
         expected = torch.sigmoid(critic.net(inputs).squeeze(-1))
     assert torch.allclose(score, expected)
     assert np.allclose(controller.act(obs()), actions[int(torch.argmax(expected))].numpy())
+
+
+def test_near_a_start_it_throws_the_best_candidate_whose_j_i_lies_within_reach():
+    """The twin critics peak at j_i 0.3 (action units); kept to [-0.1, 0.1] the controller
+    throws the best candidate there, not the overall best, and says how many lay there; a window
+    with none gives the overall best (the executor then moves the arm to its start)."""
+    controller = SelectController("sac_objects_select", fake_model(), select.CandidateSet())
+    actions, score = controller.scores(obs())
+    best = actions[int(torch.argmax(score))].numpy()
+    assert best[0] > 0.1  # the overall best lies outside the window
+    chosen, count = controller.act_near(obs(), (-0.1, 0.1))
+    inside = (actions[:, 0] >= -0.1) & (actions[:, 0] <= 0.1)
+    assert count == int(inside.sum()) > 1
+    expected = actions[inside][int(torch.argmax(score[inside]))].numpy()
+    assert np.allclose(chosen, expected) and -0.1 <= chosen[0] <= 0.1
+    # a window holding the overall best gives it
+    chosen, _ = controller.act_near(obs(), (best[0] - 0.01, best[0] + 0.01))
+    assert np.allclose(chosen, best)
+    # none within: the best of all
+    chosen, count = controller.act_near(obs(), (5.0, 6.0))
+    assert count == 0 and np.allclose(chosen, best)
+
+
+def test_near_a_start_the_mean_keeps_its_margin_only_where_it_lies_within():
+    """margin favours the actor's mean (tanh(0) = 0): inside the window it is thrown unless a
+    candidate there beats it by the margin; a window without it takes the best there."""
+    controller = SelectController(
+        "sac_objects_select", fake_model(), select.CandidateSet(), margin=10.0
+    )
+    chosen, _ = controller.act_near(obs(), (-0.2, 0.2))
+    assert np.allclose(chosen, 0.0)
+    chosen, count = controller.act_near(obs(), (0.2, 0.4))
+    assert count > 0 and 0.2 <= chosen[0] <= 0.4
+
+
+def test_a_controller_of_one_action_ignores_the_start():
+    class One(Controller):
+        def act(self, obs):
+            return np.full(4, 0.7, dtype=np.float32)
+
+    chosen, count = One().act_near(obs(), (-0.1, 0.1))
+    assert count is None and np.allclose(chosen, 0.7)
 
 
 class SeeingActor(Actor):

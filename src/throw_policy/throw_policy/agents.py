@@ -113,6 +113,14 @@ class Controller:
         """The action for this state (each controller implements it)."""
         raise NotImplementedError
 
+    def act_near(
+        self, obs: np.ndarray, window: tuple[float, float]
+    ) -> tuple[np.ndarray, int | None]:
+        """The action for this state, its first entry (j_i, in action units) kept within
+        ``window`` (low, high) where the controller has a choice, and how many of its
+        candidates lay there (None: a controller of one action, which gives it as it is)."""
+        return self.act(obs), None
+
 
 class AnalyticController(Controller):
     """The analytic baseline: the ballistic prior alone (zeros where it has no solution)."""
@@ -193,6 +201,23 @@ class SelectController(Controller):
 
         actions, score = self.scores(obs)
         return actions[select(score, self.margin)].numpy().astype(np.float32)
+
+    def act_near(self, obs, window):
+        """The best candidate whose j_i (the first action entry) lies within ``window`` (the
+        actor's mean first, as in ``act``, when it lies there), and how many did; the best of
+        all when none does. A refining decision asks so: near-equal candidates far apart would
+        swap on a tracker's noise, and the arm cannot reach the other's start in time."""
+        from .select import select
+
+        low, high = (float(v) for v in window)
+        actions, score = self.scores(obs)
+        inside = torch.nonzero((actions[:, 0] >= low) & (actions[:, 0] <= high)).reshape(-1)
+        if len(inside) == 0:
+            return actions[select(score, self.margin)].numpy().astype(np.float32), 0
+        # the margin favours the actor's mean: only where the mean is among them
+        margin = self.margin if int(inside[0]) == 0 else 0.0
+        best = int(inside[select(score[inside], margin)])
+        return actions[best].numpy().astype(np.float32), len(inside)
 
 
 def default_model_dir(algo: str, task) -> Path:

@@ -108,6 +108,7 @@ class ThrowPlan:
     start_slack: float = 0.0  # s the kernel may start sooner (start_slack)
     wait: str | None = None  # the wait rule's answer (basket_wait's Decision.code), None: off
     aimed_along_path: bool = False  # the aim is the wait's path or confined target (wait_target)
+    near_start: int | None = None  # candidates within a refining start's reach (act_near)
 
 
 def start_slack(velocity, shift_tolerance: float, lead_time: float) -> float:
@@ -229,11 +230,15 @@ class ThrowPlanner:
         target_id: int = 0,
         measured: ObjectMeasurement | None = None,
         lead_time: float | None = None,
+        start: tuple[float, float] | None = None,
     ) -> ThrowPlan:
         """Plan a throw at the basket (or track ``target_id``) predicted to the kernel's start,
         ``lead_time`` after ``now`` (None: this planner's whole lead, a decision at the ready
         pose), with the held object's ``measured`` features when the controller is
-        object-aware; raises Refusal when the inputs do not allow one."""
+        object-aware; ``start``: (the shoulder's j_i the arm will be at, how far from it its
+        wind-up reaches, rad) of a refining decision, which a choosing controller keeps to
+        (``Controller.act_near``; None or a reach <= 0: any start). Raises Refusal when the
+        inputs do not allow one."""
         started = time.perf_counter()
         if self.controller is None:
             raise Refusal("model_not_loaded", "no policy model is loaded")
@@ -241,6 +246,12 @@ class ThrowPlanner:
         if not (isinstance(lead, (int, float)) and math.isfinite(lead) and lead >= 0.0):
             raise Refusal("bad_input", f"the lead time must be a number >= 0 s, got {lead!r}")
         lead = float(lead)
+        if start is not None and not all(
+            isinstance(v, (int, float)) and math.isfinite(v) for v in start
+        ):
+            raise Refusal(
+                "bad_input", f"the start's shoulder and reach must be numbers: {start!r}"
+            )
         # first: a missing measurement stays missing however long the executor asks again
         features = self.features(measured)
         if not math.isfinite(now) or not math.isfinite(world.stamp):
@@ -298,7 +309,15 @@ class ThrowPlanner:
             None if obstacle is None else np.asarray(obstacle.position, float),
             features,
         )
-        params = self.kernel.params_from_action(self.controller.act(state))
+        near = None  # candidates within the start's reach (None: not asked, or one action)
+        if start is not None and start[1] > 0.0:
+            window = tuple(
+                self.kernel.action_from_j_i(start[0] + side * start[1]) for side in (-1.0, 1.0)
+            )
+            action, near = self.controller.act_near(state, window)
+        else:
+            action = self.controller.act(state)
+        params = self.kernel.params_from_action(action)
         aim, pan = self.kernel.aim_and_pan(goal, velocity, params.t_r)
         sigma = self.check_predictable(basket, goal, kernel_start + params.t_r - world.stamp)
         return ThrowPlan(
@@ -313,6 +332,7 @@ class ThrowPlanner:
             start_slack=start_slack(velocity, self.shift_tolerance, lead),
             wait=wait,
             aimed_along_path=along_path,
+            near_start=near,
         )
 
     def aim_lead(self, goal) -> float:

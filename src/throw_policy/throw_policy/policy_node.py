@@ -217,12 +217,17 @@ class PolicyNode(Node):
         try:
             # a request's lead of 0 is the default, the whole lead (PlanThrow.srv)
             lead = float(request.lead_time)
+            # a refining decision's start (PlanThrow start_shoulder, start_reach; a reach of 0:
+            # any start); a reach that is not a number is refused as bad_input
+            reach = float(request.start_reach)
+            start = None if reach == 0.0 else (float(request.start_shoulder), reach)
             plan = self.planner.plan(
                 world_view(world),
                 now,
                 int(request.target_id),
                 measured,
                 None if lead == 0.0 else lead,
+                start,
             )
         except Refusal as exc:
             return self._refuse(response, exc)
@@ -233,8 +238,12 @@ class PolicyNode(Node):
             + (" (tau lengthened)" if p.tau_lengthened else "")
             # which of the wait's rules let it throw (throw_core.basket_wait.decide's codes)
             + (f"; basket_wait: {plan.wait}" if plan.wait else "")
+            # how many candidates a refining start's reach left to choose from (0: none, the
+            # best of all given)
+            + ("" if plan.near_start is None else f"; {plan.near_start} candidates near the start")
         )
-        if plan.wait:  # one line per throw at a moving basket: what a run's misses are read by
+        # one line per throw at a moving basket: what a run's misses are read by
+        if plan.wait or plan.near_start is not None:
             self.get_logger().info(f"plan given: {response.message}")
         response.j_i, response.j_f, response.tau, response.t_r, response.pan = (
             p.j_i,
