@@ -891,8 +891,9 @@ class ThrowSequence:
                 held=self.held,
                 obstacle=obstacle,
             )
-            start = (plan.params.j_i, planner.windup_reach(pose, SHOULDER, windup))
             end = self._send(traj)
+            # where the arm will be, and how far its correction reaches (~6 ms: while it moves)
+            start = (plan.params.j_i, planner.windup_reach(pose, SHOULDER, windup))
             if not await self._moving_until(end - ahead):
                 await self._arrive(traj, end)  # raises the controller's failure
             # this answer's start: the next move goes there when its correction does not fit
