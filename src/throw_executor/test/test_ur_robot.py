@@ -53,6 +53,7 @@ class FakeDriver:
         self.mode, self.error_code = "accept", 0
         self.goals, self.cancels, self.gripper = [], [], []  # gripper: (monotonic, goal)
         self.hanging = []
+        self.rejects: list[bool] = []  # per goal to come, in order: reject it (else ``mode``)
         self.trajectory = ActionServer(
             node,
             FollowJointTrajectory,
@@ -79,7 +80,8 @@ class FakeDriver:
 
     def _on_goal(self, request):
         self.goals.append(request)
-        return GoalResponse.REJECT if self.mode == "reject" else GoalResponse.ACCEPT
+        reject = self.rejects.pop(0) if self.rejects else self.mode == "reject"
+        return GoalResponse.REJECT if reject else GoalResponse.ACCEPT
 
     def _on_accepted(self, handle):
         if self.mode == "hang":
@@ -324,6 +326,36 @@ def test_a_rejected_replacement_leaves_the_playing_goal_running_and_the_newest(w
     assert bytes(playing.goal_id.uuid) not in driver.cancels
     robot.send_trajectory(turned, 1.0)  # not a replacement: its rejection is a failure
     assert spin_until(wired, lambda: robot.trajectory_failure() is not None)
+
+
+@pytest.mark.parametrize("rejected", [False, True])
+def test_a_replacement_sent_before_the_playing_goal_was_answered_does_not_cancel_it(
+    wired, rejected
+):
+    """The throw's answer comes after its replacement (the swing correction) went out: the
+    throw is not cancelled as void (a cancel stops the arm before the replacement joins it;
+    the controller ends the throw when it takes the replacement). A rejected replacement leaves
+    the throw playing, the newest with its handle."""
+    driver, robot = wired["driver"], wired["node"].robot
+    ready(wired)
+    driver.mode, driver.rejects = "hang", [False, rejected]
+    throw = Trajectory("throw", np.array([5.0]), READY[None, :], np.zeros((1, 6)))
+    robot.send_trajectory(throw)
+    number = robot.trajectory_number
+    turned = Trajectory("swing correction", np.array([5.0]), READY[None, :], np.zeros((1, 6)))
+    robot.send_trajectory(turned, 1.0, replacing=True)  # before the throw's answer is read
+    assert spin_until(
+        wired, lambda: len(driver.goals) == 2 and len(driver.hanging) == 2 - rejected
+    )
+    spin_until(wired, lambda: False, timeout=0.3)  # every answer read
+    throw_id = bytes(driver.hanging[0].goal_id.uuid)
+    assert throw_id not in driver.cancels
+    if rejected:
+        assert robot.trajectory_number == number and robot.trajectory_failure() is None
+        assert bytes(robot.trajectory_handle.goal_id.uuid) == throw_id
+    else:
+        assert robot.trajectory_number == number + 1
+        assert bytes(robot.trajectory_handle.goal_id.uuid) == bytes(driver.hanging[1].goal_id.uuid)
 
 
 def test_a_timed_gripper_goal_goes_out_at_its_moment_and_a_new_command_calls_it_off(wired):

@@ -114,6 +114,9 @@ class UrRobot:
         # the newest trajectory goal: its number, its handle once accepted, how it ended
         self.trajectory_number = 0
         self.trajectory_handle = None
+        # number of a goal whose answer had not come when a replacement of it went out -> that
+        # replacement's record of it (``send_trajectory``'s playing), which its answer fills in
+        self.replaced: dict[int, list] = {}
         self.finished, self.failure = False, None
         self.goals: list[FollowJointTrajectory.Goal] = []  # every trajectory goal sent (tests)
         self.gripper_sent: float | None = None
@@ -192,12 +195,15 @@ class UrRobot:
         # the controller's own deadline for the end: the slack the sequence allows a move
         goal.goal_time_tolerance = to_duration(self.node.get_parameter("motion_timeout").value)
         playing = (
-            (self.trajectory_number, self.trajectory_handle, self.finished, self.failure)
+            [self.trajectory_number, self.trajectory_handle, self.finished, self.failure]
             if replacing
             else None
         )
         self.trajectory_number += 1
         number = self.trajectory_number
+        if playing is not None:
+            # the goal it replaces may not be answered yet: its answer fills in the handle
+            self.replaced = {playing[0]: playing}
         self.finished, self.failure = False, None
         self.goals.append(goal)
         if not self.trajectory_client.server_is_ready():
@@ -228,9 +234,22 @@ class UrRobot:
     def _on_trajectory_answer(self, number: int, name: str, future, playing=None) -> None:
         handle = future.result()
         if number != self.trajectory_number:
+            replacement = self.replaced.get(number)
+            if replacement is not None and handle is not None and handle.accepted:
+                # a replacement of it went out before this answer: not void. The controller ends
+                # it when it takes the replacement; cancelled now, it would stop the arm first
+                # (a stack run lost 3 throws of 100 so, PATH_TOLERANCE_VIOLATED mid-swing), and
+                # it plays on if the replacement is rejected.
+                replacement[1] = handle
+                return
             if handle is not None and handle.accepted:
                 handle.cancel_goal_async()  # a newer goal went out meanwhile: this one is void
+                self.node.get_logger().warning(
+                    f"{name} answered after a newer goal went out: cancelled"
+                )
             return
+        if playing is not None:
+            self.replaced = {}
         if playing is not None and (handle is None or not handle.accepted):
             # a rejected replacement: the goal it was to replace plays on, the newest again
             self.trajectory_number, self.trajectory_handle, self.finished, self.failure = playing

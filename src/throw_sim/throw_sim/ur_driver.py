@@ -277,6 +277,7 @@ class URDriver:
         if goal is None or goal.handle is not handle:
             return CancelResponse.REJECT
         self.runner.follower.stop(self.runner.arm_positions())  # hold where it is
+        self.log.info("trajectory goal canceled: the arm holds where it is")
         self.arm_goal = None
         goal.future.set_result(("canceled", jtc.SUCCESSFUL, ""))
         return CancelResponse.ACCEPT
