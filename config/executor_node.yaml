@@ -149,10 +149,10 @@ executor_node:
     # sets the throw's start pose (pan, j_i); the arm moves there (time-optimal) and the policy
     # is asked again, refine_ask_ahead before it arrives, with refine_lead: s from that request
     # to the kernel's start, covering refine_ask_ahead, start_margin and a correction wind-up of
-    # the rest (0.25 s), planned from the start pose as the move's planned end comes. The request
-    # says where the arm will be and how far that wind-up reaches (PlanThrow start_shoulder,
-    # start_reach: 6 deg of shoulder at 7 rad/s^2), so that a selecting policy keeps to the
-    # throws that fit. The basket is predicted over refine_lead + release + flight (~1.3 s)
+    # the rest (0.25 s), planned as soon as the arm is at the start pose (not after the
+    # controller's result). The request says where the arm will be and how far that wind-up
+    # reaches (PlanThrow start_shoulder, start_reach: 6 deg of shoulder at 7 rad/s^2), so that
+    # a selecting policy keeps to the throws that fit. The basket is predicted over refine_lead + release + flight (~1.3 s)
     # instead of ~2.3 s. A correction too wide for it moves the arm to the new start and asks
     # again, refine_attempts in all. 0: off (one decision, the whole lead). results/refine.
     refine_lead: 0.4              # s

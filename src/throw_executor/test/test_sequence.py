@@ -126,6 +126,7 @@ class FakeRobot:
         self.broken = None  # raise this from send_trajectory (a bug's stand-in)
         self.arrival_error = np.zeros(6)  # rad: where the arm stands after a move, off its end
         self.result_lag = 0.0  # s after a trajectory's end before its result says it finished
+        self.arrival_lag = 0.0  # s after a trajectory's end before the arm is there (lag)
 
     # --- sequence.Robot -----------------------------------------------------------------------
     def now(self) -> float:
@@ -226,7 +227,7 @@ class FakeRobot:
         """The arm jumps to a trajectory's end (off it by ``arrival_error``) at its end."""
         if (
             self.motion is not None
-            and self.t >= self.motion[0]
+            and self.t >= self.motion[0] + self.arrival_lag
             and self.motion[2] not in self.stalled
         ):
             self.q, self.motion = self.motion[1] + self.arrival_error, None
@@ -1119,6 +1120,7 @@ def test_the_refined_correction_is_planned_from_the_moves_end_as_it_comes():
 
     robot = FakeRobot()
     robot.result_lag = 0.1
+    robot.arrival_lag = 0.03  # a controller behind its stamps: the arm there 0.03 s late
     first = decision()
     second = decision(j_i=first.j_i + math.radians(4.0), pan=first.pan + math.radians(1.0))
     robot.decisions = [first, second]
@@ -1128,8 +1130,12 @@ def test_the_refined_correction_is_planned_from_the_moves_end_as_it_comes():
     assert (to_start.name, throw.name) == ("to_throw_start", "wind-up+kernel")
     ahead, margin = DEFAULTS["refine_ask_ahead"], DEFAULTS["start_margin"]
     end = sent + to_start.duration
-    assert stamp == pytest.approx(end + margin, abs=DT + 1e-9)
-    assert throw.kernel_start == pytest.approx(REFINE - ahead - margin, abs=DT + 1e-9)
+    # planned once the arm is there (not before: a goal from the end with the arm short of it
+    # starts with a jump), not when the controller's result comes
+    assert stamp == pytest.approx(end + robot.arrival_lag + margin, abs=DT + 1e-9)
+    assert throw.kernel_start == pytest.approx(
+        REFINE - ahead - margin - robot.arrival_lag, abs=DT + 1e-9
+    )
     planner = MotionPlanner(CFG, settings_from(DEFAULTS.__getitem__))
     # the wind-up from the move's end posture to the second answer's start
     params = KernelParams(second.j_i, second.j_f, second.tau, second.t_r)

@@ -863,8 +863,8 @@ class ThrowSequence:
         """The throw of a refining decision: the arm moves to the kernel's start posture of the
         latest decision (pan, j_i), the policy is asked again ``refine_ask_ahead`` before it
         arrives with ``lead``, and the throw is its correction move (the wind-up) and kernel,
-        planned from that posture as the move's planned end comes (not after the controller's
-        result and the settling: ~0.08 s of the short lead's wind-up). The request says where
+        planned as soon as the arm is there (``_at_end``: not after the controller's result
+        and the settling, ~0.08 s of the short lead's wind-up). The request says where
         the arm will be and how far a correction of the lead reaches (``_decide``'s ``start``),
         so that a policy choosing among candidate throws keeps to the ones that fit. A
         correction too wide for the lead waits for the arrival, moves the arm to that decision's
@@ -898,10 +898,9 @@ class ThrowSequence:
                 await self._arrive(traj, end)  # raises the controller's failure
             # this answer's start: the next move goes there when its correction does not fit
             plan, t_request, t_answer, wall = await self._decide(goal, lead, start)
-            if not await self._moving_until(end):
-                await self._arrive(traj, end)
+            await self._at_end(traj, end)
             try:
-                planned = self._throw_of(planner, plan, t_request, lead, obstacle, q_from=traj.end)
+                planned = self._throw_of(planner, plan, t_request, lead, obstacle)
             except PlanError as exc:
                 # too_fast, or a correction wind-up whose curve passes a joint's speed limit
                 # (limits): the correction does not fit the short lead. The next attempt checks
@@ -932,12 +931,10 @@ class ThrowSequence:
         lead: float,
         obstacle,
         slack: float | None = None,
-        q_from=None,
     ):
-        """An answer's throw from where the arm is, or ``q_from`` (``_throw_trajectory``: the
-        kernel ``lead`` s after the request, or up to ``slack``, by default the answer's
-        start_slack, sooner, within that lead), as (throw, its start, kernel start); raises
-        PlanError."""
+        """An answer's throw from where the arm is (``_throw_trajectory``: the kernel ``lead`` s
+        after the request, or up to ``slack``, by default the answer's start_slack, sooner,
+        within that lead), as (throw, its start, kernel start); raises PlanError."""
         if slack is None:
             # a slack that is not a number, or beyond the lead, is not taken
             slack = plan.start_slack if math.isfinite(plan.start_slack) else 0.0
@@ -948,7 +945,6 @@ class ThrowSequence:
             t_request + lead,
             obstacle,
             min(max(slack, 0.0), lead),
-            q_from,
         )
 
     def _estimate_mass(self, record, start: float):
@@ -1107,18 +1103,16 @@ class ThrowSequence:
         kernel_start: float,
         obstacle: Box | None,
         slack: float = 0.0,
-        q_from=None,
     ) -> tuple[Trajectory, float, float]:
         """The wind-up and the kernel, stamped ``start_margin`` from now, as (trajectory, start,
         kernel start); planned again from a later start when planning ate into the margin's
         reserve. The kernel starts at ``kernel_start``, or up to ``slack`` s sooner (the policy's
         start_slack: a target at rest is where it was planned for at any start) when the
-        shortest wind-up allows. From where the arm is, or ``q_from`` (where the move playing
-        ends: the arm holds it from then)."""
+        shortest wind-up allows."""
         margin = self.param("start_margin")
         for _ in range(int(self.param("throw_plan_attempts"))):
             start = self.robot.now() + margin
-            q_now = self._arm()[0] if q_from is None else np.asarray(q_from, dtype=float)
+            q_now, _ = self._arm()
             chosen = kernel_start
             if slack > 0:
                 soonest = start + planner.shortest_windup(q_now, params, pan)
@@ -1368,6 +1362,31 @@ class ThrowSequence:
         if close_at is not None:
             self._gripper(0.0, at=close_at, movable=True)
         return start + traj.duration
+
+    async def _at_end(self, traj: Trajectory, end: float) -> None:
+        """Wait until a joint state stamped at or after ``end`` puts the arm within
+        position_tolerance of the end of ``traj``: there, not yet settled, nor the controller's
+        result come (``_arrive`` waits for both). A controller that lags its stamps (the sim
+        under load) is waited for: a goal planned while the arm is short of the end would start
+        with a jump, which the controller refuses (a stack run lost a throw so: "point 0:
+        shoulder_pan_joint would move at 4.145 rad/s"). Raises as ``_arrive``."""
+        tolerance = self.param("position_tolerance")
+
+        def there() -> bool:
+            if self.robot.trajectory_failure() is not None:
+                return True
+            try:
+                state = self.robot.joint_state()
+            except Failure:
+                return False
+            if state is None or state.stamp < end:
+                return False
+            return bool(np.max(np.abs(state.q - traj.end)) < tolerance)
+
+        timeout = self.param("motion_timeout")
+        done = await self._wait(there, end + timeout, self._wall_timeout(traj.duration))
+        if not done or self.robot.trajectory_failure() is not None:
+            await self._arrive(traj, end)  # raises the failure, or motion_failed
 
     async def _arrive(self, traj: Trajectory, end: float) -> None:
         """Wait until the arm arrived at the end of ``traj`` (or of its replacement), planned

@@ -237,9 +237,8 @@ class UrRobot:
             replacement = self.replaced.get(number)
             if replacement is not None and handle is not None and handle.accepted:
                 # a replacement of it went out before this answer: not void. The controller ends
-                # it when it takes the replacement; cancelled now, it would stop the arm first
-                # (a stack run lost 3 throws of 100 so, PATH_TOLERANCE_VIOLATED mid-swing), and
-                # it plays on if the replacement is rejected.
+                # it when it takes the replacement; cancelled now, it would stop the arm first,
+                # and it plays on if the replacement is rejected.
                 replacement[1] = handle
                 return
             if handle is not None and handle.accepted:

@@ -106,7 +106,15 @@ def test_a_replacement_joined_mid_swing_goes_on_from_the_arms_state_without_a_ju
     ahead = t > joined - 10.0
     rest = list(zip(t[ahead], turned_q[ahead], turned_qd[ahead]))
     checked = follower.validate(arm["joint_names"], rest, q_arm, joined - 10.0, qd_arm)
-    follower.start(checked, 10.0, q_arm, joined=joined, qd_now=qd_arm)
+    # the physics lags the join (it arrived on the pace line, ahead of the last step): until
+    # then the arm goes on with the trajectory replaced, not held
+    lagging = np.arange(joined - 0.1, joined, 1 / 240)
+    replaced = [follower.peek(now) for now in lagging]
+    follower.start(checked, 10.0, q_arm, still_before_start=True, joined=joined, qd_now=qd_arm)
+    for now, (q_old, qd_old) in zip(lagging, replaced):
+        q_set, qd_set = follower.setpoint(now)
+        assert q_set == pytest.approx(q_old) and qd_set == pytest.approx(qd_old)
+        assert qd_set[1] > 1.0  # the swing goes on
     assert follower.setpoint(joined)[0] == pytest.approx(q_arm, abs=1e-6)
     assert follower.setpoint(joined)[1] == pytest.approx(qd_arm, abs=1e-6)
     before = None

@@ -82,6 +82,9 @@ class TrajectoryFollower:
         self.scale = 1.0
         self.lag = 0.0
         self.still_before_start = False
+        # a replacement joined ahead of the physics: the segments it replaced, played until then
+        self.before: list[tuple] = []
+        self.before_hold, self.before_until = None, None
         self.generation = 0  # counts starts and stops: an action goal sees it was replaced
 
     def validate(
@@ -154,6 +157,12 @@ class TrajectoryFollower:
         """
         self.still_before_start = still_before_start
         v0 = np.zeros(6) if qd_now is None else np.asarray(qd_now, dtype=float)
+        # A replacement is joined at its arrival on the pace line, which the physics may lag
+        # (sim_node arrival_time: by up to a chunk, more under load): until then the arm goes
+        # on with the trajectory it replaces, as a controller running in real time would have.
+        # (Holding it there instead stopped a 3 rad/s swing: PATH_TOLERANCE_VIOLATED.)
+        self.before = list(self.segments) if joined is not None else []
+        self.before_hold, self.before_until = self.hold, joined
         self.segments = self._segments(points, np.asarray(q_now, dtype=float), v0, t0, joined)
         self.start_time = t0
         self.end_time = t0 + points[-1].time
@@ -164,6 +173,7 @@ class TrajectoryFollower:
     def stop(self, q_now):
         """Hold where the arm is now (a protective stop, or a cancelled goal)."""
         self.segments, self.end_time, self.hold = [], -math.inf, np.asarray(q_now, dtype=float)
+        self.before, self.before_until = [], None
         self.lag = 0.0
         self.generation += 1
 
@@ -188,19 +198,28 @@ class TrajectoryFollower:
 
     def peek(self, t: float):
         """``setpoint`` at ``t`` without moving on (where a replacement joins)."""
-        saved, self.segments = self.segments, list(self.segments)
+        saved = self.segments, self.before, self.before_until
+        self.segments, self.before = list(self.segments), list(self.before)
         try:
             return self.setpoint(t)
         finally:
-            self.segments = saved
+            self.segments, self.before, self.before_until = saved
 
     def _sample(self, t: float):
-        while self.segments and t > self.segments[0][1]:
-            self.segments.pop(0)
-        if not self.segments:
-            return self.hold, np.zeros(6)
-        t0, t1, q0, q1, v0, v1 = self.segments[0]
-        if t < t0 and self.still_before_start:
+        if self.before_until is not None:
+            if t < self.before_until:  # before a replacement's join: the one it replaced
+                return self._sample_of(self.before, self.before_hold, t, False)
+            self.before, self.before_until = [], None
+        return self._sample_of(self.segments, self.hold, t, self.still_before_start)
+
+    @staticmethod
+    def _sample_of(segments: list, hold, t: float, still_before_start: bool):
+        while segments and t > segments[0][1]:
+            segments.pop(0)
+        if not segments:
+            return hold, np.zeros(6)
+        t0, t1, q0, q1, v0, v1 = segments[0]
+        if t < t0 and still_before_start:
             return q0, np.zeros(6)
         t = max(t, t0)
         if v0 is None or v1 is None:
