@@ -127,13 +127,16 @@ class FakeRobot:
         self.arrival_error = np.zeros(6)  # rad: where the arm stands after a move, off its end
         self.result_lag = 0.0  # s after a trajectory's end before its result says it finished
         self.arrival_lag = 0.0  # s after a trajectory's end before the arm is there (lag)
+        self.settle_time = 0.0  # s the arm still moves (0.2 rad/s) once there
+        self.settles_at = -math.inf
 
     # --- sequence.Robot -----------------------------------------------------------------------
     def now(self) -> float:
         return self.t
 
     def joint_state(self) -> ArmState:
-        return ArmState(self.t, self.q.copy(), np.zeros(6), self.opening())
+        qd = np.full(6, 0.2) if self.t < self.settles_at else np.zeros(6)
+        return ArmState(self.t, self.q.copy(), qd, self.opening())
 
     def send_trajectory(self, traj, start=None, replacing=False) -> None:
         if self.broken is not None and traj.name != "hold":
@@ -231,6 +234,7 @@ class FakeRobot:
             and self.motion[2] not in self.stalled
         ):
             self.q, self.motion = self.motion[1] + self.arrival_error, None
+            self.settles_at = self.t + self.settle_time
 
     def record_sample(self) -> None:
         """The joint state of this step (this fake has no F/T sensor: no force samples)."""
@@ -1114,13 +1118,14 @@ def test_a_moving_basket_is_decided_again_at_the_throws_start_with_the_short_lea
 def test_the_refined_correction_is_planned_from_the_moves_end_as_it_comes():
     """The second request says where the arm will be (the first answer's j_i) and how far the
     correction's wind-up reaches in refine_lead - refine_ask_ahead - start_margin; the throw is
-    planned from the move's end posture and stamped start_margin after the move's planned end,
-    not after the controller's result (here 0.1 s late), so the wind-up gets that whole time."""
+    planned from the move's end posture once the joint states put the arm there and settled,
+    stamped start_margin later, not after the controller's result (here 0.1 s late)."""
     from throw_executor.planning import MotionPlanner, settings_from
 
     robot = FakeRobot()
     robot.result_lag = 0.1
-    robot.arrival_lag = 0.03  # a controller behind its stamps: the arm there 0.03 s late
+    robot.arrival_lag = 0.03  # a controller behind its stamps: the arm there 0.03 s late ...
+    robot.settle_time = 0.02  # ... and still moving for 0.02 s
     first = decision()
     second = decision(j_i=first.j_i + math.radians(4.0), pan=first.pan + math.radians(1.0))
     robot.decisions = [first, second]
@@ -1130,11 +1135,12 @@ def test_the_refined_correction_is_planned_from_the_moves_end_as_it_comes():
     assert (to_start.name, throw.name) == ("to_throw_start", "wind-up+kernel")
     ahead, margin = DEFAULTS["refine_ask_ahead"], DEFAULTS["start_margin"]
     end = sent + to_start.duration
-    # planned once the arm is there (not before: a goal from the end with the arm short of it
+    # planned once the arm is there and settled (not before: a goal sent while it still moves
     # starts with a jump), not when the controller's result comes
-    assert stamp == pytest.approx(end + robot.arrival_lag + margin, abs=DT + 1e-9)
+    there = end + robot.arrival_lag + robot.settle_time
+    assert stamp == pytest.approx(there + margin, abs=DT + 1e-9)
     assert throw.kernel_start == pytest.approx(
-        REFINE - ahead - margin - robot.arrival_lag, abs=DT + 1e-9
+        REFINE - ahead - margin - (there - end), abs=DT + 1e-9
     )
     planner = MotionPlanner(CFG, settings_from(DEFAULTS.__getitem__))
     # the wind-up from the move's end posture to the second answer's start

@@ -863,8 +863,8 @@ class ThrowSequence:
         """The throw of a refining decision: the arm moves to the kernel's start posture of the
         latest decision (pan, j_i), the policy is asked again ``refine_ask_ahead`` before it
         arrives with ``lead``, and the throw is its correction move (the wind-up) and kernel,
-        planned as soon as the arm is there (``_at_end``: not after the controller's result
-        and the settling, ~0.08 s of the short lead's wind-up). The request says where
+        planned as soon as the arm is there and settled (``_arrive`` without the controller's
+        result). The request says where
         the arm will be and how far a correction of the lead reaches (``_decide``'s ``start``),
         so that a policy choosing among candidate throws keeps to the ones that fit. A
         correction too wide for the lead waits for the arrival, moves the arm to that decision's
@@ -898,7 +898,10 @@ class ThrowSequence:
                 await self._arrive(traj, end)  # raises the controller's failure
             # this answer's start: the next move goes there when its correction does not fit
             plan, t_request, t_answer, wall = await self._decide(goal, lead, start)
-            await self._at_end(traj, end)
+            # there and settled: a goal sent while the arm still moves starts with a jump, which
+            # the controller refuses (2 throws of 200 so, "point 0: shoulder_pan_joint would move
+            # at 5.251 rad/s"); but not waiting for the move's result
+            await self._arrive(traj, end, result=False)
             try:
                 planned = self._throw_of(planner, plan, t_request, lead, obstacle)
             except PlanError as exc:
@@ -1363,41 +1366,19 @@ class ThrowSequence:
             self._gripper(0.0, at=close_at, movable=True)
         return start + traj.duration
 
-    async def _at_end(self, traj: Trajectory, end: float) -> None:
-        """Wait until a joint state stamped at or after ``end`` puts the arm within
-        position_tolerance of the end of ``traj``: there, not yet settled, nor the controller's
-        result come (``_arrive`` waits for both). A controller that lags its stamps (the sim
-        under load) is waited for: a goal planned while the arm is short of the end would start
-        with a jump, which the controller refuses (a stack run lost a throw so: "point 0:
-        shoulder_pan_joint would move at 4.145 rad/s"). Raises as ``_arrive``."""
-        tolerance = self.param("position_tolerance")
-
-        def there() -> bool:
-            if self.robot.trajectory_failure() is not None:
-                return True
-            try:
-                state = self.robot.joint_state()
-            except Failure:
-                return False
-            if state is None or state.stamp < end:
-                return False
-            return bool(np.max(np.abs(state.q - traj.end)) < tolerance)
-
-        timeout = self.param("motion_timeout")
-        done = await self._wait(there, end + timeout, self._wall_timeout(traj.duration))
-        if not done or self.robot.trajectory_failure() is not None:
-            await self._arrive(traj, end)  # raises the failure, or motion_failed
-
-    async def _arrive(self, traj: Trajectory, end: float) -> None:
+    async def _arrive(self, traj: Trajectory, end: float, result: bool = True) -> None:
         """Wait until the arm arrived at the end of ``traj`` (or of its replacement), planned
-        for ``end``; raises the controller's failure, or motion_failed when it does not arrive."""
+        for ``end``: there and settled (joint states), and the controller's result says it
+        finished; without ``result``, not that (a refining decision's correction: the result
+        comes ~0.08 s later, out of the short lead's wind-up). Raises the controller's failure,
+        or motion_failed when it does not arrive."""
         tolerance = self.param("position_tolerance")
         settled = self.param("settled_speed")
 
         def arrived() -> bool:
             if self.robot.trajectory_failure() is not None:
                 return True  # the controller refused or aborted it: ends the wait, raised below
-            if self.robot.now() < end or not self.robot.trajectory_finished():
+            if self.robot.now() < end or (result and not self.robot.trajectory_finished()):
                 return False
             try:
                 state = self.robot.joint_state()
