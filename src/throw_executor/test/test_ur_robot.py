@@ -330,12 +330,23 @@ def test_a_rejected_replacement_leaves_the_playing_goal_running_and_the_newest(w
 
 @pytest.mark.parametrize("rejected", [False, True])
 def test_a_replacement_sent_before_the_playing_goal_was_answered_does_not_cancel_it(
-    wired, rejected
+    wired, rejected, monkeypatch
 ):
     """The throw's answer comes after its replacement (the swing correction) went out: the
     throw is not cancelled as void (a cancel stops the arm before the replacement joins it;
     the controller ends the throw when it takes the replacement). A rejected replacement leaves
-    the throw playing, the newest with its handle."""
+    the throw playing, the newest with its handle. The cancels are counted where the robot
+    sends them, so that none can still be on its way when the test looks."""
+    from rclpy.action.client import ClientGoalHandle
+
+    cancelled = []
+    cancel = ClientGoalHandle.cancel_goal_async
+
+    def counted(handle):
+        cancelled.append(bytes(handle.goal_id.uuid))
+        return cancel(handle)
+
+    monkeypatch.setattr(ClientGoalHandle, "cancel_goal_async", counted)
     driver, robot = wired["driver"], wired["node"].robot
     ready(wired)
     driver.mode, driver.rejects = "hang", [False, rejected]
@@ -344,15 +355,21 @@ def test_a_replacement_sent_before_the_playing_goal_was_answered_does_not_cancel
     number = robot.trajectory_number
     turned = Trajectory("swing correction", np.array([5.0]), READY[None, :], np.zeros((1, 6)))
     robot.send_trajectory(turned, 1.0, replacing=True)  # before the throw's answer is read
-    assert spin_until(
-        wired, lambda: len(driver.goals) == 2 and len(driver.hanging) == 2 - rejected
-    )
-    spin_until(wired, lambda: False, timeout=0.3)  # every answer read
-    throw_id = bytes(driver.hanging[0].goal_id.uuid)
-    assert throw_id not in driver.cancels
+    replaced = robot.replaced[number]  # the replacement's record of the throw
+
+    def answered() -> bool:  # both answers read: the throw's fills in its handle
+        if replaced[1] is None:
+            return False
+        if rejected:
+            return robot.trajectory_number == number
+        return robot.trajectory_handle is not None and robot.trajectory_handle is not replaced[1]
+
+    assert spin_until(wired, answered)
+    throw_id = bytes(replaced[1].goal_id.uuid)
+    assert throw_id not in cancelled
     if rejected:
         assert robot.trajectory_number == number and robot.trajectory_failure() is None
-        assert bytes(robot.trajectory_handle.goal_id.uuid) == throw_id
+        assert robot.trajectory_handle is replaced[1]
     else:
         assert robot.trajectory_number == number + 1
         assert bytes(robot.trajectory_handle.goal_id.uuid) == bytes(driver.hanging[1].goal_id.uuid)
