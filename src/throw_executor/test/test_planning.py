@@ -361,7 +361,7 @@ def test_the_wind_up_reach_is_the_widest_move_windup_accepts_in_that_time(joint,
     refused (too fast); a short wind-up's reach is the triangle's a T^2 / 4 under the joint's
     acceleration limit, a long one's is bounded by the speed; no time, no reach."""
     ready = PLANNER.ready_pose((1.2, 0.0))
-    reach = PLANNER.windup_reach(ready, joint, duration)
+    reach = PLANNER.windup_reach(joint, duration)
     assert reach > 0
     q_to = ready.copy()
     q_to[joint] += reach
@@ -375,7 +375,7 @@ def test_the_wind_up_reach_is_the_widest_move_windup_accepts_in_that_time(joint,
     assert reach <= min(accel * duration**2 / 4, speed * duration) * (1 + 1e-6)
     if duration == 0.25:
         assert reach == pytest.approx(accel * duration**2 / 4, rel=0.03)
-    assert PLANNER.windup_reach(ready, joint, PLANNER.dt) == 0.0
+    assert PLANNER.windup_reach(joint, PLANNER.dt) == 0.0
 
 
 def test_bad_grasps_and_parameters_are_refused():

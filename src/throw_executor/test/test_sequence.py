@@ -1149,7 +1149,7 @@ def test_the_refined_correction_is_planned_from_the_moves_end_as_it_comes():
         to_start.end, KERNEL.sample(params, second.pan, 0.0)[0], throw.kernel_start
     )
     assert throw.positions[: len(wind.positions)] == pytest.approx(wind.positions)
-    reach = planner.windup_reach(to_start.end, 1, REFINE - ahead - margin)
+    reach = planner.windup_reach(1, REFINE - ahead - margin)
     assert robot.plan_starts == [None, (pytest.approx(first.j_i), pytest.approx(reach))]
     assert reach > math.radians(4.0)  # the correction asked fits, and was thrown
     assert seq.timing["refine_attempts"] == 1

@@ -981,14 +981,14 @@ class MotionPlanner:
             low, high = (low, middle) if fits(middle) else (middle, high)
         return max(high * (1 + SHORTEST_WINDUP_MARGIN), 2 * self.dt)
 
-    def windup_reach(self, q_from, joint: int, duration: float) -> float:
-        """How far (rad) ``joint`` alone may move from ``q_from`` in a wind-up of ``duration``
-        s that ``windup`` accepts (its speed share, ramp and acceleration rules): what a
-        refining decision's correction can absorb (PlanThrow start_reach). 0 when ``duration``
-        leaves no wind-up at all."""
+    def windup_reach(self, joint: int, duration: float) -> float:
+        """How far (rad) ``joint`` alone may move in a wind-up of ``duration`` s that ``windup``
+        accepts (its speed share, ramp and acceleration rules, which read the distance, not
+        where the arm is): what a refining decision's correction can absorb (PlanThrow
+        start_reach). 0 when ``duration`` leaves no wind-up at all."""
         if not math.isfinite(duration) or duration <= 2 * self.dt:
             return 0.0
-        q_from = np.asarray(q_from, dtype=float)
+        q_from = self.home_pose()
 
         def fits(delta: float) -> bool:
             q_to = q_from.copy()

@@ -864,9 +864,9 @@ class ThrowSequence:
         latest decision (pan, j_i), the policy is asked again ``refine_ask_ahead`` before it
         arrives with ``lead``, and the throw is its correction move (the wind-up) and kernel,
         planned as soon as the arm is there and settled (``_arrive`` without the controller's
-        result). The request says where
-        the arm will be and how far a correction of the lead reaches (``_decide``'s ``start``),
-        so that a policy choosing among candidate throws keeps to the ones that fit. A
+        result). The request says where the arm will be and how far a correction of the lead
+        reaches (``_decide``'s ``start``), so that a policy choosing among candidate throws
+        keeps to the ones that fit. A
         correction too wide for the lead waits for the arrival, moves the arm to that decision's
         start and asks again, ``refine_attempts`` in all; after the last, the throw is decided
         once more with the whole lead, from where the arm is (as without refining). Returns
@@ -874,9 +874,10 @@ class ThrowSequence:
         decided with)."""
         ahead = float(self.param("refine_ask_ahead"))
         attempts = int(self.param("refine_attempts"))
-        # the correction's wind-up when the answer comes before the move ends: from the end,
-        # start_margin later, to the kernel's start lead after the request
+        # the correction's wind-up when the answer comes before the move ends: from the arm's
+        # arrival, start_margin later, to the kernel's start lead after the request
         windup = lead - ahead - float(self.param("start_margin"))
+        reach = None  # how far it reaches: the time's alone, the same for every attempt
         self.timing["refine_fell_back"] = False
         for attempt in range(attempts):
             self._checked(planner.check_params, "the throw", plan.params, plan.pan)
@@ -892,8 +893,9 @@ class ThrowSequence:
                 obstacle=obstacle,
             )
             end = self._send(traj)
-            # where the arm will be, and how far its correction reaches (~6 ms: while it moves)
-            start = (plan.params.j_i, planner.windup_reach(pose, SHOULDER, windup))
+            if reach is None:  # ~6 ms: while the arm moves
+                reach = planner.windup_reach(SHOULDER, windup)
+            start = (plan.params.j_i, reach)  # where the arm will be, how far it reaches
             if not await self._moving_until(end - ahead):
                 await self._arrive(traj, end)  # raises the controller's failure
             # this answer's start: the next move goes there when its correction does not fit

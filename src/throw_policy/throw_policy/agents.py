@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import json
 from pathlib import Path
 
@@ -197,10 +199,7 @@ class SelectController(Controller):
     def act(self, obs):
         """The candidate the critic scores best (the actor's mean unless one beats it by more
         than the margin)."""
-        from .select import select
-
-        actions, score = self.scores(obs)
-        return actions[select(score, self.margin)].numpy().astype(np.float32)
+        return self.act_near(obs, (-math.inf, math.inf))[0]
 
     def act_near(self, obs, window):
         """The best candidate whose j_i (the first action entry) lies within ``window`` (the
@@ -212,12 +211,13 @@ class SelectController(Controller):
         low, high = (float(v) for v in window)
         actions, score = self.scores(obs)
         inside = torch.nonzero((actions[:, 0] >= low) & (actions[:, 0] <= high)).reshape(-1)
-        if len(inside) == 0:
-            return actions[select(score, self.margin)].numpy().astype(np.float32), 0
+        count = len(inside)
+        if count == 0:
+            inside = torch.arange(len(actions))  # none within: the best of all
         # the margin favours the actor's mean: only where the mean is among them
         margin = self.margin if int(inside[0]) == 0 else 0.0
         best = int(inside[select(score[inside], margin)])
-        return actions[best].numpy().astype(np.float32), len(inside)
+        return actions[best].numpy().astype(np.float32), count
 
 
 def default_model_dir(algo: str, task) -> Path:

@@ -217,10 +217,9 @@ class PolicyNode(Node):
         try:
             # a request's lead of 0 is the default, the whole lead (PlanThrow.srv)
             lead = float(request.lead_time)
-            # a refining decision's start (PlanThrow start_shoulder, start_reach; a reach of 0:
-            # any start); a reach that is not a number is refused as bad_input
-            reach = float(request.start_reach)
-            start = None if reach == 0.0 else (float(request.start_shoulder), reach)
+            # a refining decision's start (PlanThrow start_shoulder, start_reach; the planner
+            # takes a reach <= 0 for any start and refuses one that is not a number)
+            start = (float(request.start_shoulder), float(request.start_reach))
             plan = self.planner.plan(
                 world_view(world),
                 now,
