@@ -166,6 +166,12 @@ executor_node:
     # Task 2, hand basket, the env: 57 -> 77 of 100 with the pan alone (results/refine/swing).
     swing_correction: true
     swing_look_ahead: 0.06        # s of sim time
+    # A flat object is picked by the top of its sides (the fingertips kept off the table), its
+    # centre farther out along the arm than the training world holds it (the soap: 25 mm, a 2 %
+    # faster release for the same parameters); the release moves to land its centre where the
+    # training seat's would. Task 2 unseen, the env holding objects as the executor does: 93.6
+    # -> 96.2 % (soap 80 -> 91; results/seat).
+    seat_compensation: true
     decision_retries: 5           # times an answer that left too little of the lead time for the wind-up is asked again
     decision_retry_wait: 0.1      # s of sim time between the tries
     # A moving basket predicted outside the throwing envelope (near the end of its path, before it

@@ -40,6 +40,12 @@ swing_correction:
 gripper:
   open_latency: 0.02               # s from the open command to the fingers letting go
   grasp_jitter: 0.01               # m (std) of the grasp point around the intended one, per throw
+  # The executor picks a flat object by the top of its sides (its fingertips kept off the table:
+  # throw_core.objects grasp_height), its centre farther out along the arm than the training
+  # world holds it (the soap: 25 mm); its release then moves, by up to this, to land the centre
+  # where the training seat's would (throw_core.ballistic seat_release; the soap's median 10 ms:
+  # results/seat). 0 throws as decided.
+  seat_max_release_shift: 0.05     # s
 # The basket is sampled so that it stays in this region (about its centre) while the object flies.
 goal_region:
   # m from the robot base: the basket edge stays beyond the 0.85 m reach; 1.45 m is about what a

@@ -8,6 +8,7 @@ import pytest
 
 from throw_core.ballistic import BallisticRelease
 from throw_core.kernel import QUINTIC_PEAK_RATE, SwingCorrection, ThrowKernel, quintic
+from throw_core.kinematics import forward_kinematics
 
 
 @pytest.fixture(scope="module")
@@ -33,6 +34,57 @@ def test_the_release_is_the_hand_on_the_quintic_at_t_r_plus_the_latency(kernel, 
     ahead = kernel.tcp_position(kernel.joint_positions(pan, float(q) + h))
     assert position[0] == pytest.approx(hand, abs=1e-4)
     assert velocity[0] == pytest.approx((ahead - hand) / h * float(qd), rel=1e-3, abs=1e-3)
+
+
+def test_a_seat_is_the_point_that_far_beyond_the_hand_along_the_tool_axis(kernel, ballistic):
+    params = kernel.params_from_action([-0.1, 0.2, -0.2, 0.3])
+    pan, latency, seat = -0.4, 0.02, 0.025
+    position, velocity, t = ballistic.release(
+        params.j_i, params.j_f, params.tau, params.t_r, pan, latency, seat
+    )
+    q, qd = quintic(params.j_i, params.j_f, params.tau, t[0])
+
+    def held(shoulder: float) -> np.ndarray:
+        flange = forward_kinematics(kernel.dh, kernel.joint_positions(pan, shoulder))[-1]
+        return flange[:3, 3] + (kernel.tcp_offset + seat) * flange[:3, 2]
+
+    h = 1e-6
+    assert position[0] == pytest.approx(held(float(q)), abs=1e-4)
+    assert velocity[0] == pytest.approx(
+        (held(float(q) + h) - held(float(q))) / h * float(qd), rel=1e-3, abs=1e-3
+    )
+    # farther out along the arm, so faster than the hand
+    hand_speed = np.linalg.norm(ballistic.release(*params.as_dict().values(), pan, latency)[1])
+    assert np.linalg.norm(velocity[0]) > hand_speed * 1.01
+
+
+def test_the_release_moves_to_land_a_seat_farther_out_where_the_trained_seat_lands(
+    kernel, ballistic
+):
+    params = kernel.params_from_action([0.0, 0.0, 0.0, -0.4])  # released on the rising arc
+    pan = kernel.forward_pan
+    shape = (params.j_i, params.j_f, params.tau)
+
+    def landing(t_r: float, seat: float) -> np.ndarray:
+        return ballistic.flight(*ballistic.release(*shape, t_r, pan, None, seat)[:2])[0][0]
+
+    aim = landing(params.t_r, 0.0)
+    assert ballistic.seat_release(params, pan, 0.01, 0.01) == params.t_r  # the trained seat
+    t_r = ballistic.seat_release(params, pan, 0.0, 0.025)
+    # as decided, the farther seat lands centimetres long; the moved release within 2 mm
+    assert np.linalg.norm(landing(params.t_r, 0.025) - aim) > 0.02
+    assert np.linalg.norm(landing(t_r, 0.025) - aim) < 0.002
+    assert t_r < params.t_r  # sooner: the hand still rising, a lower, slower release
+    # a seat nearer the hand than trained: later
+    assert ballistic.seat_release(params, pan, 0.025, 0.0) > params.t_r
+    # bounded by the configured shift, and by the kernel's release range
+    far = ballistic.seat_release(params, pan, 0.0, 0.5)
+    assert params.t_r - far == pytest.approx(ballistic.seat_max_shift)
+    for fraction in np.linspace(-1.0, 1.0, 9):
+        each = kernel.params_from_action([0.0, 0.0, 0.0, fraction])
+        low, high = kernel.release_fraction_range * each.tau
+        for seat in (-0.1, 0.1):
+            assert low <= ballistic.seat_release(each, pan, 0.0, seat) <= high
 
 
 def test_the_flight_is_a_projectile_down_to_the_target_height(ballistic):

@@ -5,7 +5,14 @@ import math
 import numpy as np
 import pytest
 
-from throw_core.objects import grasp_height, grasp_point, grasp_width, object_extent, rpy_matrix
+from throw_core.objects import (
+    grasp_height,
+    grasp_point,
+    grasp_seat,
+    grasp_width,
+    object_extent,
+    rpy_matrix,
+)
 
 GRIPPER = {
     "tcp_offset": 0.165,
@@ -78,6 +85,27 @@ def test_grasp_height_keeps_the_fingertips_above_a_floor():
     # top 0.03: without a floor 0.015; the fingertips (0.035 below the TCP) need 0.04
     assert grasp_height(0.015, 0.03, GRIPPER) == pytest.approx(0.015)
     assert grasp_height(0.015, 0.03, GRIPPER, floor=0.0) == pytest.approx(0.035 + 0.005)
+
+
+def test_a_flat_object_picked_from_the_table_sits_farther_out_than_in_training(cfg):
+    soap = cfg["objects"]["soap"]  # a 3 cm bar: the env holds it at its centre
+    gripper = cfg["robot"]["gripper"]
+    low, high = object_extent(soap)
+    com = float(soap["com_offset"][2])
+    trained = grasp_seat(com, float(high[2]), gripper)
+    assert trained == pytest.approx(grasp_point(soap, cfg["robot"])[2] - com)
+    from_table = grasp_height(com, float(high[2]), gripper, floor=float(low[2]))
+    held = grasp_seat(com, float(high[2]), gripper, grasp_z=from_table)
+    assert trained == pytest.approx(0.0)
+    assert held == pytest.approx(0.025)  # the fingertips kept off the table
+    # a can is held alike both ways
+    can = cfg["objects"]["coke_can"]
+    low, high = object_extent(can)
+    com = float(can["com_offset"][2])
+    z = grasp_height(com, float(high[2]), gripper, floor=float(low[2]))
+    assert grasp_seat(com, float(high[2]), gripper, grasp_z=z) == pytest.approx(
+        grasp_seat(com, float(high[2]), gripper)
+    )
 
 
 def test_the_catalog_objects_have_their_grasp_inside_them(cfg):

@@ -584,3 +584,21 @@ def test_without_the_flipped_wrist_grasp_the_pick_stays_on_the_wrist_down_branch
 
     assert candidates and all(wrist_down(q) for q in candidates)
     assert wrist_down(down.plan_pick(home, obj, target).grasp)
+
+
+def test_the_seats_of_a_flat_object_picked_from_the_table_and_of_one_held_at_its_centre():
+    """Held.seats: a 3 cm bar grasped as perception grasps it (the fingertips kept off the
+    table) sits 25 mm farther out along the tool axis than the training world holds it (at its
+    centre); an object grasped at its centre sits where training held it."""
+    from throw_core.objects import grasp_height
+
+    gripper = CFG["robot"]["gripper"]
+    size = np.array([0.09, 0.055, 0.03])
+    quat = Rotation.from_euler("x", math.pi).as_quat()
+    grasp_z = grasp_height(0.015, 0.03, gripper, floor=0.0)  # perception's rule
+    soap = ObjectView(np.array([0.5, -0.4, 0.015]), size, np.array([0.5, -0.4, grasp_z]), quat)
+    trained, held = soap.held().seats(gripper)
+    assert trained == pytest.approx(0.0)
+    assert held == pytest.approx(0.025)
+    at_centre = replace(soap, grasp_position=np.array([0.5, -0.4, 0.015]))
+    assert at_centre.held().seats(gripper) == pytest.approx((0.0, 0.0))

@@ -32,9 +32,14 @@ from throw_executor.sequence import (
 from throw_executor.wrench import WrenchRecord
 
 CFG = load_config()
-# One decision per throw (refine_lead 0) and no swing correction: the tests of each below turn
-# it on.
-DEFAULTS = dict(node_defaults("executor_node", SPECS), refine_lead=0.0, swing_correction=False)
+# One decision per throw (refine_lead 0), no swing correction and no seat compensation: the
+# tests of each below turn it on.
+DEFAULTS = dict(
+    node_defaults("executor_node", SPECS),
+    refine_lead=0.0,
+    swing_correction=False,
+    seat_compensation=False,
+)
 # the refining tests' lead: the YAML's, or 0.4 s where the YAML turns refining off
 REFINE = node_defaults("executor_node", SPECS)["refine_lead"] or 0.4
 KERNEL = ThrowKernel(CFG["robot"], CFG["throw"])
@@ -1239,6 +1244,46 @@ def test_a_refined_correction_too_wide_for_the_lead_moves_there_and_asks_again()
     assert seq.timing["refine_fell_back"] is True
     assert seq.timing["kernel_start"] == pytest.approx(robot.plan_requests[-1] + LEAD)
     assert outcome.j_i == pytest.approx(farther.j_i)
+
+
+# --- the seat compensation (seat_compensation) ------------------------------------------------
+def flat_bar_throw(**params):
+    """A 3 cm bar picked from the table as perception grasps it (its fingertips kept above the
+    table: the TCP 1 cm above its top), thrown with decision()'s t_r 0.55 s. Returns (robot,
+    outcome, sequence)."""
+    from throw_core.objects import grasp_height
+
+    robot = FakeRobot()
+    bar = track(1, "unknown", size=(0.09, 0.055, 0.03))
+    bar.grasp_position[2] = grasp_height(0.015, 0.03, CFG["robot"]["gripper"], floor=0.0)
+    robot.world.objects[0] = bar
+    robot.decisions = [decision()]
+    outcome, seq, _ = run(robot, **params)
+    return robot, outcome, seq
+
+
+def test_a_flat_object_held_farther_out_than_in_training_is_released_to_land_the_same():
+    """The bar sits 25 mm farther out along the arm than the training world would hold it: the
+    release moves (the open command with it) to where the ballistic landing of its centre is the
+    decision's with the training seat; switched off, it is thrown as decided."""
+    from throw_core.ballistic import BallisticRelease
+
+    robot, outcome, seq = flat_bar_throw(seat_compensation=True)
+    assert outcome.success, outcome.message
+    ballistic = BallisticRelease(KERNEL, CFG)
+    d = decision()
+    expected = ballistic.seat_release(d.params, d.pan, 0.0, 0.025, TRAINED)
+    assert expected < d.t_r - 0.002  # sooner: a faster release would land long
+    assert outcome.t_r == pytest.approx(expected)
+    assert seq.timing["seat_shift"] == pytest.approx(expected - d.t_r)
+    planned = seq.timing["kernel_start"] + expected + TRAINED
+    assert outcome.release_planned == pytest.approx(planned)
+    (open_,) = [g for g in robot.gripper if g[2] is not None and g[1] > 0.1]
+    assert open_[2] == pytest.approx(planned - robot.latency, abs=1e-6)
+
+    robot, outcome, seq = flat_bar_throw(seat_compensation=False)
+    assert outcome.success and outcome.t_r == pytest.approx(d.t_r)
+    assert "seat_shift" not in seq.timing
 
 
 # --- the swing correction (swing_correction) ----------------------------------------------------

@@ -40,6 +40,7 @@ from scipy.spatial.transform import Rotation, Slerp
 from throw_core.arm_model import HAND, ArmModel, batch_frames, chain_points
 from throw_core.kernel import PAN, KernelParams, SwingCorrection, ThrowKernel
 from throw_core.limits import JointLimits, check_trajectory
+from throw_core.objects import grasp_seat
 from throw_core.reasons import Failure
 from throw_core.kinematics import IKError, inverse_kinematics, tool_pose
 
@@ -165,6 +166,8 @@ class ObjectView:
             float(offset + np.linalg.norm(half[:2])),
             half_x=float(long_side + offset),
             half_y=float(short_side + offset),
+            centre_depth=(below - above) / 2,  # unclamped: a flat object's TCP may lie above it
+            height=float(self.size[2]),
         )
 
 
@@ -183,6 +186,20 @@ class Held:
     half_y: float | None = None
     # where it lay: the TCP position (3,) and tool rotation (3, 3) of the grasp, base_link
     rest: tuple[np.ndarray, np.ndarray] | None = None
+    # its box's centre beyond the TCP along the tool axis, and its height (m): its seat
+    centre_depth: float | None = None
+    height: float | None = None
+
+    def seats(self, gripper_cfg: dict) -> tuple[float, float] | None:
+        """(trained, held): how far beyond the TCP along the tool axis the object's centre sits
+        as the training world would hold it and as it is held here (throw_core.objects
+        ``grasp_seat``; its centre of mass taken at its box's centre, what the camera gives).
+        None when the box is not known."""
+        if self.centre_depth is None or self.height is None:
+            return None
+        # heights along the object's up, from its centre: the TCP at centre_depth
+        trained = grasp_seat(0.0, self.height / 2, gripper_cfg)
+        return trained, grasp_seat(0.0, self.height / 2, gripper_cfg, grasp_z=self.centre_depth)
 
     @property
     def boxed(self) -> bool:

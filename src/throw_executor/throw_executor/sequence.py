@@ -38,7 +38,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Awaitable, Callable, Protocol
 
 import numpy as np
@@ -599,7 +599,7 @@ class ThrowSequence:
             plan, asked, planned, lead = await self._refined(goal, planner, plan, obstacle, refine)
             (t_request, t_answer, wall), (throw, start, kernel_start) = asked, planned
             planned_start = t_request + lead
-        params = plan.params  # the answer thrown
+        params = self._seated(plan.params, plan.pan)  # the answer thrown
         # s the kernel starts before the lead time's end (a target at rest)
         advance = planned_start - kernel_start
         timing.update(decision=t_request, answer=t_answer, kernel_advance=advance)
@@ -1087,6 +1087,25 @@ class ThrowSequence:
             )
 
         return correct
+
+    def _seated(self, params: KernelParams, pan: float) -> KernelParams:
+        """``params`` with the release moved for where the object sits in the hand: the policy
+        learned with the training world's grasp, and a flat object is held farther out here
+        (``seat_compensation``; Held.seats, throw_core.ballistic ``seat_release``; timing
+        ``seat_shift``)."""
+        seats = None if self.held is None else self.held.seats(self.cfg["robot"]["gripper"])
+        if not self.param("seat_compensation") or seats is None:
+            return params
+        trained, held = seats
+        t_r = self.ballistic.seat_release(params, pan, trained, held, self.trained_latency)
+        self.timing["seat_shift"] = t_r - params.t_r
+        if t_r != params.t_r:
+            self.log(
+                "info",
+                f"the object sits {1000 * (held - trained):+.0f} mm farther out along the arm "
+                f"than in training: release moved {t_r - params.t_r:+.3f} s",
+            )
+        return replace(params, t_r=t_r)
 
     def _move_release(self, open_at: float, shift: float) -> None:
         """The open command stamped for ``open_at`` sent again for ``shift`` s later (it calls
