@@ -17,7 +17,7 @@ import math
 import numpy as np
 import numpy.typing as npt
 
-from .kernel import ThrowKernel
+from .kernel import KernelParams, ThrowKernel
 from .kinematics import forward_kinematics
 
 # samples of the shoulder's range the hand's path is tabulated at (at pan 0)
@@ -99,14 +99,14 @@ class BallisticRelease:
 
     def seat_release(
         self,
-        params,
+        params: KernelParams,
         pan: float,
         trained_seat: float,
         seat: float,
         latency: float | None = None,
     ) -> float:
-        """The release time t_r (s after the kernel's start) at which the throw ``params`` (a
-        KernelParams) at ``pan`` lands an object held ``seat`` m beyond the TCP along the tool
+        """The release time t_r (s after the kernel's start) at which the throw ``params`` at
+        ``pan`` lands an object held ``seat`` m beyond the TCP along the tool
         axis nearest to where t_r itself lands one held ``trained_seat`` m beyond it (the seat
         the policy learned with): within throw.yaml ``gripper.seat_max_release_shift`` of t_r
         and the kernel's release range, in RELEASE_SEAT_STEP steps, ties to the smaller shift.
