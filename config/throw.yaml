@@ -43,7 +43,7 @@ gripper:
   # The executor picks a flat object by the top of its sides (its fingertips kept off the table:
   # throw_core.objects grasp_height), its centre farther out along the arm than the training
   # world holds it (the soap: 25 mm); its release then moves, by up to this, to land the centre
-  # where the training seat's would (throw_core.ballistic seat_release; the soap's median 10 ms:
+  # where the training seat's would (throw_core.ballistic seat_release; a median 7-15 ms:
   # results/seat). 0 throws as decided.
   seat_max_release_shift: 0.05     # s
 # The basket is sampled so that it stays in this region (about its centre) while the object flies.
