@@ -170,7 +170,8 @@ executor_node:
     # centre farther out along the arm than the training world holds it (the soap: 25 mm, a 2 %
     # faster release for the same parameters); the release moves to land its centre where the
     # training seat's would. Task 2 unseen, the env holding objects as the executor does: 93.6
-    # -> 95.8 % (soap 80 -> 89; results/seat). Through the stack no gain is shown (four runs).
+    # -> 95.8 % (soap 80 -> 89); through the stack, and in the env under the stack's draws, no
+    # gain is shown (results/seat).
     seat_compensation: true
     decision_retries: 5           # times an answer that left too little of the lead time for the wind-up is asked again
     decision_retry_wait: 0.1      # s of sim time between the tries
