@@ -40,12 +40,6 @@ swing_correction:
 gripper:
   open_latency: 0.02               # s from the open command to the fingers letting go
   grasp_jitter: 0.01               # m (std) of the grasp point around the intended one, per throw
-  # The executor picks a flat object by the top of its sides (its fingertips kept off the table:
-  # throw_core.objects grasp_height), its centre farther out along the arm than the training
-  # world holds it (the soap: 25 mm); its release then moves, by up to this, to land the centre
-  # where the training seat's would (throw_core.ballistic seat_release; a median 7-15 ms:
-  # results/seat). 0 throws as decided.
-  seat_max_release_shift: 0.05     # s
 # The basket is sampled so that it stays in this region (about its centre) while the object flies.
 goal_region:
   # m from the robot base: the basket edge stays beyond the 0.85 m reach; 1.45 m is about what a
@@ -95,6 +89,12 @@ stack:
   # plus the 0.1 s start_margin, leaves 0.13 s for the decision (measured: 10-20 ms of sim time).
   # (Was 1.3 s, with the wind-up at half the speed limit.)
   wind_up_time: 1.15
+  # The executor picks a flat object by the top of its sides (its fingertips kept off the table:
+  # throw_core.objects grasp_height), its centre farther out along the arm than the training
+  # world holds it (the soap: 25 mm); its release then moves, by up to this, to land the centre
+  # where the training seat's would (throw_core.ballistic seat_release, the executor's
+  # seat_compensation; a median 7-15 ms: results/seat). The env holds objects as in training.
+  seat_max_release_shift: 0.05     # s
   # The home pose (the sim's start pose and where the executor returns to) is the ready pose aimed
   # at this point (m, base frame): the sim and the executor both read it here. (In stack:, not
   # kernel:, so that it stays out of the env hash the trained models' cards carry.)

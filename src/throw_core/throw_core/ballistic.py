@@ -57,7 +57,7 @@ class BallisticRelease:
         self.latency = float(cfg["throw"]["gripper"]["open_latency"])
         self.gravity = -float(cfg["scene"]["physics"]["gravity"])  # m/s^2, > 0
         self.target_height = float(cfg["throw"]["analytic"]["target_height"])
-        self.seat_max_shift = float(cfg["throw"]["gripper"]["seat_max_release_shift"])
+        self.seat_max_shift = float(cfg["throw"]["stack"]["seat_max_release_shift"])
         # the hand and the tool axis at pan 0 over the shoulder's range, and their derivatives
         # by the shoulder angle
         self.q, self.tcp, self.dtcp, self.axis, self.daxis = _hand_table(kernel)
@@ -108,7 +108,7 @@ class BallisticRelease:
         """The release time t_r (s after the kernel's start) at which the throw ``params`` at
         ``pan`` lands an object held ``seat`` m beyond the TCP along the tool
         axis nearest to where t_r itself lands one held ``trained_seat`` m beyond it (the seat
-        the policy learned with): within throw.yaml ``gripper.seat_max_release_shift`` of t_r
+        the policy learned with): within throw.yaml ``stack.seat_max_release_shift`` of t_r
         and the kernel's release range, in RELEASE_SEAT_STEP steps, ties to the smaller shift.
         Only the release moves: an object farther out leaves faster, and a later or sooner
         release in the same swing makes up for it along the throw (the seat lies in the

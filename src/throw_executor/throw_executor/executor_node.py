@@ -246,7 +246,7 @@ SPECS: dict[str, Spec] = {
     "seat_compensation": Spec(
         "true: the release moves to make up for where the object sits in the hand, farther out "
         "along the arm than the policy learned with for a flat object held by the top of its "
-        "sides (throw.yaml gripper.seat_max_release_shift: how far)"
+        "sides (throw.yaml stack.seat_max_release_shift: how far)"
     ),
     "swing_correction": Spec(
         "true: a moving basket is looked at again during the swing, the pan turned onto it and "
