@@ -1276,6 +1276,7 @@ def test_a_flat_object_held_farther_out_than_in_training_is_released_to_land_the
     assert expected < d.t_r - 0.002  # sooner: a faster release would land long
     assert outcome.t_r == pytest.approx(expected)
     assert seq.timing["seat_shift"] == pytest.approx(expected - d.t_r)
+    assert f"release moved {expected - d.t_r:+.3f} s for the seat" in outcome.message
     planned = seq.timing["kernel_start"] + expected + TRAINED
     assert outcome.release_planned == pytest.approx(planned)
     (open_,) = [g for g in robot.gripper if g[2] is not None and g[1] > 0.1]
@@ -1283,7 +1284,7 @@ def test_a_flat_object_held_farther_out_than_in_training_is_released_to_land_the
 
     robot, outcome, seq = flat_bar_throw(seat_compensation=False)
     assert outcome.success and outcome.t_r == pytest.approx(d.t_r)
-    assert "seat_shift" not in seq.timing
+    assert "seat_shift" not in seq.timing and "for the seat" not in outcome.message
 
 
 # --- the swing correction (swing_correction) ----------------------------------------------------

@@ -663,6 +663,8 @@ class ThrowSequence:
             f"{sent - kernel_start:.3f} s into it (t_r {outcome.t_r:.3f} s), cycle "
             f"{timing['home'] - timing['accepted']:.2f} s"
         )
+        if timing.get("seat_shift"):  # the policy's t_r is the thrown one less this
+            outcome.message += f"; release moved {timing['seat_shift']:+.3f} s for the seat"
         swing = timing.get("swing", "off")
         if swing in ("turned", "release moved"):
             outcome.message += (
