@@ -51,7 +51,7 @@ def seated_step(self, action):
     spec, robot = self.world.object_spec, self.cfg["robot"]
     com, top = float(spec["com_offset"][2]), float(object_extent(spec)[1][2])
     trained = grasp_seat(com, top, robot["gripper"])
-    held = grasp_seat(com, top, robot["gripper"], grasp_z=grasp_from_the_table(spec, robot)[2])
+    held = float(grasp_from_the_table(spec, robot)[2]) - com
     if args.compensate == "none" or held == trained:
         return step(self, action)
     ballistic = BallisticRelease(self.kernel, self.cfg)

@@ -95,7 +95,7 @@ def test_a_flat_object_picked_from_the_table_sits_farther_out_than_in_training(c
     trained = grasp_seat(com, float(high[2]), gripper)
     assert trained == pytest.approx(grasp_point(soap, cfg["robot"])[2] - com)
     from_table = grasp_height(com, float(high[2]), gripper, floor=float(low[2]))
-    held = grasp_seat(com, float(high[2]), gripper, grasp_z=from_table)
+    held = from_table - com  # held at that height
     assert trained == pytest.approx(0.0)
     assert held == pytest.approx(0.025)  # the fingertips kept off the table
     # a can is held alike both ways
@@ -103,9 +103,7 @@ def test_a_flat_object_picked_from_the_table_sits_farther_out_than_in_training(c
     low, high = object_extent(can)
     com = float(can["com_offset"][2])
     z = grasp_height(com, float(high[2]), gripper, floor=float(low[2]))
-    assert grasp_seat(com, float(high[2]), gripper, grasp_z=z) == pytest.approx(
-        grasp_seat(com, float(high[2]), gripper)
-    )
+    assert z - com == pytest.approx(grasp_seat(com, float(high[2]), gripper))
 
 
 def test_the_catalog_objects_have_their_grasp_inside_them(cfg):

@@ -17,8 +17,7 @@ import math
 import numpy as np
 import numpy.typing as npt
 
-from .kernel import KernelParams, ThrowKernel
-from .kinematics import forward_kinematics
+from .kernel import KernelParams, ThrowKernel, release_shifts
 
 # samples of the shoulder's range the hand's path is tabulated at (at pan 0)
 TABLE_SAMPLES = 4001
@@ -27,7 +26,7 @@ RELEASE_SEAT_STEP = 0.001
 
 
 # the hand tables made so far, by arm geometry (DH table, posture, TCP offset)
-_HAND_TABLES: dict[tuple, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+_HAND_TABLES: dict[tuple, tuple[np.ndarray, ...]] = {}
 
 
 def _hand_table(kernel: ThrowKernel) -> tuple[np.ndarray, ...]:
@@ -38,9 +37,9 @@ def _hand_table(kernel: ThrowKernel) -> tuple[np.ndarray, ...]:
     key = (kernel.dh, tuple(float(v) for v in kernel.posture), float(kernel.tcp_offset))
     if key not in _HAND_TABLES:
         q = np.linspace(-math.pi - 0.2, 0.2, TABLE_SAMPLES)
-        flanges = [forward_kinematics(kernel.dh, kernel.joint_positions(0.0, v))[-1] for v in q]
-        axis = np.array([f[:3, 2] for f in flanges])
-        tcp = np.array([f[:3, 3] for f in flanges]) + kernel.tcp_offset * axis
+        frames = [kernel.tcp_and_axis(kernel.joint_positions(0.0, v)) for v in q]
+        tcp = np.array([f[0] for f in frames])
+        axis = np.array([f[1] for f in frames])
         dtcp = np.gradient(tcp, q, axis=0)
         daxis = np.gradient(axis, q, axis=0)
         for array in (q, tcp, dtcp, axis, daxis):
@@ -117,9 +116,7 @@ class BallisticRelease:
             return float(params.t_r)
         shape = (params.j_i, params.j_f, params.tau)
         aim, _ = self.flight(*self.release(*shape, params.t_r, pan, latency, trained_seat)[:2])
-        steps = int(round(self.seat_max_shift / RELEASE_SEAT_STEP))
-        shifts = RELEASE_SEAT_STEP * np.arange(-steps, steps + 1)
-        shifts = shifts[np.argsort(np.abs(shifts), kind="stable")]
+        shifts = release_shifts(self.seat_max_shift, RELEASE_SEAT_STEP)
         low, high = self.kernel.release_fraction_range * params.tau
         t_rs = np.clip(params.t_r + shifts, low, high)
         land, _ = self.flight(*self.release(*shape, t_rs, pan, latency, seat)[:2])

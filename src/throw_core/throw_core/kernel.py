@@ -158,8 +158,13 @@ class ThrowKernel:
 
     def tcp_position(self, q: npt.ArrayLike) -> np.ndarray:
         """Tool centre point (3,) in the base frame at joint angles ``q``."""
+        return self.tcp_and_axis(q)[0]
+
+    def tcp_and_axis(self, q: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+        """The tool centre point and the tool axis (the flange's z, unit; where a top-down
+        grasp's object hangs), each (3,) in the base frame, at joint angles ``q``."""
         flange = forward_kinematics(self.dh, q)[-1]
-        return flange[:3, 3] + self.tcp_offset * flange[:3, 2]
+        return flange[:3, 3] + self.tcp_offset * flange[:3, 2], flange[:3, 2]
 
     def pan_for_aim(self, aim_xy: npt.ArrayLike) -> float:
         """Pan angle that puts the aim point in the throwing plane, ahead of the robot; within
@@ -230,6 +235,15 @@ class ThrowKernel:
 
 # s between the release moments the swing correction weighs: under the sim's 1/240 s step
 RELEASE_SHIFT_STEP = 0.004
+
+
+def release_shifts(max_shift: float, step: float) -> np.ndarray:
+    """The release shifts (s) a search weighs: every ``step`` within +-``max_shift``, nearest
+    first (a stable sort: of two equally near, the sooner), so that an argmin over them ties to
+    the smaller shift."""
+    steps = int(round(max_shift / step))
+    shifts = step * np.arange(-steps, steps + 1)
+    return shifts[np.argsort(np.abs(shifts), kind="stable")]
 
 
 @dataclass(frozen=True)
@@ -342,9 +356,7 @@ class SwingCorrection:
             return None
         start = window[0]
         shift = 0.0 if decided is None else self.max_release_shift
-        steps = int(round(shift / RELEASE_SHIFT_STEP))
-        shifts = RELEASE_SHIFT_STEP * np.arange(-steps, steps + 1)
-        shifts = shifts[np.argsort(np.abs(shifts), kind="stable")]  # ties: the smaller shift
+        shifts = release_shifts(shift, RELEASE_SHIFT_STEP)
         low, high = kernel.release_fraction_range * params.tau
         t_rs, pans = [], []
         for t_r in params.t_r + shifts:

@@ -93,15 +93,14 @@ def grasp_height(com_z: float, top: float, gripper_cfg: dict, floor: float | Non
     return z
 
 
-def grasp_seat(com_z: float, top: float, gripper_cfg: dict, grasp_z: float | None = None) -> float:
+def grasp_seat(com_z: float, top: float, gripper_cfg: dict) -> float:
     """How far beyond the TCP along the tool axis (m; the tool points down at a top-down grasp)
-    the object's centre of mass sits when it is held at ``grasp_z``; by default where the
-    training world holds it (``grasp_point``: ``grasp_height`` with no floor). A flat object
+    the object's centre of mass sits where the training world holds it (``grasp_point``:
+    ``grasp_height`` with no floor); held at a height z, it sits z - com_z beyond. A flat object
     picked from the table is held higher than that (the fingertips kept off the table), its
     centre farther out along the arm when it swings: a faster, farther release for the same
     parameters (throw_core.ballistic ``seat_release`` makes up for it). Heights in one frame."""
-    z = grasp_height(com_z, top, gripper_cfg) if grasp_z is None else float(grasp_z)
-    return z - com_z
+    return grasp_height(com_z, top, gripper_cfg) - com_z
 
 
 def grasp_point(spec: dict, robot_cfg: dict) -> np.ndarray:

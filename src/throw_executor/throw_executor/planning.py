@@ -197,9 +197,8 @@ class Held:
         None when the box is not known."""
         if self.centre_depth is None or self.height is None:
             return None
-        # heights along the object's up, from its centre: the TCP at centre_depth
-        trained = grasp_seat(0.0, self.height / 2, gripper_cfg)
-        return trained, grasp_seat(0.0, self.height / 2, gripper_cfg, grasp_z=self.centre_depth)
+        # heights along the object's up, from its centre; here the TCP is centre_depth above it
+        return grasp_seat(0.0, self.height / 2, gripper_cfg), self.centre_depth
 
     @property
     def boxed(self) -> bool:

@@ -333,7 +333,8 @@ class ThrowSequence:
         self.wall_clock = wall_clock
         self.kernel = ThrowKernel(cfg["robot"], cfg["throw"])
         self.swing = SwingCorrection.from_config(cfg)
-        self.ballistic = BallisticRelease(self.kernel, cfg)  # the swing correction's range
+        # the swing correction's range, and the release that makes up for the seat
+        self.ballistic = BallisticRelease(self.kernel, cfg)
         # From the decision to the kernel's start: shared with the policy (config/throw.yaml).
         self.lead_time = float(cfg["throw"]["stack"]["wind_up_time"])
         # The open latency the policies were trained with: the release they planned is t_r after
