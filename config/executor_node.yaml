@@ -173,6 +173,15 @@ executor_node:
     # -> 95.8 % (soap 80 -> 89); through the stack, and in the env under the stack's draws, no
     # gain is shown (results/seat).
     seat_compensation: true
+    # A throw goal the controller rejects before the arm moves (it came after its stamp and the arm
+    # could not catch up from where it stood: 3 of 200 in results/stack_ur_task13_select_seat) is
+    # thrown again from the ready pose with a fresh decision, the object kept in the hand.
+    throw_rejected_retries: 1
+    # The ur profile times the release itself: the open is withheld when, at its send, the arm still
+    # stands within this of the throw's start (its goal rejected, the answer late): the object is not
+    # dropped from the ready pose. At the soonest release (t_r 0.2 tau, the narrowest 20 deg swing)
+    # the shoulder has moved 0.02 rad. (sim profile: stamped opens, never withheld.)
+    release_guard_travel: 0.005   # rad
     decision_retries: 5           # times an answer that left too little of the lead time for the wind-up is asked again
     decision_retry_wait: 0.1      # s of sim time between the tries
     # A moving basket predicted outside the throwing envelope (near the end of its path, before it

@@ -51,6 +51,11 @@ REASONS: dict[str, tuple[str, str]] = {
         "other",
     ),
     "motion_failed": ("a move did not arrive within its timeout", "other"),
+    "trajectory_rejected": (
+        "the trajectory controller rejected a move's goal (not active, or the goal invalid for "
+        "it: beyond a limit from where the arm was when it arrived)",
+        "other",
+    ),
     "speed_scaling": (
         "the robot's speed scaling is below 1.0: a throw would not leave as planned",
         "other",

@@ -17,7 +17,7 @@ from throw_core.kernel import KernelParams, SwingCorrection, ThrowKernel
 from throw_core.kinematics import forward_kinematics, tool_pose
 from throw_core.state import held_mass, pre_throw_state
 from throw_core.parameters import node_defaults
-from throw_core.reasons import REASONS
+from throw_core.reasons import REASONS, Failure
 from throw_executor.executor_node import SPECS
 from throw_executor.sequence import (
     CYCLE,
@@ -134,6 +134,11 @@ class FakeRobot:
         self.arrival_lag = 0.0  # s after a trajectory's end before the arm is there (lag)
         self.settle_time = 0.0  # s the arm still moves (0.2 rad/s) once there
         self.settles_at = -math.inf
+        # False: commands stamped, acted on as the sim does; True: sent at their moment, as the
+        # ur profile does, which asks send_gripper's ``withhold`` then
+        self.times_commands = False
+        self.withhold, self.withheld = None, None
+        self.playing = None  # (start, trajectory) of the newest trajectory sent
 
     # --- sequence.Robot -----------------------------------------------------------------------
     def now(self) -> float:
@@ -150,12 +155,19 @@ class FakeRobot:
         # a stamp ahead: starts then; one past (a replacement): its clock runs from the stamp
         begin = self.t if start is None else start
         self.motion = (begin + traj.duration, traj.end.copy(), traj.name)
+        self.playing = (begin, traj)
 
-    def send_gripper(self, opening, effort, at=None, movable=False) -> None:
+    def send_gripper(self, opening, effort, at=None, movable=False, withhold=None) -> None:
         self.gripper.append((self.t, opening, at))
         # a new command calls off one stamped for later (sequence.Robot's rule)
         self.pending = [(a, o) for a, o in self.pending if a - self.latency <= self.t]
         self.pending.append(((self.t if at is None else at) + self.latency, opening))
+        self.withheld = None
+        # a robot that times its commands itself asks ``withhold`` at the moment (times_commands)
+        self.withhold = withhold if self.times_commands and at is not None else None
+
+    def release_withheld(self):
+        return self.withheld
 
     def gripper_sent_at(self):
         # a stamped command, as the sim's: it takes effect from its stamp
@@ -217,6 +229,11 @@ class FakeRobot:
         self.wall += DT
         self.move_arm()
         for acts, target in sorted(self.pending):
+            if acts - self.latency <= self.t and self.withhold is not None:
+                self.withheld, self.withhold = self.withhold(), None
+                if self.withheld is not None:  # never sent
+                    self.pending.remove((acts, target))
+                    continue
             if acts <= self.t:
                 self.pending.remove((acts, target))
                 if target < 0.01 and self.object_under_fingers:
@@ -232,7 +249,13 @@ class FakeRobot:
                 event[1](self)
 
     def move_arm(self) -> None:
-        """The arm jumps to a trajectory's end (off it by ``arrival_error``) at its end."""
+        """The arm jumps to a trajectory's end (off it by ``arrival_error``) at its end; a robot
+        that times its commands (``times_commands``) goes along it point by point meanwhile."""
+        if self.times_commands and self.motion is not None:
+            begin, traj = self.playing
+            passed = int(np.searchsorted(traj.times, self.t - begin, side="right"))
+            if passed > 0:
+                self.q = traj.positions[passed - 1].copy()
         if (
             self.motion is not None
             and self.t >= self.motion[0] + self.arrival_lag
@@ -893,6 +916,93 @@ def test_a_move_that_does_not_arrive_fails_with_motion_failed():
         descend_sent + duration + DEFAULTS["motion_timeout"], abs=2 * DT
     )
     assert robot.sent()[-1] == "hold"
+
+
+class RejectingRobot(FakeRobot):
+    """The controller rejects the first ``rejections`` throw goals, answering ``answer_after`` s
+    after each was sent (the arm does not move); ``abort_at_kernel``: the throw is accepted and
+    aborted once the arm has moved (at the wind-up's end)."""
+
+    def __init__(self, rejections: int = 1, answer_after: float = 0.02, abort_at_kernel=False):
+        super().__init__()
+        self.rejections, self.answer_after = rejections, answer_after
+        self.abort_at_kernel = abort_at_kernel
+        self.failure_at: float | None = None  # when the newest goal's failure is known
+
+    def send_trajectory(self, traj, start=None, replacing=False) -> None:
+        super().send_trajectory(traj, start, replacing)
+        self.failure_at = None
+        if traj.name != "wind-up+kernel":
+            return
+        if self.abort_at_kernel:
+            self.failure_at = start + traj.kernel_start
+            self.motion = (self.failure_at, traj.positions[-1].copy(), traj.name)
+        elif self.rejections > 0:
+            self.rejections -= 1
+            self.motion, self.failure_at = None, self.t + self.answer_after
+
+    def trajectory_failure(self):
+        if self.failure_at is None or self.t < self.failure_at:
+            return None
+        if self.abort_at_kernel:
+            return Failure("motion_failed", "wind-up+kernel: the controller aborted the goal")
+        return Failure("trajectory_rejected", "the controller rejected the wind-up+kernel goal")
+
+
+def test_a_throw_rejected_before_the_arm_moved_is_thrown_again_with_a_fresh_decision():
+    robot = RejectingRobot()
+    robot.decisions = [decision()]
+    outcome, seq, _ = run(robot)
+    assert outcome.success and "thrown again after the controller rejected 1" in outcome.message
+    assert robot.sent() == [
+        "approach", "descend", "lift+to_ready", "wind-up+kernel", "hold", "to_ready",
+        "wind-up+kernel", "home",
+    ]  # fmt: skip
+    assert len(robot.plan_requests) == 2  # decided again: the basket may have moved meanwhile
+    # the first throw's stamped open was called off by a close, then the second's went out
+    opens = [i for i, g in enumerate(robot.gripper) if g[2] is not None and g[1] > 0.1]
+    assert len(opens) == 2 and robot.gripper[opens[0] + 1][1:] == (0.0, None)
+    # the pick's phases are the one pick's; the phases still tile the cycle
+    assert seq.timing["throw_rejected"] == 1
+    phases = dict(outcome.phases)
+    assert phases["approach"] > 0 and phases["grasp"] > 0
+    assert sum(phases.values()) == pytest.approx(seq.timing["home"] - seq.timing["accepted"])
+
+
+@pytest.mark.parametrize("times_commands", [False, True])
+def test_a_rejection_known_after_the_release_drops_the_object_unless_the_open_is_withheld(
+    times_commands,
+):
+    """The rejection answered after the release's moment (rclpy has delivered one 1.2 s late): a
+    stamped open has acted and the object fell, so the throw again picks anew; a robot that sends
+    the open itself withholds it (the arm stands at the throw's start), and the object thrown
+    again is the one in the hand."""
+    robot = RejectingRobot(answer_after=2.0)
+    robot.times_commands = times_commands
+    robot.decisions = [decision()]
+    outcome, _, _ = run(robot)
+    assert outcome.success, outcome.message
+    again = robot.sent()[robot.sent().index("hold") + 1]
+    assert again == ("to_ready" if times_commands else "approach")
+
+
+def test_a_throw_rejected_again_past_its_retries_fails_with_trajectory_rejected():
+    for retries in (0, 1):
+        robot = RejectingRobot(rejections=retries + 1)
+        robot.decisions = [decision()]
+        outcome, seq, _ = run(robot, throw_rejected_retries=retries)
+        assert outcome.reason == "trajectory_rejected", outcome.message
+        assert "object kept in the hand" in outcome.message and seq.holding
+        assert robot.sent().count("wind-up+kernel") == retries + 1
+        assert robot.gripper[-1][1:] == (0.0, None)  # the last stamped open called off
+
+
+def test_a_throw_that_failed_after_the_arm_moved_is_not_thrown_again():
+    robot = RejectingRobot(abort_at_kernel=True)
+    robot.decisions = [decision()]
+    outcome, _, _ = run(robot)
+    assert outcome.reason == "motion_failed", outcome.message
+    assert robot.sent().count("wind-up+kernel") == 1 and robot.sent()[-1] == "hold"
 
 
 def test_an_internal_error_stops_the_arm_and_reports_internal_error():

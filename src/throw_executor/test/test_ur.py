@@ -388,7 +388,7 @@ def test_each_trajectory_error_code_maps_to_a_reason_code_with_its_meaning(code,
 
 
 def test_a_rejected_goal_an_abort_without_a_code_and_a_success():
-    assert trajectory_failure("home", False, False).reason == "motion_failed"
+    assert trajectory_failure("home", False, False).reason == "trajectory_rejected"
     assert "rejected" in trajectory_failure("home", False, False).message
     assert trajectory_failure("home", True, False, 0, "aborted").reason == "motion_failed"
     assert trajectory_failure("home", True, True, 0, "") is None
@@ -446,7 +446,7 @@ class FakeUr(FakeRobot):
     def trajectory_failure(self):
         return self.failure
 
-    def send_gripper(self, opening, effort, at=None, movable=False) -> None:
+    def send_gripper(self, opening, effort, at=None, movable=False, withhold=None) -> None:
         self.went_out = self.t if at is None else at + self.send_delay
         self.gripper.append((self.t, opening, at))
         self.pending.append((self.went_out + self.latency, opening))

@@ -258,11 +258,11 @@ def test_an_aborted_trajectory_ends_the_throw_with_its_code_after_goals_with_the
     assert len(hold.points) == 1 and np.allclose(hold.points[0].velocities, 0.0)
 
 
-def test_a_rejected_trajectory_goal_ends_the_throw_with_motion_failed(wired):
+def test_a_rejected_trajectory_goal_ends_the_throw_with_trajectory_rejected(wired):
     wired["driver"].mode = "reject"
     ready(wired)
     result = throw_result(wired)
-    assert result.reason == ThrowObject.Result.REASON_MOTION_FAILED, result.message
+    assert result.reason == ThrowObject.Result.REASON_TRAJECTORY_REJECTED, result.message
     assert "rejected the approach goal" in result.message
 
 
@@ -373,6 +373,26 @@ def test_a_replacement_sent_before_the_playing_goal_was_answered_does_not_cancel
     else:
         assert robot.trajectory_number == number + 1
         assert bytes(robot.trajectory_handle.goal_id.uuid) == bytes(driver.hanging[1].goal_id.uuid)
+
+
+def test_a_timed_gripper_goal_is_withheld_when_its_withhold_gives_a_reason_at_the_moment(wired):
+    node, driver, robot = wired["node"], wired["driver"], wired["node"].robot
+    ready(wired)
+    asked = []
+    for reason in ("the arm stands at the throw's start", None):
+        before = len(driver.gripper)
+        moment = node.now() + 0.2
+        robot.send_gripper(
+            0.14, 100.0, at=moment, withhold=lambda r=reason: asked.append(node.now()) or r
+        )
+        end = moment + 0.3
+        spin_until(wired, lambda: wired["sim_now"]() > end, timeout=5.0)
+        # asked at the moment (this node's clock is its newest tick: up to a tick behind), not
+        # when scheduled 0.2 s before
+        assert asked and asked[-1] > moment - 0.05
+        assert robot.release_withheld() == reason
+        assert len(driver.gripper) == before + (reason is None)
+        assert (robot.gripper_sent_at() is None) == (reason is not None)
 
 
 def test_a_timed_gripper_goal_goes_out_at_its_moment_and_a_new_command_calls_it_off(wired):

@@ -266,6 +266,19 @@ SPECS: dict[str, Spec] = {
         20,
         integer=True,
     ),
+    "release_guard_travel": Spec(
+        "rad: the throw's timed open is withheld when the arm stands within this of the throw's "
+        "start at its send (the throw is not playing)",
+        0.0,
+        0.1,
+    ),
+    "throw_rejected_retries": Spec(
+        "times a throw the controller rejected before the arm moved is thrown again (the "
+        "object kept in the hand, a fresh decision)",
+        0,
+        5,
+        integer=True,
+    ),
     "decision_retries": Spec(
         "times an answer too late for the wind-up is asked again", 0, 100, integer=True
     ),
@@ -518,10 +531,16 @@ class ExecutorNode(Node):
         self.trajectory_pub.publish(msg)
 
     def send_gripper(
-        self, opening: float, effort: float, at: float | None = None, movable: bool = False
+        self,
+        opening: float,
+        effort: float,
+        at: float | None = None,
+        movable: bool = False,
+        withhold=None,
     ) -> None:
-        """Publish on /gripper/command, stamped to act at ``at`` (sim s) when given (``movable``:
-        the ur profile's; a stamp is never late here)."""
+        """Publish on /gripper/command, stamped to act at ``at`` (sim s) when given (``movable``,
+        ``withhold``: the ur profile's; a stamp is never late here, and the sim acts on it
+        without asking)."""
         msg = GripperCommand(position=float(opening), max_effort=float(effort))
         if at is not None:
             msg.header.stamp = to_time(at)
@@ -531,6 +550,10 @@ class ExecutorNode(Node):
     def gripper_sent_at(self) -> float | None:
         """The last command's stamp (the sim's gripper acts on it), else when it was published."""
         return self.gripper_sent
+
+    def release_withheld(self) -> None:
+        """None: a stamped command is never withheld."""
+        return None
 
     def trajectory_finished(self) -> bool:
         """Always: /arm/joint_trajectory reports nothing (the joint state says it arrived)."""

@@ -81,6 +81,10 @@ CYCLE = (
 )
 
 
+# the timing keys of the pick (a goal with the object kept in the hand has them all at once)
+PICK_TIMES = ("planned", "approached", "closed", "lifted", "grasped")
+
+
 def cycle_phases(timing: dict) -> list[tuple[str, float]]:
     """The phases of a goal's ``timing`` (sim s), in order, as (name, seconds): every phase whose
     end was reached, then, for a goal that ended before home, the phase it ended in up to its
@@ -255,11 +259,21 @@ class Robot(Protocol):
         the playing one goes on as the newest."""
 
     def send_gripper(
-        self, opening: float, effort: float, at: float | None = None, movable: bool = False
+        self,
+        opening: float,
+        effort: float,
+        at: float | None = None,
+        movable: bool = False,
+        withhold: Callable[[], str | None] | None = None,
     ) -> None:
         """Command the pads to ``opening`` m with ``effort`` N, now or to act at sim ``at``; a new
         command calls a pending one off. Raises Failure when ``at`` cannot be met; ``movable``:
-        a robot that sends timed commands itself may move a too-soon ``at`` later instead."""
+        a robot that sends timed commands itself may move a too-soon ``at`` later instead.
+        ``withhold``: such a robot asks it at the send, and a reason withholds the command
+        (``release_withheld`` keeps it); a robot that stamps its commands cannot ask."""
+
+    def release_withheld(self) -> str | None:
+        """Why the last timed command was withheld (``send_gripper`` ``withhold``), else None."""
 
     def gripper_sent_at(self) -> float | None:
         """The sim time the last gripper command took effect from the robot's side: a stamped
@@ -360,6 +374,7 @@ class ThrowSequence:
         self.is_cancelled: Callable[[], bool] = lambda: False
         self.timing: dict = {}  # timings of the last goal (sim s), for tests and logs
         self.playing: Trajectory | None = None  # the trajectory the arm plays (_run)
+        self.throw_from: np.ndarray | None = None  # where the arm stood as the throw was planned
 
     # --- entry points -------------------------------------------------------------------------
     async def run(self, goal: Goal, is_cancelled: Callable[[], bool] = lambda: False) -> Outcome:
@@ -368,15 +383,13 @@ class ThrowSequence:
         self.timing = outcome.timing
         self.timing["accepted"] = self.robot.now()
         self.running, self.stop_requested, self.is_cancelled = True, False, is_cancelled
-        self.phase = "planning"
+        self.phase, self.throw_from = "planning", None
         try:
-            await self._throw(goal, outcome)
+            await self._throw_again_if_rejected(goal, outcome)
             outcome.success, outcome.reason = True, NONE
         except Failure as failure:
             holding = self.holding
-            if self.release_scheduled and holding:
-                self._gripper(0.0)  # calls the scheduled open off: the object stays in the hand
-            self.release_scheduled = False
+            self._call_release_off()
             moved = self.phase != "planning"
             if moved:
                 self.hold()
@@ -408,6 +421,53 @@ class ThrowSequence:
             outcome.phases = cycle_phases(self.timing)
             self.running, self.stop_requested = False, False
         return outcome
+
+    async def _throw_again_if_rejected(self, goal: Goal, outcome: Outcome) -> None:
+        """``_throw``; a throw the controller rejected before the arm left the wind-up's start
+        (a goal that came after its stamp, the arm unable to catch up: results/
+        stack_ur_task13_select_seat lost 3 of 200 so) is thrown again from the ready pose with the
+        object kept in the hand, a fresh decision, up to ``throw_rejected_retries`` times. The
+        pick's phases stay the first attempt's: ``to_ready`` holds the rejected attempt."""
+        retries = int(self.param("throw_rejected_retries"))
+        for attempt in range(retries + 1):
+            try:
+                await self._throw(goal, outcome)
+                return
+            except Failure as failure:
+                if attempt == retries or not self._unplayed_throw(failure):
+                    raise
+                self._call_release_off()
+                self.hold()
+                # the attempt's aiming and throwing times go; the pick's stay (_throw keeps them)
+                kept = {k: self.timing[k] for k in ("accepted", *PICK_TIMES) if k in self.timing}
+                self.timing.clear()
+                self.timing.update(kept, throw_rejected=attempt + 1)
+                self.log(
+                    "warning",
+                    f"{failure.message}; the arm had not left the wind-up's start and the object "
+                    f"is in the hand: throwing again ({attempt + 1} of {retries})",
+                )
+
+    def _unplayed_throw(self, failure: Failure) -> bool:
+        """Whether ``failure`` is the throw's goal rejected with the arm still where the throw was
+        to start from and the object in the hand (nothing of the throw happened)."""
+        if failure.reason != "trajectory_rejected" or self.phase != "throwing":
+            return False
+        if not self.holding or self.throw_from is None:
+            return False
+        try:
+            state = self.robot.joint_state()
+        except Failure:
+            return False
+        return state is not None and bool(
+            np.max(np.abs(state.q - self.throw_from)) < self.param("position_tolerance")
+        )
+
+    def _call_release_off(self) -> None:
+        """A close now calls a stamped open off (the object stays in the hand)."""
+        if self.release_scheduled and self.holding:
+            self._gripper(0.0)
+        self.release_scheduled = False
 
     def protective_stop(self) -> tuple[bool, bool]:
         """End the running goal at its next wait (it holds the arm); with none running, hold the
@@ -494,8 +554,8 @@ class ThrowSequence:
             ]
             # no pick: the approach, the grasp and the lift take no time
             now = self.robot.now()
-            for key in ("planned", "approached", "closed", "lifted", "grasped"):
-                timing[key] = now
+            for key in PICK_TIMES:  # a throw thrown again keeps its pick's
+                timing.setdefault(key, now)
         else:
             obj, label = self._object(world, goal)
             # the perceived box the pick is planned on (all zeros: perception did not size it)
@@ -634,6 +694,9 @@ class ThrowSequence:
             decided, sent,
         )  # fmt: skip
         await self._run(throw, stamp=start, release_at=sent, before_end=correct)
+        withheld = self.robot.release_withheld()
+        if withheld is not None:  # the arm played after all, late: the object is still held
+            raise Failure("motion_failed", f"the open was withheld ({withheld})")
         timing["thrown"] = self.robot.now()
         # the swing correction may have turned the pan and moved the release (and its open
         # command): the result reports the throw played
@@ -664,6 +727,10 @@ class ThrowSequence:
             f"{sent - kernel_start:.3f} s into it (t_r {outcome.t_r:.3f} s), cycle "
             f"{timing['home'] - timing['accepted']:.2f} s"
         )
+        if timing.get("throw_rejected"):
+            outcome.message += (
+                f"; thrown again after the controller rejected {timing['throw_rejected']} throw(s)"
+            )
         if timing.get("seat_shift"):  # the policy's t_r is the thrown one less this
             outcome.message += f"; release moved {timing['seat_shift']:+.3f} s for the seat"
         swing = timing.get("swing", "off")
@@ -1115,10 +1182,10 @@ class ThrowSequence:
         the pending one off); refused, the first is sent again as it was (timing
         ``release_shift`` says which went out)."""
         try:
-            self._gripper(self.param("gripper_open"), at=open_at + shift)
+            self._release(open_at + shift)
         except Failure as exc:
             self.log("warning", f"the moved release was refused, it stays where it was: {exc}")
-            self._gripper(self.param("gripper_open"), at=open_at)
+            self._release(open_at)
             return
         self.timing["release_shift"] = shift
 
@@ -1156,6 +1223,7 @@ class ThrowSequence:
                     q_now, params, pan, chosen - start, held=self.held, obstacle=obstacle
                 )
             if self.robot.now() < start - self.param("start_margin_reserve") * margin:
+                self.throw_from = q_now  # where the arm stands while none of it has played
                 return throw, start, chosen
         raise PlanError("too_fast", "could not get the throw out within its start margin")
 
@@ -1317,12 +1385,38 @@ class ThrowSequence:
             return None
         return None if state is None else state.opening
 
-    def _gripper(self, opening: float, at: float | None = None, movable: bool = False) -> None:
+    def _gripper(
+        self, opening: float, at: float | None = None, movable: bool = False, withhold=None
+    ) -> None:
         effort = float(self.param("gripper_effort"))
         if movable:
             self.robot.send_gripper(float(opening), effort, at, movable=True)
+        elif withhold is not None:
+            self.robot.send_gripper(float(opening), effort, at, withhold=withhold)
         else:
             self.robot.send_gripper(float(opening), effort, at)
+
+    def _release(self, at: float) -> None:
+        """The throw's open, timed for ``at``; withheld at its send by a robot that times it
+        itself when the arm still stands at the throw's start (the throw's goal rejected, and the
+        rejection not yet known: rclpy has delivered goal answers 1.2 s late): the object is
+        not dropped from the ready pose, and the throw can be made again."""
+        travel = float(self.param("release_guard_travel"))
+        start = self.throw_from
+
+        def standing() -> str | None:
+            try:
+                state = self.robot.joint_state()
+            except Failure:
+                return None
+            if state is None or start is None:
+                return None
+            off = float(np.max(np.abs(np.asarray(state.q) - start)))
+            if off > travel:
+                return None
+            return f"the arm stood {off:.4f} rad from the throw's start at the release"
+
+        self._gripper(self.param("gripper_open"), at=at, withhold=standing)
 
     def _wall_timeout(self, sim_seconds: float) -> float:
         """Wall seconds a wait of ``sim_seconds`` may take before the sim counts as stopped."""
@@ -1384,7 +1478,7 @@ class ThrowSequence:
         self.robot.send_trajectory(traj, stamp)
         self.playing = traj  # what the arm must arrive at: before_end may replace it
         if release_at is not None:
-            self._gripper(self.param("gripper_open"), at=release_at)
+            self._release(release_at)
             self.release_scheduled = True
         if close_at is not None:
             self._gripper(0.0, at=close_at, movable=True)

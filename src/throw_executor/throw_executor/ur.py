@@ -52,7 +52,7 @@ def trajectory_failure(
     succeeded. ``accepted``: the server took the goal; ``succeeded``: its status is SUCCEEDED."""
     if not accepted:
         return Failure(
-            "motion_failed",
+            "trajectory_rejected",
             f"the trajectory controller rejected the {name} goal (controller not active, or the "
             f"goal invalid for it)",
         )

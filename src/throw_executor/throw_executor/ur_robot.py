@@ -120,6 +120,7 @@ class UrRobot:
         self.finished, self.failure = False, None
         self.goals: list[FollowJointTrajectory.Goal] = []  # every trajectory goal sent (tests)
         self.gripper_sent: float | None = None
+        self.withheld: str | None = None  # why the last timed gripper goal was not sent
         self.sent: list[tuple[str, Sent]] = []  # every timed gripper command that went out
         self.gripper_results: list[tuple[str, str, GripperCommand.Result | None]] = []
         self.gc_pauses: list[tuple[int, float]] = []  # (generation, wall s) of long collections
@@ -289,12 +290,20 @@ class UrRobot:
 
     # --- the gripper --------------------------------------------------------------------------
     def send_gripper(
-        self, opening: float, effort: float, at: float | None = None, movable: bool = False
+        self,
+        opening: float,
+        effort: float,
+        at: float | None = None,
+        movable: bool = False,
+        withhold=None,
     ) -> None:
         """A GripperCommand goal now, or sent at sim ``at`` from the release thread; either calls
         a pending one off. A moment already past is refused (Failure too_fast); ``movable``: a
-        moment less than ``gripper_send_min_lead`` (wall s) ahead is moved to that instead."""
+        moment less than ``gripper_send_min_lead`` (wall s) ahead is moved to that instead;
+        ``withhold``: asked in the release thread just before the send, a reason withholds it
+        (``release_withheld``)."""
         self.scheduler.cancel()
+        self.withheld = None
         goal = GripperCommand.Goal()
         goal.command.position = float(self.node.fingers.command_position(opening))
         goal.command.max_effort = float(effort)
@@ -307,7 +316,9 @@ class UrRobot:
         self.scheduler.wake_early = self.node.get_parameter("release_wake_early").value
         lead = self.node.get_parameter("gripper_send_min_lead").value if movable else None
         try:
-            self.scheduler.schedule(at, lambda: self._send_gripper_goal(goal, what), what, lead)
+            self.scheduler.schedule(
+                at, lambda: self._send_gripper_goal(goal, what, withhold), what, lead
+            )
         except LateCommand as exc:
             raise Failure("too_fast", f"cannot time the {what}: {exc}") from None
 
@@ -315,12 +326,23 @@ class UrRobot:
         """Sim time the last gripper goal went out (None while a timed one is pending)."""
         return self.gripper_sent
 
-    def _send_gripper_goal(self, goal: GripperCommand.Goal, what: str) -> None:
+    def release_withheld(self) -> str | None:
+        """Why the last timed gripper goal was withheld at its send (None: it was not)."""
+        return self.withheld
+
+    def _send_gripper_goal(self, goal: GripperCommand.Goal, what: str, withhold=None) -> None:
         # Called from the release thread too: only the send itself, the goal is built already.
+        why = None if withhold is None else withhold()
+        if why is not None:
+            self.withheld = why
+            self.node.get_logger().warning(f"{what} withheld: {why}")
+            return
         future = self.gripper_client.send_goal_async(goal)
         future.add_done_callback(lambda f: self._on_gripper_answer(what, f))
 
     def _on_sent(self, sent: Sent, what: str) -> None:
+        if self.withheld is not None:
+            return  # the moment came and the goal was withheld (logged then): nothing went out
         if self.gc_pauses:
             self.node.get_logger().info(
                 f"garbage collections > 5 ms since the last: {self.gc_pauses}"
