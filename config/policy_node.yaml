@@ -28,6 +28,10 @@ policy_node:
     # moving one gets ~0 (0.02 s at 0.25 m/s). 5 mm: a 25th of the basket's inner half-width
     # (0.125 m), well under the landing spread of a throw. 0: the kernel never starts sooner.
     start_shift_tolerance: 0.005
+    # m/s: a basket tracked slower than this is taken as at rest: its velocity is zero in the
+    # prediction, the state, the aim and start_slack (the message of every plan gives the tracked
+    # speed). 0: never.
+    rest_speed: 0.0
     # Wait, bounded, for a predictable moment to throw at a moving basket (throw_core.basket_wait,
     # config/basket_wait.yaml: early in a steady stretch; a basket seen going to and fro is aimed
     # along its path, its reversals included). The env models the same wait (evaluate --wait);

@@ -117,6 +117,36 @@ def test_the_plan_carries_the_start_slack_of_its_basket(setup):
     assert plan.start_slack == pytest.approx(0.005 / speed)
 
 
+def test_a_basket_tracked_slower_than_rest_speed_is_planned_at_rest_with_the_envs_state(setup):
+    """A standing basket whose track carries the tracker's noise (8 mm/s): with rest_speed it is
+    the env's standing basket (the same state, the whole lead as slack); without, or a basket
+    moving faster than rest_speed, it keeps its velocity."""
+    cfg, envs, kernel, controller = setup
+    obs, _ = envs[1].reset(seed=3)
+    view = view_of(envs[1])
+    noisy = TrackView(1, "basket", view.tracks[0].position, np.array([0.006, -0.0053, 0.0]), 10.0)
+    view = WorldView(stamp=10.0, tracks=[noisy], basket_id=1, basket_tracked=True)
+
+    def planner(rest_speed):
+        return ThrowPlanner(
+            cfg, kernel, controller, 0.2, lead_time=1.15, envelope_margin=0.05,
+            shift_tolerance=0.005, rest_speed=rest_speed,
+        )  # fmt: skip
+
+    at_rest = planner(0.02).plan(view, now=10.0)
+    assert at_rest.tracked_speed == pytest.approx(np.hypot(0.006, 0.0053))
+    assert at_rest.start_slack == 1.15
+    assert np.allclose(at_rest.goal_at_start[:2], noisy.position[:2])
+    assert np.array_equal(at_rest.state, obs)  # the env's standing basket
+    moving = planner(0.0).plan(view, now=10.0)  # off: the noise is a velocity
+    assert moving.start_slack < 1.15
+    assert np.allclose(moving.goal_at_start[:2], noisy.position[:2] + noisy.velocity[:2] * 1.15)
+    # a basket moving faster than rest_speed keeps its velocity
+    envs[2].reset(seed=0)
+    fast = planner(0.02).plan(view_of(envs[2]), now=10.0)
+    assert fast.start_slack < 1.15 and fast.tracked_speed > 0.04
+
+
 def test_a_moving_basket_is_predicted_to_the_kernel_start(setup):
     cfg, envs, kernel, controller = setup
     envs[2].reset(seed=4)

@@ -109,6 +109,7 @@ class ThrowPlan:
     wait: str | None = None  # the wait rule's answer (basket_wait's Decision.code), None: off
     aimed_along_path: bool = False  # the aim is the wait's path or confined target (wait_target)
     near_start: int | None = None  # candidates within a refining start's reach (act_near)
+    tracked_speed: float = math.nan  # m/s of the target's track, before rest_speed
 
 
 def start_slack(velocity, shift_tolerance: float, lead_time: float) -> float:
@@ -157,12 +158,16 @@ class ThrowPlanner:
         sigma_max: float = 0.0,
         wait_settings: dict | None = None,
         shift_tolerance: float = 0.0,
+        rest_speed: float = 0.0,
     ):
         """``sigma_max``: the largest landing_sigma (m) thrown at; 0 throws whatever it is.
         ``wait_settings``: config/basket_wait.yaml to wait for a predictable moment; None: off.
-        ``shift_tolerance``: m the target may move if the kernel starts sooner (start_slack)."""
+        ``shift_tolerance``: m the target may move if the kernel starts sooner (start_slack).
+        ``rest_speed``: m/s; a target tracked slower than this is taken as at rest (its velocity
+        zero in the prediction, the state, the aim and start_slack); 0: never."""
         self.kernel = kernel
         self.shift_tolerance = float(shift_tolerance)
+        self.rest_speed = float(rest_speed)
         self.set_wait(wait_settings)
         self.sigma_max = float(sigma_max)
         self.controller = controller
@@ -278,6 +283,11 @@ class ThrowPlanner:
         if not (np.all(np.isfinite(position)) and np.all(np.isfinite(velocity))):
             raise Refusal("bad_input", "the basket's position or velocity is not finite")
         kernel_start = now + lead
+        tracked_speed = math.hypot(float(velocity[0]), float(velocity[1]))
+        if tracked_speed < self.rest_speed:
+            # the tracker's noise on a target at rest: extrapolated over the ~2.3 s to the
+            # landing, it would move the aim and make a standing basket a moving one
+            velocity = np.zeros(3)
         # Poses in the world model are predicted to its stamp (the latest frame), not to each
         # track's last measurement: extrapolate from there.
         goal = position + velocity * (kernel_start - world.stamp)
@@ -330,6 +340,7 @@ class ThrowPlanner:
             time.perf_counter() - started,
             sigma,
             start_slack=start_slack(velocity, self.shift_tolerance, lead),
+            tracked_speed=tracked_speed,
             wait=wait,
             aimed_along_path=along_path,
             near_start=near,

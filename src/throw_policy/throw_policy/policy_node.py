@@ -94,6 +94,12 @@ SPECS = {
         0.0,
         0.1,
     ),
+    "rest_speed": Spec(
+        "m/s: a basket tracked slower than this is taken as at rest (velocity zero in the "
+        "prediction, the state, the aim and start_slack); 0 = never",
+        0.0,
+        0.05,
+    ),
     "basket_wait": Spec(
         "wait, bounded, for a predictable moment to throw at a moving basket and aim a basket "
         "seen going to and fro along its path (config/basket_wait.yaml; the env's --wait)"
@@ -134,6 +140,7 @@ class PolicyNode(Node):
             self.get_parameter("predictable_sigma_max").value,
             load_wait_settings(cfg) if self.get_parameter("basket_wait").value else None,
             self.get_parameter("start_shift_tolerance").value,
+            self.get_parameter("rest_speed").value,
         )
         self.add_on_set_parameters_callback(self._on_set_parameters)
         group = ReentrantCallbackGroup()
@@ -181,6 +188,8 @@ class PolicyNode(Node):
                 self.planner.sigma_max = float(p.value)
             if p.name == "start_shift_tolerance":
                 self.planner.shift_tolerance = float(p.value)
+            if p.name == "rest_speed":
+                self.planner.rest_speed = float(p.value)
             if p.name == "basket_wait":
                 self.planner.set_wait(load_wait_settings(self.cfg) if p.value else None)
         return SetParametersResult(successful=True)
@@ -233,7 +242,9 @@ class PolicyNode(Node):
         p = plan.params
         response.success = True
         response.message = (
-            f"kernel start at {plan.kernel_start:.3f} s"
+            f"kernel start at {plan.kernel_start:.3f} s; the basket tracked at "
+            f"{plan.tracked_speed:.4f} m/s"
+            + (" (taken as at rest)" if plan.tracked_speed < self.planner.rest_speed else "")
             + (" (tau lengthened)" if p.tau_lengthened else "")
             # which of the wait's rules let it throw (throw_core.basket_wait.decide's codes)
             + (f"; basket_wait: {plan.wait}" if plan.wait else "")
@@ -242,8 +253,7 @@ class PolicyNode(Node):
             + ("" if plan.near_start is None else f"; {plan.near_start} candidates near the start")
         )
         # one line per throw at a moving basket: what a run's misses are read by
-        if plan.wait or plan.near_start is not None:
-            self.get_logger().info(f"plan given: {response.message}")
+        self.get_logger().info(f"plan given: {response.message}")
         response.j_i, response.j_f, response.tau, response.t_r, response.pan = (
             p.j_i,
             p.j_f,
