@@ -178,9 +178,10 @@ executor_node:
     # thrown again from the ready pose with a fresh decision, the object kept in the hand.
     throw_rejected_retries: 1
     # The ur profile times the release itself: the open is withheld when, at its send, the arm still
-    # stands within this of the throw's start (its goal rejected, the answer late): the object is not
-    # dropped from the ready pose. At the soonest release (t_r 0.2 tau, the narrowest 20 deg swing)
-    # the shoulder has moved 0.02 rad. (sim profile: stamped opens, never withheld.)
+    # stands within this of the throw's start, slower than settled_speed (its goal rejected, the
+    # answer late): the object is not dropped from the ready pose. Position alone does not do: the
+    # kernel swings back up through the ready pose, and released a peach 4.3 mrad from it
+    # (results/stack_ur_task13_select_rest, 8210). (sim profile: stamped opens, never withheld.)
     release_guard_travel: 0.005   # rad
     decision_retries: 5           # times an answer that left too little of the lead time for the wind-up is asked again
     decision_retry_wait: 0.1      # s of sim time between the tries

@@ -30,8 +30,11 @@ policy_node:
     start_shift_tolerance: 0.005
     # m/s: a basket tracked slower than this is taken as at rest: its velocity is zero in the
     # prediction, the state, the aim and start_slack (the message of every plan gives the tracked
-    # speed). 0: never.
-    rest_speed: 0.0
+    # speed). A standing basket's track reads median 2.8, p99 14 mm/s; the slowest moving basket
+    # the evaluation draws is 40 mm/s (Task 2's 0.05 m/s times the randomisation's 0.8); the
+    # training env's standing basket has no velocity at all (results/stack_ur_task13_select_rest:
+    # Tasks 1 and 3 no longer decided twice at 35 % of standing baskets). 0: never.
+    rest_speed: 0.02
     # Wait, bounded, for a predictable moment to throw at a moving basket (throw_core.basket_wait,
     # config/basket_wait.yaml: early in a steady stretch; a basket seen going to and fro is aimed
     # along its path, its reversals included). The env models the same wait (evaluate --wait);

@@ -986,6 +986,23 @@ def test_a_rejection_known_after_the_release_drops_the_object_unless_the_open_is
     assert again == ("to_ready" if times_commands else "approach")
 
 
+def test_the_open_is_withheld_only_with_the_arm_at_rest_where_the_throw_started():
+    """The kernel swings back up through the ready pose and may release there (a peach 4.3 mrad
+    from it): moving, the open goes out; at rest there, it is withheld; at rest elsewhere too
+    (the throw has played), it goes out."""
+    robot = FakeRobot()
+    robot.times_commands = True
+    seq = ThrowSequence(robot, CFG, dict(DEFAULTS).__getitem__, wall_clock=lambda: robot.wall)
+    seq.throw_from = robot.q.copy()
+    seq._release(robot.t + 1.0)
+    ask = robot.withhold
+    assert "0.0000 rad from the throw's start" in ask()  # at rest at the start
+    robot.settles_at = math.inf  # moving through it (the fake: 0.2 rad/s)
+    assert ask() is None
+    robot.settles_at, robot.q = -math.inf, robot.q + 0.01  # at rest, elsewhere
+    assert ask() is None
+
+
 def test_a_throw_rejected_again_past_its_retries_fails_with_trajectory_rejected():
     for retries in (0, 1):
         robot = RejectingRobot(rejections=retries + 1)

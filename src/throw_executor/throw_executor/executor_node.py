@@ -268,7 +268,7 @@ SPECS: dict[str, Spec] = {
     ),
     "release_guard_travel": Spec(
         "rad: the throw's timed open is withheld when the arm stands within this of the throw's "
-        "start at its send (the throw is not playing)",
+        "start at its send, slower than settled_speed (the throw is not playing)",
         0.0,
         0.1,
     ),

@@ -1398,10 +1398,12 @@ class ThrowSequence:
 
     def _release(self, at: float) -> None:
         """The throw's open, timed for ``at``; withheld at its send by a robot that times it
-        itself when the arm still stands at the throw's start (the throw's goal rejected, and the
-        rejection not yet known: rclpy has delivered goal answers 1.2 s late): the object is
-        not dropped from the ready pose, and the throw can be made again."""
+        itself when the arm still stands at the throw's start, at rest (the throw's goal
+        rejected, and the rejection not yet known: rclpy has delivered goal answers 1.2 s late):
+        the object is not dropped from the ready pose, and the throw can be made again. Both
+        count: the kernel swings back through the ready pose, and may release there."""
         travel = float(self.param("release_guard_travel"))
+        still = float(self.param("settled_speed"))
         start = self.throw_from
 
         def standing() -> str | None:
@@ -1412,9 +1414,13 @@ class ThrowSequence:
             if state is None or start is None:
                 return None
             off = float(np.max(np.abs(np.asarray(state.q) - start)))
-            if off > travel:
+            speed = float(np.max(np.abs(np.asarray(state.qd))))
+            if off > travel or speed >= still:
                 return None
-            return f"the arm stood {off:.4f} rad from the throw's start at the release"
+            return (
+                f"the arm stood {off:.4f} rad from the throw's start at the release, moving at "
+                f"{speed:.3f} rad/s"
+            )
 
         self._gripper(self.param("gripper_open"), at=at, withhold=standing)
 
