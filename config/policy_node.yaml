@@ -33,7 +33,10 @@ policy_node:
     # speed). A standing basket's track reads median 2.8, p99 14 mm/s; the slowest moving basket
     # the evaluation draws is 40 mm/s (Task 2's 0.05 m/s times the randomisation's 0.8); the
     # training env's standing basket has no velocity at all (results/stack_ur_task13_select_rest:
-    # Tasks 1 and 3 no longer decided twice at 35 % of standing baskets). 0: never.
+    # Tasks 1 and 3 no longer decided twice at 35 % of standing baskets). Not with basket_wait on:
+    # a basket people move stops only to set off again, and deciding again at the throw's start
+    # sees it go (its stops taken as at rest landed 21 of 41, results/stack_ur_task2_hand_rest).
+    # 0: never.
     rest_speed: 0.02
     # Wait, bounded, for a predictable moment to throw at a moving basket (throw_core.basket_wait,
     # config/basket_wait.yaml: early in a steady stretch; a basket seen going to and fro is aimed

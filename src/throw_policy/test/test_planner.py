@@ -141,6 +141,10 @@ def test_a_basket_tracked_slower_than_rest_speed_is_planned_at_rest_with_the_env
     moving = planner(0.0).plan(view, now=10.0)  # off: the noise is a velocity
     assert moving.start_slack < 1.15
     assert np.allclose(moving.goal_at_start[:2], noisy.position[:2] + noisy.velocity[:2] * 1.15)
+    # with the wait on (a basket people move: its stops end), the refining decision judges it
+    waiting = waiting_planner(setup)
+    waiting.shift_tolerance, waiting.rest_speed = 0.005, 0.02
+    assert not waiting.at_rest(at_rest.tracked_speed) and planner(0.02).at_rest(0.0079)
     # a basket moving faster than rest_speed keeps its velocity
     envs[2].reset(seed=0)
     fast = planner(0.02).plan(view_of(envs[2]), now=10.0)

@@ -164,7 +164,8 @@ class ThrowPlanner:
         ``wait_settings``: config/basket_wait.yaml to wait for a predictable moment; None: off.
         ``shift_tolerance``: m the target may move if the kernel starts sooner (start_slack).
         ``rest_speed``: m/s; a target tracked slower than this is taken as at rest (its velocity
-        zero in the prediction, the state, the aim and start_slack); 0: never."""
+        zero in the prediction, the state, the aim and start_slack), unless the wait is on; 0:
+        never."""
         self.kernel = kernel
         self.shift_tolerance = float(shift_tolerance)
         self.rest_speed = float(rest_speed)
@@ -284,7 +285,7 @@ class ThrowPlanner:
             raise Refusal("bad_input", "the basket's position or velocity is not finite")
         kernel_start = now + lead
         tracked_speed = math.hypot(float(velocity[0]), float(velocity[1]))
-        if tracked_speed < self.rest_speed:
+        if self.at_rest(tracked_speed):
             # the tracker's noise on a target at rest: extrapolated over the ~2.3 s to the
             # landing, it would move the aim and make a standing basket a moving one
             velocity = np.zeros(3)
@@ -345,6 +346,13 @@ class ThrowPlanner:
             aimed_along_path=along_path,
             near_start=near,
         )
+
+    def at_rest(self, tracked_speed: float) -> bool:
+        """Whether a target tracked at ``tracked_speed`` m/s is planned at rest (``rest_speed``).
+        Not while the wait is on: a basket people move stops only to set off again, and the
+        executor's refining decision, made ~1 s later, sees it go (the hand basket's stops
+        taken as at rest landed 21 of 41, results/stack_ur_task2_hand_rest)."""
+        return self.watch is None and tracked_speed < self.rest_speed
 
     def aim_lead(self, goal) -> float:
         """s from the kernel's start to the landing as the wait assumes them (basket_wait.yaml

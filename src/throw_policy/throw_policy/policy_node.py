@@ -96,7 +96,7 @@ SPECS = {
     ),
     "rest_speed": Spec(
         "m/s: a basket tracked slower than this is taken as at rest (velocity zero in the "
-        "prediction, the state, the aim and start_slack); 0 = never",
+        "prediction, the state, the aim and start_slack), unless basket_wait is on; 0 = never",
         0.0,
         0.05,
     ),
@@ -244,7 +244,7 @@ class PolicyNode(Node):
         response.message = (
             f"kernel start at {plan.kernel_start:.3f} s; the basket tracked at "
             f"{plan.tracked_speed:.4f} m/s"
-            + (" (taken as at rest)" if plan.tracked_speed < self.planner.rest_speed else "")
+            + (" (taken as at rest)" if self.planner.at_rest(plan.tracked_speed) else "")
             + (" (tau lengthened)" if p.tau_lengthened else "")
             # which of the wait's rules let it throw (throw_core.basket_wait.decide's codes)
             + (f"; basket_wait: {plan.wait}" if plan.wait else "")
