@@ -375,23 +375,40 @@ def test_a_replacement_sent_before_the_playing_goal_was_answered_does_not_cancel
         assert bytes(robot.trajectory_handle.goal_id.uuid) == bytes(driver.hanging[1].goal_id.uuid)
 
 
-def test_a_timed_gripper_goal_is_withheld_when_its_withhold_gives_a_reason_at_the_moment(wired):
+def test_a_timed_gripper_goal_is_withheld_when_its_withhold_gives_a_reason_at_the_send(
+    wired, monkeypatch
+):
+    """``withhold`` is asked once, by the send (not when the goal is scheduled): a reason keeps
+    the goal from the gripper client and is kept; None lets it go out. When the send happens is
+    the scheduler's, asserted on test_ur's fake clock."""
     node, driver, robot = wired["node"], wired["driver"], wired["node"].robot
     ready(wired)
-    asked = []
+    sends = []
+    real_send = robot.gripper_client.send_goal_async
+    monkeypatch.setattr(
+        robot.gripper_client,
+        "send_goal_async",
+        lambda goal, *args, **kwargs: sends.append(goal) or real_send(goal, *args, **kwargs),
+    )
     for reason in ("the arm stands at the throw's start", None):
-        before = len(driver.gripper)
-        moment = node.now() + 0.2
+        before, received, asked, scheduled = len(sends), len(driver.gripper), [], []
         robot.send_gripper(
-            0.14, 100.0, at=moment, withhold=lambda r=reason: asked.append(node.now()) or r
+            0.14,
+            100.0,
+            at=node.now() + 0.2,
+            withhold=lambda r=reason: asked.append(bool(scheduled)) or r,
         )
-        end = moment + 0.3
-        spin_until(wired, lambda: wired["sim_now"]() > end, timeout=5.0)
-        # asked at the moment (this node's clock is its newest tick: up to a tick behind), not
-        # when scheduled 0.2 s before
-        assert asked and asked[-1] > moment - 0.05
+        scheduled.append(True)  # send_gripper returned: the goal is scheduled, not sent
+        if reason is None:
+            assert spin_until(
+                wired,
+                lambda: len(driver.gripper) > received and robot.gripper_sent_at() is not None,
+            )
+        else:
+            assert spin_until(wired, lambda: robot.release_withheld() == reason)
+        assert asked == [True]  # once, after it was scheduled: at the send
+        assert len(sends) == before + (reason is None)
         assert robot.release_withheld() == reason
-        assert len(driver.gripper) == before + (reason is None)
         assert (robot.gripper_sent_at() is None) == (reason is not None)
 
 

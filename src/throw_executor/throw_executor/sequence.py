@@ -453,15 +453,24 @@ class ThrowSequence:
         to start from and the object in the hand (nothing of the throw happened)."""
         if failure.reason != "trajectory_rejected" or self.phase != "throwing":
             return False
-        if not self.holding or self.throw_from is None:
+        if not self.holding:
             return False
+        where = self._off_start(self.throw_from)
+        return where is not None and where[0] < self.param("position_tolerance")
+
+    def _off_start(self, start: np.ndarray | None) -> tuple[float, float] | None:
+        """(rad the arm stands from ``start`` at its farthest joint, rad/s of its fastest joint)
+        from the newest joint state; None without a start or a joint state."""
+        if start is None:
+            return None
         try:
             state = self.robot.joint_state()
         except Failure:
-            return False
-        return state is not None and bool(
-            np.max(np.abs(state.q - self.throw_from)) < self.param("position_tolerance")
-        )
+            return None
+        if state is None:
+            return None
+        off = float(np.max(np.abs(np.asarray(state.q) - start)))
+        return off, float(np.max(np.abs(np.asarray(state.qd))))
 
     def _call_release_off(self) -> None:
         """A close now calls a stamped open off (the object stays in the hand)."""
@@ -1407,16 +1416,10 @@ class ThrowSequence:
         start = self.throw_from
 
         def standing() -> str | None:
-            try:
-                state = self.robot.joint_state()
-            except Failure:
+            where = self._off_start(start)
+            if where is None or where[0] > travel or where[1] >= still:
                 return None
-            if state is None or start is None:
-                return None
-            off = float(np.max(np.abs(np.asarray(state.q) - start)))
-            speed = float(np.max(np.abs(np.asarray(state.qd))))
-            if off > travel or speed >= still:
-                return None
+            off, speed = where
             return (
                 f"the arm stood {off:.4f} rad from the throw's start at the release, moving at "
                 f"{speed:.3f} rad/s"
