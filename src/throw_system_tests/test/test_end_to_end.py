@@ -152,9 +152,11 @@ def _throw_into_a_static_basket(stack, sim, node):
     )
     assert planned == pytest.approx(t["kernel_start"] + result.t_r + node.trained_latency)
     # measured at the grasp to the physics step the sim acted on (it acts at the first step at or
-    # after stamp + latency); 1 us below for the round-off of the probe's line fit over sim
-    # stamps ~100 s large (CI saw 0.04499997 for 0.045: 28 ns, 1/300 000 of a physics step)
-    assert latency - 1e-6 <= measured <= latency + step + 0.001
+    # after stamp + latency), to the probe's precision on the sim's fingers: 1 ms, as
+    # throw_executor's test_latency pins it. The fingers are physics joints: a line through two
+    # samples of their motion is not exact to the ns (CI saw 44.9985 ms for 45 ms, 0.45 um of
+    # finger travel), so a bound tighter than the probe's own claim would test the solver.
+    assert latency - 0.001 <= measured <= latency + step + 0.001
     # The open is stamped planned - measured and the sim's gripper acts on it then, however late
     # the clock reaches this process: the fingers let go the gripper's latency later, i.e. at the
     # planned time to the physics step (and the measurement's quantisation).
