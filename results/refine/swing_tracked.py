@@ -44,7 +44,11 @@ def tracked_look(tracking: dict, kind: str, fps: float, noise: float, age: float
         for stamp in np.arange(t - history, t - age + 1e-9, 1.0 / fps):
             seen = world.basket_centre(float(stamp)) + rng.normal(0.0, noise, 3)
             model.update([detection(seen, std=std)], float(stamp))
-        track = model.basket(t)
+        # the basket as perception_node names it (the one seen last), predicted to the look;
+        # WorldModel.basket, the one seen most often, was a lost old track after a sharp turn
+        # (this script's rows before session 21)
+        baskets = [a for a in model.snapshot(t) if a.basket]
+        track = max(baskets, key=lambda a: (a.tracked, a.last_seen, a.hits)) if baskets else None
         if track is None:  # lost: the truth would be a lie, so the decision's aim stands
             return world.basket_centre(t), world.basket_velocity(t)
         velocity = np.array([track.velocity[0], track.velocity[1], 0.0])

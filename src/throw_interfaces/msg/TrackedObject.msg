@@ -16,6 +16,11 @@ float32 label_confidence
 
 # Centre of the estimated bounding box, in base_link (m); orientation of the box.
 geometry_msgs/Pose pose
+# Centre of the last detection that updated this track (at header.stamp), in base_link (m),
+# before any filtering: for a consumer that fits its own motion model to the measurements (the
+# policy's basket wait fits lines between manoeuvres; a filtered, lagging state would round them).
+geometry_msgs/Point measured_position
+
 # Linear velocity of the box centre in base_link (m/s).
 geometry_msgs/Vector3 velocity
 # Box extents along the box's own x, y, z axes (m, full lengths, not half).

@@ -193,3 +193,19 @@ def test_a_basket_leaving_the_view_coasts_then_is_dropped(sim, cfg, perception, 
             else:
                 assert baskets == [], "dropped after the timeout"
     assert seen_until is not None and 3.2 - 1 / FPS - seen_until > timeout
+
+
+def test_a_track_reports_its_last_detection_unfiltered_beside_its_filtered_state(pcfg):
+    """Track.measured (TrackedObject measured_position) is the centre of the last detection
+    matched, as it came; the position is the filter's. A track not matched in the latest frame
+    keeps its last detection's."""
+    rng = np.random.default_rng(1)
+    wm = WorldModel(pcfg["tracking"])
+    for i in range(20):
+        seen = np.array([1.0 + 0.3 * i / FPS, 0.0, 0.075]) + rng.normal(0, 0.004, 3)
+        track = wm.update([_det(seen)], i / FPS)[0]
+        np.testing.assert_array_equal(track.measured, seen)
+    assert np.linalg.norm(track.position - seen) > 1e-4  # filtered: not the detection itself
+    coasting = wm.update([], 20 / FPS)[0]
+    np.testing.assert_array_equal(coasting.measured, seen)
+    assert coasting.last_seen == pytest.approx(19 / FPS)

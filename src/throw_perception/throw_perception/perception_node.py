@@ -243,6 +243,8 @@ class PerceptionNode(Node):
         msg.header.stamp = to_stamp(track.last_seen)
         msg.header.frame_id = BASE_FRAME
         msg.pose = self._pose(track.position, track.orientation)
+        m = track.measured
+        msg.measured_position = Point(x=float(m[0]), y=float(m[1]), z=float(m[2]))
         msg.velocity = Vector3(
             x=float(track.velocity[0]), y=float(track.velocity[1]), z=float(track.velocity[2])
         )

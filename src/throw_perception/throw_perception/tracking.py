@@ -52,6 +52,7 @@ class Track:
     tracked: bool  # matched to a detection in the latest frame (and not stale)
     last_seen: float  # stamp of the last matching detection
     first_seen: float
+    measured: np.ndarray  # (3,) the last matching detection's centre (at last_seen), unfiltered
     hits: int  # frames it was matched in
     basket: bool = False
     label_scores: dict[str, float] = field(default_factory=dict)
@@ -408,6 +409,7 @@ class WorldModel:
                     tracked=bool(t.matched and stamp - t.last_seen <= cfg["stale_after"]),
                     last_seen=t.last_seen,
                     first_seen=t.first_seen,
+                    measured=np.asarray(det.position, dtype=float).copy(),
                     hits=t.hits,
                     basket=t.kind == BASKET,
                     label_scores=dict(t.scores),

@@ -525,3 +525,49 @@ def test_a_wait_that_ends_in_a_refusal_goes_on_and_is_not_started_again(setup):
     assert waited and set(waited) == {"unpredictable_basket"}
     after = [reason for t, reason in answers if t > 1.0 + bound + 0.2]
     assert after and set(after) == {"outside_envelope"}
+
+
+def test_the_wait_watches_the_basket_detections_not_the_filter_s_state(setup):
+    """policy_node basket_wait feeds its watch each track's newest detection (TrackedObject
+    measured_position, at the track's stamp), as the env feeds it positions with perception's
+    noise: the watch fits its own lines between manoeuvres, and the filter's state lags each one
+    (the to-and-fro basket in the env: 89 of 100 landed fed the state, 93 fed the detections,
+    results/refine/decision_tracked.py). Through perception's own cv filter, which loses this
+    basket at each reversal and starts a new track, the path is still seen. A track without a
+    measurement feeds its state, predicted to the world model's stamp."""
+    from throw_core.basket_motion import basket_travel
+    from throw_perception import WorldModel
+    from throw_perception.bench_tracking import detection
+    from throw_perception.config import load_perception_config
+
+    tracking = load_perception_config()["tracking"]
+    speed, half = 0.2, 0.3  # as in the test above: reverses at 2.5, 5.5, 8.5 s
+    planner = waiting_planner(setup)
+    model = WorldModel(tracking)
+    rng = np.random.default_rng(0)
+    answers = {}
+    for k in range(int(7.0 * 30)):
+        t = k / 30
+        x, _ = basket_travel(speed, half, max(0.0, t - 1.0))
+        seen = np.array([1.0 + x, 0.2, 0.075]) + np.r_[rng.normal(0, 0.003, 2), 0.0]
+        tracks = model.update([detection(seen, std=0.004)], t)
+        track = max(tracks, key=lambda a: (a.tracked, a.last_seen, a.hits))  # perception_node's
+        view = TrackView(
+            track.id, "basket", track.position, track.velocity, track.last_seen,
+            measured=track.measured,
+        )  # fmt: skip
+        w = WorldView(t, [view], track.id, True)
+        planner.observe(w)
+        assert planner.watch.t[-1] == t and np.array_equal(planner.watch.xy[-1], seen[:2])
+        if k % 3 == 0 and t > 2.9:
+            try:
+                answers[round(t, 1)] = planner.plan(w, now=t).wait
+            except Refusal as exc:
+                assert exc.reason == "unpredictable_basket"
+                answers[round(t, 1)] = "refused"
+    assert answers[3.2] == "refused" and answers[6.5] == "path"
+    # no measurement: the state, predicted from the track's stamp to the world model's
+    state = TrackView(1, "basket", np.array([1.2, 0.1, 0.075]), np.array([0.2, 0.0, 0.0]), 8.0)
+    planner.observe(WorldView(8.1, [state], 1, True))
+    assert planner.watch.t[-1] == 8.1
+    np.testing.assert_allclose(planner.watch.xy[-1], [1.22, 0.1])

@@ -63,6 +63,7 @@ class TrackView:
     stamp: float
     tracked: bool = True
     covariance: np.ndarray | None = None  # (6, 6) over (x, y, z, vx, vy, vz); None: not known
+    measured: np.ndarray | None = None  # (3,) the last detection's centre at ``stamp``
 
 
 @dataclass
@@ -187,11 +188,19 @@ class ThrowPlanner:
         self.wait_clock = WaitClock(gap)
 
     def observe(self, world: WorldView) -> None:
-        """Feed the basket track of one world model to the wait's watch (no-op when off)."""
+        """Feed the basket's newest detection to the wait's watch (no-op when off): its centre at
+        the track's stamp, unfiltered, as the training env feeds it. The watch fits its own lines
+        between manoeuvres, and the filter's state lags each one: fed that, the to-and-fro basket's
+        reversals came out rounded and its path was seen in 48 of 100 env throws instead of 74
+        (76 landed against 95, results/refine/decision_tracked.py). Without a measurement (None:
+        not sent) the track's state, predicted to the world model's stamp."""
         if self.watch is None or not world.basket_tracked:
             return
         basket = next((t for t in world.tracks if t.id == world.basket_id), None)
         if basket is None or not basket.tracked:
+            return
+        if basket.measured is not None and np.all(np.isfinite(basket.measured)):
+            self.watch.observe(basket.stamp, np.asarray(basket.measured, float)[:2])
             return
         position = np.asarray(basket.position, float) + np.asarray(basket.velocity, float) * (
             world.stamp - basket.stamp

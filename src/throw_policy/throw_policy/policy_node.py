@@ -38,6 +38,13 @@ from .agents import ALGOS, load_controller
 from .planner import ObjectMeasurement, Refusal, ThrowPlanner, TrackView, WorldView
 
 
+def _measured(point) -> np.ndarray | None:
+    """A track's last detection's centre; None for the message's default (0, 0, 0), which is the
+    robot's base, where nothing is detected: a perception that does not send it."""
+    m = np.array([point.x, point.y, point.z])
+    return None if np.all(m == 0.0) else m
+
+
 def world_view(response) -> WorldView:
     """GetWorldModel's answer as the planner's plain view of it."""
     tracks = [
@@ -49,6 +56,7 @@ def world_view(response) -> WorldView:
             position=np.array([o.pose.position.x, o.pose.position.y, o.pose.position.z]),
             velocity=np.array([o.velocity.x, o.velocity.y, o.velocity.z]),
             covariance=np.array(o.covariance, dtype=float).reshape(6, 6),
+            measured=_measured(o.measured_position),
         )
         for o in response.objects
     ]

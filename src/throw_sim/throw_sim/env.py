@@ -180,6 +180,7 @@ class ThrowEnv(gym.Env):
         self.aimed_along_path = False
         self.waited = 0.0
         self.wait_decision = None
+        self.wait_watch = None
         self.use_objects(objects)
         self.randomization = load_randomization(randomization, config_dir)
         self.render_mode = render_mode
@@ -266,7 +267,7 @@ class ThrowEnv(gym.Env):
         if self.draws.get("basket_speed_scale", 1.0) != 1.0:
             scale = self.draws["basket_speed_scale"]
             episode.basket_velocity = tuple(float(v) * scale for v in episode.basket_velocity)
-        self.waited, self.wait_decision = 0.0, None
+        self.waited, self.wait_decision, self.wait_watch = 0.0, None, None
         moving = episode.basket_motion != "straight" and (
             any(episode.basket_velocity) or episode.hand_seed is not None
         )
@@ -290,8 +291,8 @@ class ThrowEnv(gym.Env):
         # The basket as the decision sees it: at the decision (decision_lead before the kernel's
         # start), carried at constant velocity to the start (exact for the straight basket).
         lead = self.decision_lead if moving else 0.0  # straight: the prediction is exact
-        velocity = self.world.basket_velocity(-lead)
-        goal = self.world.basket_centre(-lead) + velocity * lead
+        position, velocity = self.decision_basket(lead)
+        goal = position + velocity * lead
         # the to-and-fro path the watch saw, through its reversals, or where a confined basket
         # stays (the watch's positions are the basket's own; world time 0 is the kernel's start)
         target = (
@@ -328,6 +329,17 @@ class ThrowEnv(gym.Env):
             info["wait"] = self.wait_decision.code
         return obs, info
 
+    def decision_basket(self, lead: float) -> tuple[np.ndarray, np.ndarray]:
+        """The basket's centre and velocity (3,) as the decision sees them, ``lead`` s before the
+        kernel's start: the truth (a tracker's what-if overrides this and ``watched_basket``:
+        results/refine/decision_tracked.py)."""
+        return self.world.basket_centre(-lead), self.world.basket_velocity(-lead)
+
+    def watched_basket(self, t: float, rng, std: float) -> np.ndarray:
+        """The basket's position (x, y) the wait's watch is given at t (s, the wait's clock): the
+        sim's with perception's noise."""
+        return self.world.basket_centre(t)[:2] + rng.normal(0.0, std, 2)
+
     def _aim_lead(self, goal) -> float:
         """s from the kernel's start to the landing, as the decision assumes them: basket_wait's
         release_time and the kernel's nominal flight."""
@@ -349,7 +361,7 @@ class ThrowEnv(gym.Env):
         # Its own generator: the scenes and draws of the env's stay as without the wait.
         key = np.abs(np.r_[episode.basket_xy, episode.basket_velocity]) * 1e6
         rng = np.random.default_rng(key.astype(np.int64).tolist())
-        watch = BasketWatch(settings)
+        watch = self.wait_watch = BasketWatch(settings)  # kept: what the decision saw
         distance = float(np.hypot(*episode.basket_xy))
         horizon = (
             self.decision_lead
@@ -361,8 +373,7 @@ class ThrowEnv(gym.Env):
         decision, waited = None, 0.0
         while True:
             while t <= waited + 1e-9:
-                xy = world.basket_centre(t)[:2] + rng.normal(0.0, std, 2)
-                watch.observe(t, xy)
+                watch.observe(t, self.watched_basket(t, rng, std))
                 t += dt
             rule = settings["rule"]
             path = watch.to_and_fro(float(rule["period_tolerance"]))
