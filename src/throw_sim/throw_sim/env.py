@@ -337,7 +337,8 @@ class ThrowEnv(gym.Env):
 
     def watched_basket(self, t: float, rng, std: float) -> np.ndarray:
         """The basket's position (x, y) the wait's watch is given at t (s, the wait's clock): the
-        sim's with perception's noise."""
+        sim's with perception's noise, i.e. a detection, as policy_node's watch is fed one
+        (TrackedObject measured_position), not a filtered state."""
         return self.world.basket_centre(t)[:2] + rng.normal(0.0, std, 2)
 
     def _aim_lead(self, goal) -> float:
