@@ -113,10 +113,16 @@ def _cached(algo: str, task: int, objects: str, episodes: int) -> dict | None:
 
 
 def collect(
-    episodes: int, processes: int, only: set[str] | None, force: bool, seed: int = 0
+    episodes: int,
+    processes: int,
+    only: set[str] | None,
+    force: bool,
+    seed: int = 0,
+    tasks: set[int] | None = None,
 ) -> dict:
     """Every (algo, task, objects) cell with a model: from the cache, or evaluated in
-    ``processes`` processes when missing, stale, forced or in ``only``."""
+    ``processes`` processes when missing, stale, or forced (``force``, or in ``only``), the
+    forcing limited to ``tasks`` when given."""
     cells, todo = {}, []
     for algo in ROWS:
         for task in (1, 2, 3):
@@ -125,13 +131,10 @@ def collect(
             sets = [(objects, episodes) for objects, _ in SETS]
             if algo in PROCEDURAL_ROWS:
                 sets.append(("procedural_test", PROCEDURAL_EPISODES))
+            forced = (force or bool(only and algo in only)) and (tasks is None or task in tasks)
             for objects, per_object in sets:
-                cached = (
-                    None
-                    if force or (only and algo in only)
-                    else _cached(algo, task, objects, per_object)
-                )
-                if cached is None and only and algo not in only:
+                cached = None if forced else _cached(algo, task, objects, per_object)
+                if cached is None and not forced and only and algo not in only:
                     cached = _cached(algo, task, objects, per_object)
                 if cached is not None:
                     cells[(algo, task, objects)] = cached
@@ -781,9 +784,13 @@ def main(argv=None) -> int:
         "--only", help="comma-separated rows to re-evaluate; others come from the cache"
     )
     parser.add_argument("--force", action="store_true", help="re-evaluate every cell")
+    parser.add_argument(
+        "--tasks", help="comma-separated tasks that --force or --only re-evaluate (default: all)"
+    )
     args = parser.parse_args(argv)
     only = set(args.only.split(",")) if args.only else None
-    cells = collect(args.episodes_per_object, args.processes, only, args.force)
+    tasks = {int(t) for t in args.tasks.split(",")} if args.tasks else None
+    cells = collect(args.episodes_per_object, args.processes, only, args.force, tasks=tasks)
     curves = _learning_curves()
     docs = workspace() / "docs"
     docs.mkdir(exist_ok=True)

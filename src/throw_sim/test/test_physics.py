@@ -43,6 +43,22 @@ def test_basket_catches_a_dropped_object(world, cfg):
     assert np.linalg.norm(outcome.miss_vector) < world.success_radius
 
 
+def test_an_object_at_rest_in_a_moving_basket_is_judged_when_it_rests_in_it(world, cfg):
+    """At rest in a moving basket is at rest relative to it (scene.yaml settle): the can riding
+    in a basket at 0.2 m/s is judged once it has stopped in it, long before the timeout (on the
+    table's frame it never slows below settle.speed). One dropped beside it on the table rests
+    on the table's frame, as before."""
+    timeout = cfg["scene"]["settle"]["timeout_after_release"]
+    v = (0.0, 0.2)
+    world.setup(EpisodeSpec("coke_can", basket_xy=(1.2, 0.0), basket_velocity=v), cfg["objects"])
+    caught = world.launch("coke_can", cfg["objects"], (1.2, 0.0, 0.3), (*v, 0.0))
+    assert caught.settled and caught.success and caught.category == "success"
+    assert caught.sim_time < 0.5 * timeout
+    world.setup(EpisodeSpec("coke_can", basket_xy=(1.2, 0.0), basket_velocity=v), cfg["objects"])
+    beside = world.launch("coke_can", cfg["objects"], (1.2, -0.3, 0.2), (0.0, 0.0, 0.0))
+    assert beside.settled and not beside.success and beside.sim_time < 0.5 * timeout
+
+
 def test_object_dropped_beside_the_basket_is_a_miss(world, cfg):
     world.setup(EpisodeSpec("coke_can", basket_xy=(1.2, 0.2)), cfg["objects"])
     outcome = world.launch("coke_can", cfg["objects"], (1.2, -0.2, 0.3), (0.0, 0.0, 0.0))

@@ -550,10 +550,14 @@ class ThrowWorld:
         self.pb.removeConstraint(self.grasp_constraint)
         self.grasp_constraint = None
 
+    def basket_moves(self) -> bool:
+        """Whether the episode's basket moves (straight, to and fro or by hand) at all."""
+        ep = self.episode
+        return ep is not None and (ep.basket_velocity != (0.0, 0.0) or ep.hand_seed is not None)
+
     def _step(self):
         self.time += self.dt
-        ep = self.episode
-        if ep is not None and (ep.basket_velocity != (0.0, 0.0) or ep.hand_seed is not None):
+        if self.basket_moves():
             self.pb.changeConstraint(
                 self.basket_hold,
                 self.basket_centre(self.time).tolist(),
@@ -841,6 +845,11 @@ class FlightWatch:
         if pos[2] < settle["fell_off_z"]:
             self.finished = True
             return
+        if self.landing is not None and w.basket_moves() and w.inside_walls(pos):
+            # at rest in a moving basket is at rest relative to it: an object riding in it never
+            # slows below settle.speed on the table's frame, and was judged at the timeout, after
+            # the to-and-fro basket's instant reversals had shaken it into a corner
+            lin = np.asarray(lin) - w.basket_velocity()
         if (
             self.landing is not None
             and math.hypot(*lin) < settle["speed"]
