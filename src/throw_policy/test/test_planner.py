@@ -531,7 +531,7 @@ def test_the_wait_watches_the_basket_detections_not_the_filter_s_state(setup):
     """policy_node basket_wait feeds its watch each track's newest detection (TrackedObject
     measured_position, at the track's stamp), as the env feeds it positions with perception's
     noise: the watch fits its own lines between manoeuvres, and the filter's state lags each one
-    (the to-and-fro basket in the env: 89 of 100 landed fed the state, 93 fed the detections,
+    (the to-and-fro basket in the env: 87 of 100 landed fed the state, 92 fed the detections,
     results/refine/decision_tracked.py). Through perception's own cv filter, which loses this
     basket at each reversal and starts a new track, the path is still seen. A track without a
     measurement feeds its state, predicted to the world model's stamp."""

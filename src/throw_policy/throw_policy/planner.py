@@ -191,9 +191,9 @@ class ThrowPlanner:
         """Feed the basket's newest detection to the wait's watch (no-op when off): its centre at
         the track's stamp, unfiltered, as the training env feeds it. The watch fits its own lines
         between manoeuvres, and the filter's state lags each one: fed that, the to-and-fro basket's
-        reversals came out rounded and its path was seen in 48 of 100 env throws instead of 74
-        (76 landed against 95, results/refine/decision_tracked.py). Without a measurement (None:
-        not sent) the track's state, predicted to the world model's stamp."""
+        path was fitted to rounded reversals, its ends and speed off (87 of 100 env throws landed
+        against 92, results/refine/decision_tracked). Without a measurement (None: not sent) the
+        track's state, predicted to the world model's stamp."""
         if self.watch is None or not world.basket_tracked:
             return
         basket = next((t for t in world.tracks if t.id == world.basket_id), None)

@@ -382,7 +382,9 @@ def full_stack_followups(results: Path) -> list[str]:
                 "Gripper latency calibration: the executor stamps the release by the latency it "
                 "measured at the grasp instead of the trained 20 ms (README, executor_node). "
                 "Release deviation: the fingers against the release the policy planned (kernel "
-                "start + t_r + 20 ms).",
+                "start + t_r + 20 ms). A moving basket's throws are judged when the object rests "
+                "in it, relative to it, since session 21 (the `_judge` runs and later); before, "
+                "at a 3 s timeout (results/refine/README.md, \"Session 21\").",
                 "",
                 "| run | policy | objects | hardware profile | real-time factor | latency "
                 "calibration | basket (Task 2) | task | throws | success % | release deviation "
