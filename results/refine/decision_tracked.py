@@ -27,18 +27,16 @@ import argparse
 import copy
 
 import numpy as np
-from tqdm import tqdm
 
 from throw_core.config import load_config, select_objects
 from throw_perception.bench_tracking import detection
 from throw_perception.config import load_perception_config
 from throw_perception.tracking import WorldModel
 from throw_policy.agents import load_controller
-from throw_policy.evaluate import OBJECT_SEED_STRIDE
 from throw_sim.env import ThrowEnv
 
 from swing import write_rows  # results/refine/swing.py, beside this script
-from swing_tracked import tracked_look
+from swing_tracked import throw_all, tracked_look
 
 
 def named_basket(tracks):
@@ -156,23 +154,13 @@ def main(argv=None) -> int:
         randomization=args.randomization,
     )
     policy = load_controller(args.algo, cfg, env.kernel, None, 2)
-    rows = []
-    for index, name in enumerate(tqdm(sorted(chosen), desc="objects")):
-        env.use_objects({name: chosen[name]})
-        for k in range(args.per_object):
-            seed = index * OBJECT_SEED_STRIDE + k
-            obs, info = env.reset(seed=seed)
-            out = env.step(policy.act(obs))[4]
-            rows.append(
-                {
-                    "seed": seed,
-                    "object": name,
-                    "success": bool(out["is_success"]),
-                    "category": out["outcome"]["category"],
-                    "wait": info.get("wait"),
-                    "waited": info.get("waited"),
-                }
-            )
+    rows = throw_all(
+        env,
+        policy,
+        chosen,
+        args.per_object,
+        lambda info, _: {"wait": info.get("wait"), "waited": info.get("waited")},
+    )
     env.close()
     write_rows(args, rows)
     return 0

@@ -57,6 +57,26 @@ def tracked_look(tracking: dict, kind: str, fps: float, noise: float, age: float
     return look
 
 
+def throw_all(env, policy, chosen: dict, per_object: int, extra) -> list[dict]:
+    """evaluate's throws (``per_object`` seeds per object, its seed stride), one row each: seed,
+    object, success, category, and ``extra(reset_info, step_info)``'s fields."""
+    rows = []
+    for index, name in enumerate(tqdm(sorted(chosen), desc="objects")):
+        env.use_objects({name: chosen[name]})
+        for k in range(per_object):
+            seed = index * OBJECT_SEED_STRIDE + k
+            obs, reset_info = env.reset(seed=seed)
+            info = env.step(policy.act(obs))[4]
+            row = {
+                "seed": seed,
+                "object": name,
+                "success": bool(info["is_success"]),
+                "category": info["outcome"]["category"],
+            }
+            rows.append(row | extra(reset_info, info))
+    return rows
+
+
 def main(argv=None) -> int:
     """Run, print and write the JSON."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -93,23 +113,16 @@ def main(argv=None) -> int:
         randomization=args.randomization,
     )
     policy = load_controller(args.algo, cfg, env.kernel, None, 2)
-    rows = []
-    for index, name in enumerate(tqdm(sorted(chosen), desc="objects")):
-        env.use_objects({name: chosen[name]})
-        for k in range(args.per_object):
-            seed = index * OBJECT_SEED_STRIDE + k
-            obs, _ = env.reset(seed=seed)
-            info = env.step(policy.act(obs))[4]
-            rows.append(
-                {
-                    "seed": seed,
-                    "object": name,
-                    "success": bool(info["is_success"]),
-                    "category": info["outcome"]["category"],
-                    "turn": float(info.get("swing_turn", 0.0)),
-                    "release_shift": float(info.get("release_shift", 0.0)),
-                }
-            )
+    rows = throw_all(
+        env,
+        policy,
+        chosen,
+        args.per_object,
+        lambda _, info: {
+            "turn": float(info.get("swing_turn", 0.0)),
+            "release_shift": float(info.get("release_shift", 0.0)),
+        },
+    )
     env.close()
     write_rows(args, rows)
     return 0
