@@ -32,11 +32,9 @@ from throw_core.config import load_config, select_objects
 from throw_perception.bench_tracking import detection
 from throw_perception.config import load_perception_config
 from throw_perception.tracking import WorldModel
-from throw_policy.agents import load_controller
 from throw_sim.env import ThrowEnv
 
-from swing import write_rows  # results/refine/swing.py, beside this script
-from swing_tracked import throw_all, tracked_look
+from swing_tracked import add_env_arguments, env_settings, throw_all, tracked_look
 
 
 def named_basket(tracks):
@@ -120,14 +118,7 @@ def main(argv=None) -> int:
     parser.add_argument("--watch", choices=("truth", "tracked"), default="tracked")
     parser.add_argument("--swing-look", choices=("truth", "tracked"), default="tracked")
     parser.add_argument("--filter", choices=("cv", "imm"), default="cv")
-    parser.add_argument("--algo", default="sac_motion")
-    parser.add_argument("--per-object", type=int, default=20)
-    parser.add_argument("--lead", type=float, default=0.4)
-    parser.add_argument("--basket-motion", default="hand")
-    parser.add_argument("--wait", action="store_true", help="the decision waits (basket_wait)")
-    parser.add_argument("--randomization", help="a config/randomization.yaml profile")
-    parser.add_argument("--fps", type=float, default=30.0)
-    parser.add_argument("--noise", type=float, default=0.003, help="m per axis")
+    add_env_arguments(parser)
     parser.add_argument("--json", required=True)
     args = parser.parse_args(argv)
     cfg = load_config()
@@ -143,26 +134,9 @@ def main(argv=None) -> int:
         args.fps,
         args.noise,
         args.watch == "tracked",
-        task=2,
-        objects=chosen,
-        cfg=cfg,
-        basket_motion=args.basket_motion,
-        wait=args.wait,
-        decision_lead=args.lead,
-        swing_correction=True,
-        swing_look=look,
-        randomization=args.randomization,
+        **env_settings(args, cfg, chosen, look),
     )
-    policy = load_controller(args.algo, cfg, env.kernel, None, 2)
-    rows = throw_all(
-        env,
-        policy,
-        chosen,
-        args.per_object,
-        lambda info, _: {"wait": info.get("wait"), "waited": info.get("waited")},
-    )
-    env.close()
-    write_rows(args, rows)
+    throw_all(env, args, cfg, chosen, lambda i, _: {k: i.get(k) for k in ("wait", "waited")})
     return 0
 
 

@@ -57,9 +57,40 @@ def tracked_look(tracking: dict, kind: str, fps: float, noise: float, age: float
     return look
 
 
-def throw_all(env, policy, chosen: dict, per_object: int, extra) -> list[dict]:
-    """evaluate's throws (``per_object`` seeds per object, its seed stride), one row each: seed,
-    object, success, category, and ``extra(reset_info, step_info)``'s fields."""
+def add_env_arguments(parser: argparse.ArgumentParser) -> None:
+    """The policy, the throws, the basket and the detections (this script's and
+    decision_tracked.py's)."""
+    parser.add_argument("--algo", default="sac_motion")
+    parser.add_argument("--per-object", type=int, default=20)
+    parser.add_argument("--lead", type=float, default=0.4)
+    parser.add_argument("--basket-motion", default="hand")
+    parser.add_argument("--wait", action="store_true", help="the decision waits (basket_wait)")
+    parser.add_argument("--randomization", help="a config/randomization.yaml profile")
+    parser.add_argument("--fps", type=float, default=30.0)
+    parser.add_argument("--noise", type=float, default=0.003, help="m per axis")
+
+
+def env_settings(args, cfg: dict, chosen: dict, look) -> dict:
+    """ThrowEnv's keywords for Task 2 with the swing correction, from the arguments."""
+    return dict(
+        task=2,
+        objects=chosen,
+        cfg=cfg,
+        basket_motion=args.basket_motion,
+        wait=args.wait,
+        decision_lead=args.lead,
+        swing_correction=True,
+        swing_look=look,
+        randomization=args.randomization,
+    )
+
+
+def throw_all(env, args, cfg: dict, chosen: dict, extra) -> None:
+    """evaluate's throws (``args.per_object`` seeds per object, its seed stride) by ``args.algo``,
+    one row each (seed, object, success, category and ``extra(reset_info, step_info)``'s
+    fields), written to ``args.json``; the env closed."""
+    policy = load_controller(args.algo, cfg, env.kernel, None, 2)
+    per_object = args.per_object
     rows = []
     for index, name in enumerate(tqdm(sorted(chosen), desc="objects")):
         env.use_objects({name: chosen[name]})
@@ -74,21 +105,23 @@ def throw_all(env, policy, chosen: dict, per_object: int, extra) -> list[dict]:
                 "category": info["outcome"]["category"],
             }
             rows.append(row | extra(reset_info, info))
-    return rows
+    env.close()
+    write_rows(args, rows)
+
+
+def swing_fields(_, info: dict) -> dict:
+    """A row's swing correction: the pan's turn and the release's shift."""
+    return {
+        "turn": float(info.get("swing_turn", 0.0)),
+        "release_shift": float(info.get("release_shift", 0.0)),
+    }
 
 
 def main(argv=None) -> int:
     """Run, print and write the JSON."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--filter", choices=("truth", "cv", "imm"), required=True)
-    parser.add_argument("--algo", default="sac_motion")
-    parser.add_argument("--per-object", type=int, default=20)
-    parser.add_argument("--lead", type=float, default=0.4)
-    parser.add_argument("--basket-motion", default="hand")
-    parser.add_argument("--wait", action="store_true", help="the decision waits (basket_wait)")
-    parser.add_argument("--randomization", help="a config/randomization.yaml profile")
-    parser.add_argument("--fps", type=float, default=30.0)
-    parser.add_argument("--noise", type=float, default=0.003, help="m per axis")
+    add_env_arguments(parser)
     parser.add_argument(
         "--age", type=float, default=0.04, help="s, the newest frame's at the look"
     )
@@ -101,30 +134,8 @@ def main(argv=None) -> int:
     if args.filter != "truth":
         tracking = load_perception_config()["tracking"]
         look = tracked_look(tracking, args.filter, args.fps, args.noise, args.age, args.history)
-    env = ThrowEnv(
-        task=2,
-        objects=chosen,
-        cfg=cfg,
-        basket_motion=args.basket_motion,
-        wait=args.wait,
-        decision_lead=args.lead,
-        swing_correction=True,
-        swing_look=look,
-        randomization=args.randomization,
-    )
-    policy = load_controller(args.algo, cfg, env.kernel, None, 2)
-    rows = throw_all(
-        env,
-        policy,
-        chosen,
-        args.per_object,
-        lambda _, info: {
-            "turn": float(info.get("swing_turn", 0.0)),
-            "release_shift": float(info.get("release_shift", 0.0)),
-        },
-    )
-    env.close()
-    write_rows(args, rows)
+    env = ThrowEnv(**env_settings(args, cfg, chosen, look))
+    throw_all(env, args, cfg, chosen, swing_fields)
     return 0
 
 
