@@ -411,3 +411,21 @@ def test_a_value_given_at_start_still_wins_over_the_yaml(ros):
         assert node.planner.envelope_margin == 0.2
     finally:
         node.destroy_node()
+
+
+def test_the_world_view_carries_each_tracks_detection_and_no_detection_for_the_default():
+    """world_view: a track's measured_position reaches the planner as its ``measured``; the
+    message's default (0, 0, 0), the robot's base, where nothing is ever detected, is "not
+    sent" (None), so a perception that does not fill it leaves the wait's watch on the state."""
+    from throw_policy.policy_node import world_view
+
+    answer = GetWorldModel.Response()
+    answer.header.stamp = to_time(10.0)
+    seen, unsent = TrackedObject(id=1, label="basket"), TrackedObject(id=2, label="obstacle")
+    seen.measured_position.x, seen.measured_position.y, seen.measured_position.z = 1.2, -0.1, 0.07
+    seen.pose.position.x = 1.25
+    answer.objects = [seen, unsent]
+    view = world_view(answer)
+    np.testing.assert_array_equal(view.tracks[0].measured, [1.2, -0.1, 0.07])
+    assert view.tracks[0].position[0] == 1.25  # the filter's state beside it
+    assert view.tracks[1].measured is None
