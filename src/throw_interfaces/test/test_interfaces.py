@@ -104,6 +104,7 @@ def test_field_types():
     assert fields['covariance'] == 'double[36]'
     assert fields['label_confidence'] == 'float'
     assert fields['pose'] == 'geometry_msgs/Pose'
+    assert fields['measured_position'] == 'geometry_msgs/Point'
     assert fields['tracked'] == 'boolean'
     assert list(fields) == [
         'header',
@@ -111,6 +112,7 @@ def test_field_types():
         'label',
         'label_confidence',
         'pose',
+        'measured_position',
         'velocity',
         'size',
         'grasp_pose',

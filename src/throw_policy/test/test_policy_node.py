@@ -137,6 +137,10 @@ def ros():
         executor.add_node(n)
     assert all(n.get_parameter("use_sim_time").value for n in nodes.values())  # the YAML's
     hold_clock(world_node, executor, list(nodes.values()))
+    # every node's /world_model client has found the fake's service (a node asks it only when
+    # it is ready: before, a first request on a busy machine was refused as stale)
+    found = [n.world_client for n in nodes.values()]
+    assert spin_until(executor, lambda: all(c.service_is_ready() for c in found))
     yield fake, nodes, client_node, executor, context
     executor.shutdown()
     for n in [client_node, world_node, *nodes.values()]:

@@ -529,8 +529,16 @@ def test_a_held_clock_stands_still_and_its_pacing_restarts_where_it_stood(ros):
         assert sent == []  # no /clock tick either
         assert sim.sim_origin == held_at  # the pace line re-based on the standing clock
         sim.hold_clock = lambda: False
-        sim._tick()
-        assert sim.runner.time > held_at and sent  # released: steps again (real_time_factor 0)
+        # released: it steps again (real_time_factor 0: each tick steps until its wall budget,
+        # at least once) and its /clock ticks resume at the first one due. Ticked until the
+        # physics passes that moment, not for a wall time: one tick of a busy machine may take a
+        # single step, short of it (CI saw that).
+        due = sim.next_clock
+        for _ in range(1000):
+            sim._tick()
+            if sim.runner.time + 1e-9 >= due:
+                break
+        assert sim.runner.time > held_at and sent
     finally:
         sim.hold_clock = None
         sim.clock_pub.publish = publish
