@@ -17,16 +17,9 @@ import multiprocessing as mp
 import shutil
 from pathlib import Path
 
+from throw_policy.results import shown_moving_cell
+
 HERE = Path(__file__).resolve().parent
-
-
-def shown(path: Path, run: dict) -> bool:
-    """The cells docs/results.md's moving-basket table reads (throw_policy.results)."""
-    if run.get("randomization") not in (None, "none") or "early_horizon_max" in path.name:
-        return False
-    return not (
-        run.get("wait") and "confined" not in path.name and path.parent.name == "basket_wait"
-    )
 
 
 def command(run: dict, out: Path) -> list[str]:
@@ -65,7 +58,7 @@ def main() -> int:
     for folder in ("basket_wait", "refine"):
         for path in sorted((HERE / folder).glob("env_*.json")):
             run = json.loads(path.read_text())
-            if shown(path, run) and "swing" not in json.dumps(run.get("args", {})):
+            if shown_moving_cell(path, run):
                 paths.append(path)
     with mp.get_context("spawn").Pool(args.processes) as pool:
         for name, old, new in pool.imap_unordered(rerun, paths):

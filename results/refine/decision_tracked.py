@@ -31,18 +31,10 @@ import numpy as np
 from throw_core.config import load_config, select_objects
 from throw_perception.bench_tracking import detection
 from throw_perception.config import load_perception_config
-from throw_perception.tracking import WorldModel
+from throw_perception.tracking import WorldModel, named_basket
 from throw_sim.env import ThrowEnv
 
 from swing_tracked import add_env_arguments, env_settings, throw_all, tracked_look
-
-
-def named_basket(tracks):
-    """The basket as perception_node names it (``basket_id``): the one seen now, then the one
-    seen last. WorldModel.basket (the one seen most often) is a coasting old track after the cv
-    filter lost the basket at a reversal: not what the policy node is given."""
-    baskets = [t for t in tracks if t.basket]
-    return max(baskets, key=lambda t: (t.tracked, t.last_seen, t.hits)) if baskets else None
 
 
 class TrackedDecisionEnv(ThrowEnv):

@@ -24,7 +24,7 @@ from tqdm import tqdm
 from throw_core.config import load_config, select_objects
 from throw_perception.bench_tracking import detection
 from throw_perception.config import load_perception_config
-from throw_perception.tracking import WorldModel
+from throw_perception.tracking import WorldModel, named_basket
 from throw_policy.agents import load_controller
 from throw_policy.evaluate import OBJECT_SEED_STRIDE
 from throw_sim.env import ThrowEnv
@@ -44,11 +44,9 @@ def tracked_look(tracking: dict, kind: str, fps: float, noise: float, age: float
         for stamp in np.arange(t - history, t - age + 1e-9, 1.0 / fps):
             seen = world.basket_centre(float(stamp)) + rng.normal(0.0, noise, 3)
             model.update([detection(seen, std=std)], float(stamp))
-        # the basket as perception_node names it (the one seen last), predicted to the look;
-        # WorldModel.basket, the one seen most often, was a lost old track after a sharp turn
-        # (this script's rows before session 21)
-        baskets = [a for a in model.snapshot(t) if a.basket]
-        track = max(baskets, key=lambda a: (a.tracked, a.last_seen, a.hits)) if baskets else None
+        # the basket as perception_node names it, predicted to the look (this script's rows
+        # before session 21 took WorldModel.basket: a lost old track after a sharp turn)
+        track = named_basket(model.snapshot(t))
         if track is None:  # lost: the truth would be a lie, so the decision's aim stands
             return world.basket_centre(t), world.basket_velocity(t)
         velocity = np.array([track.velocity[0], track.velocity[1], 0.0])

@@ -31,7 +31,7 @@ from throw_core.ros_time import to_duration, to_seconds
 from throw_core.ros_time import to_time as to_stamp
 
 from .perception import Perception
-from .tracking import WorldModel
+from .tracking import WorldModel, named_basket
 
 BASE_FRAME = "base_link"
 ENCODINGS = {"rgb8": (np.uint8, 3), "32FC1": (np.float32, 1), "16UC1": (np.uint16, 1)}
@@ -213,10 +213,7 @@ class PerceptionNode(Node):
         out.header.stamp = to_stamp(stamp)  # when the world model was last measured
         out.header.frame_id = BASE_FRAME
         out.objects = [self._tracked_object(t) for t in tracks]
-        # The basket: the one seen now, else the one seen last (an old track lingers until its
-        # timeout).
-        baskets = [t for t in tracks if t.basket]
-        basket = max(baskets, key=lambda t: (t.tracked, t.last_seen, t.hits)) if baskets else None
+        basket = named_basket(tracks)
         out.basket_tracked = bool(basket is not None and basket.tracked)
         out.basket_id = int(basket.id) if basket is not None else 0
         return out

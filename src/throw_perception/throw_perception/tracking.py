@@ -290,6 +290,15 @@ class _Filter:
         self.det = det
 
 
+def named_basket(tracks: list[Track]) -> Track | None:
+    """The track perception_node names the basket (WorldModel.msg ``basket_id``): the one seen
+    now, else the one seen last (an old track lingers until its timeout), else the one seen
+    most. Not WorldModel.basket (the one seen most often): after the cv filter loses a basket at
+    a sharp turn, that is the lost old track."""
+    baskets = [t for t in tracks if t.basket]
+    return max(baskets, key=lambda t: (t.tracked, t.last_seen, t.hits)) if baskets else None
+
+
 def transition(dt: float, accel_std: float) -> tuple[np.ndarray, np.ndarray]:
     """Constant-velocity F and the discrete white-noise-acceleration Q over ``dt``."""
     f = np.eye(6)

@@ -539,6 +539,7 @@ def test_the_wait_watches_the_basket_detections_not_the_filter_s_state(setup):
     from throw_perception import WorldModel
     from throw_perception.bench_tracking import detection
     from throw_perception.config import load_perception_config
+    from throw_perception.tracking import named_basket
 
     tracking = load_perception_config()["tracking"]
     speed, half = 0.2, 0.3  # as in the test above: reverses at 2.5, 5.5, 8.5 s
@@ -551,7 +552,7 @@ def test_the_wait_watches_the_basket_detections_not_the_filter_s_state(setup):
         x, _ = basket_travel(speed, half, max(0.0, t - 1.0))
         seen = np.array([1.0 + x, 0.2, 0.075]) + np.r_[rng.normal(0, 0.003, 2), 0.0]
         tracks = model.update([detection(seen, std=0.004)], t)
-        track = max(tracks, key=lambda a: (a.tracked, a.last_seen, a.hits))  # perception_node's
+        track = named_basket(tracks)  # the basket perception_node names
         view = TrackView(
             track.id, "basket", track.position, track.velocity, track.last_seen,
             measured=track.measured,

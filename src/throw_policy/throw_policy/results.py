@@ -134,8 +134,6 @@ def collect(
             forced = (force or bool(only and algo in only)) and (tasks is None or task in tasks)
             for objects, per_object in sets:
                 cached = None if forced else _cached(algo, task, objects, per_object)
-                if cached is None and not forced and only and algo not in only:
-                    cached = _cached(algo, task, objects, per_object)
                 if cached is not None:
                     cells[(algo, task, objects)] = cached
                 else:
@@ -328,6 +326,17 @@ STACK_FAILURES = (
 )
 
 
+def shown_moving_cell(path: Path, run: dict) -> bool:
+    """Whether the moving-basket table shows results/{basket_wait,refine}/env_*.json ``run``:
+    unrandomised, and of the newest rules (not a wait before the confined rule, not a variant of
+    a rule's setting)."""
+    if run.get("randomization") not in (None, "none") or "early_horizon_max" in path.name:
+        return False
+    return not (
+        run.get("wait") and "confined" not in path.name and path.parent.name == "basket_wait"
+    )
+
+
 def moving_basket_section(results: Path) -> list[str]:
     """Task 2 in the env against how the basket moves, the wait and the decision's lead
     (results/basket_wait/env_*.json, results/refine/env_*.json: 100 throws each, unseen objects,
@@ -336,10 +345,8 @@ def moving_basket_section(results: Path) -> list[str]:
     for folder in ("basket_wait", "refine"):
         for path in sorted((results / folder).glob("env_*.json")):
             run = json.loads(path.read_text())
-            if run.get("randomization") not in (None, "none") or "early_horizon_max" in path.name:
+            if not shown_moving_cell(path, run):
                 continue
-            if run.get("wait") and "confined" not in path.name and folder == "basket_wait":
-                continue  # a wait before the confined rule
             key = (run["basket_motion"], bool(run.get("wait")), run.get("algo"))
             rows.setdefault(key, {})[float(run.get("decision_lead", 0.0))] = run
     if not rows:

@@ -800,6 +800,7 @@ class FlightWatch:
         self.settle = world.cfg["scene"]["settle"]
         self.steps = 0
         self.obstacle_present = world.episode is not None and world.episode.obstacle_xy is not None
+        self.basket_moves = world.basket_moves()  # at rest in it is then relative to it
         self.obstacle_contact = False
         self.landing = None
         self.flight_time = None
@@ -845,7 +846,7 @@ class FlightWatch:
         if pos[2] < settle["fell_off_z"]:
             self.finished = True
             return
-        if self.landing is not None and w.basket_moves() and w.inside_walls(pos):
+        if self.landing is not None and self.basket_moves and w.inside_walls(pos):
             # at rest in a moving basket is at rest relative to it: an object riding in it never
             # slows below settle.speed on the table's frame, and was judged at the timeout, after
             # the to-and-fro basket's instant reversals had shaken it into a corner
