@@ -27,6 +27,11 @@ rule:
   # at where it stays, at rest (a to-and-fro path shortened to a few cm; basket radius 0.14 m)
   confined_window: 3.0    # s: a basket going one way at 0.02 m/s (standing) or more leaves the span
   confined_span: 0.06     # m
+  # and it turned back at least confined_turns times in the window, each by confined_turn_back m
+  # along its widest axis: it goes to and fro (the to-and-fro path, too, needs two reversals).
+  # One that stood, or turned once, and has just set off is within the span too, but leaving.
+  confined_turns: 2
+  confined_turn_back: 0.008  # m: ~6 sigma of 3 mm detection noise averaged over 5 samples
   # runs shorter than the horizon: throw early in one (true) or wait for the path (false)
   periodic_early: false
   steady_age: 3.0         # s steady: longer than any hand cruise, taken as a straight basket

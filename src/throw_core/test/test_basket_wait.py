@@ -7,6 +7,7 @@ import pytest
 
 from throw_core.basket_motion import basket_travel
 from throw_core.basket_wait import (
+    turns_back,
     BasketWatch,
     Cruise,
     decide,
@@ -33,8 +34,7 @@ def watch_track(settings, track, until, seed=0, start=0.0):
 
 
 def confined_of(settings, watch):
-    rule = settings["rule"]
-    return watch.confined(rule["confined_window"], rule["confined_span"])
+    return watch.known_motion(settings["rule"])[1]
 
 
 def answer(settings, watch, horizon=1.2, waited=0.0):
@@ -152,10 +152,43 @@ def test_a_basket_going_one_way_or_standing_is_not_taken_as_confined(settings):
     assert answer(settings, going).code == "steady"
     slow = watch_track(settings, lambda t: np.array([1.0, 0.0]) + np.array([0.03, 0.0]) * t, 5.0)
     assert confined_of(settings, slow) is None  # 9 cm in 3 s: over the 6 cm span
-    # standing: within the span, but a basket at rest is the static rule's (its own target)
+    # standing: within the span, but it never turns back; a basket at rest is the static rule's
     standing = watch_track(settings, lambda t: np.array([1.2, 0.1]), 5.0)
-    assert confined_of(settings, standing) is not None
+    assert confined_of(settings, standing) is None
     assert answer(settings, standing).code == "static"
+
+
+def test_a_basket_that_stood_and_sets_off_is_not_confined_though_within_the_span(settings):
+    # the hand basket's dwell, then a push: 3 s within 6 cm, but leaving (hand: such throws
+    # aimed at where it stood landed 16-29 %)
+    def dwell_then_go(t):
+        return np.array([1.2, 0.1]) + np.array([0.2, 0.0]) * max(0.0, t - 4.8)
+
+    leaving = watch_track(settings, dwell_then_go, 5.0)
+    assert confined_of(settings, leaving) is None
+
+    # one turn within the span (back and off again) is not yet going to and fro either
+    def back_once(t):  # stands, 2.5 cm out at 0.1 m/s, then back 5 cm: one turn, 5 cm span
+        x = 0.1 * min(max(t - 4.0, 0.0), 0.25) - 0.1 * max(t - 4.25, 0.0)
+        return np.array([1.2 + x, 0.1])
+
+    once = watch_track(settings, back_once, 5.0)
+    assert turns_back(np.array([p for _, p in once.history]), 0.008) <= 1
+    assert confined_of(settings, once) is None
+
+
+def test_turns_back_counts_reversals_and_not_noise():
+    rng = np.random.default_rng(3)
+    t = np.arange(0.0, 3.0, 1.0 / RATE)
+    still = np.column_stack([np.full_like(t, 1.0), np.zeros_like(t)]) + rng.normal(
+        0, NOISE, (len(t), 2)
+    )
+    assert turns_back(still, 0.008) == 0
+    # a triangle wave of +-2 cm turning every 0.5 s: 5 turns in 3 s
+    phase = (t % 1.0) / 1.0
+    x = np.where(phase < 0.5, -0.02 + 0.08 * phase, 0.06 - 0.08 * phase)
+    wave = np.column_stack([1.0 + x, 0.5 * x]) + rng.normal(0, NOISE, (len(t), 2))
+    assert turns_back(wave, 0.008) == 5
 
 
 def cruise_at_10_s(age, previous, previous_speeds):

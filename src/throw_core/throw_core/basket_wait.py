@@ -170,19 +170,40 @@ class BasketWatch:
             return None
         return fit_line(self.t, self.xy)
 
-    def confined(self, window: float, span: float) -> np.ndarray | None:
+    def confined(
+        self, window: float, span: float, turn_back: float = 0.0, turns: int = 0
+    ) -> np.ndarray | None:
         """Where the basket is when it has stayed within ``span`` m (per axis, max - min) for the
-        last ``window`` s: the mean of those positions (x, y). None when it has been watched
-        for less than ``window`` s or went further. A basket pushed to and fro over a path
-        shortened to a few cm turns every few tenths of a second, too often for any cruise or
-        path to be seen; it is best aimed at where it stays, as if at rest."""
+        last ``window`` s, going back and forth: the mean of those positions (x, y). None when it
+        has been watched for less than ``window`` s, went further, or turned back (by
+        ``turn_back`` m along its widest axis: turns_back) fewer than ``turns`` times. A basket
+        pushed to and fro over a path shortened to a few cm turns every few tenths of a second,
+        too often for any cruise or path to be seen; it is best aimed at where it stays, as if
+        at rest. One that stood (or turned once) and has just set off is within the span too,
+        but it is leaving (hand: throws aimed at where such a basket stayed landed 16-29 %,
+        results/refine/README.md "Session 22")."""
         if not self.history or self.history[-1][0] - self.history[0][0] < window:
             return None
         last = self.history[-1][0]
         recent = np.array([p for t, p in self.history if t >= last - window])
         if len(recent) < 2 or float((recent.max(axis=0) - recent.min(axis=0)).max()) > span:
             return None
+        if turns > 0 and turns_back(recent, turn_back) < turns:
+            return None
         return recent.mean(axis=0)
+
+    def known_motion(self, rule: dict) -> tuple["ToAndFro | None", np.ndarray | None]:
+        """The to-and-fro path and where a confined basket stays (each or None), by the wait
+        rule's settings (config/basket_wait.yaml ``rule``): what ``decide`` takes besides the
+        cruise. The env and the policy node both ask it here."""
+        path = self.to_and_fro(float(rule["period_tolerance"]))
+        confined = self.confined(
+            float(rule["confined_window"]),
+            float(rule["confined_span"]),
+            float(rule["confined_turn_back"]),
+            int(rule["confined_turns"]),
+        )
+        return path, confined
 
     def to_and_fro(self, tolerance: float = 0.15, parallel: float = 0.95) -> "ToAndFro | None":
         """The basket's path when it is seen going to and fro: its two completed cruises before
@@ -291,6 +312,27 @@ class ToAndFro:
         if u <= self.length:
             return self.near + u * self.axis, self.speed * self.axis
         return self.near + (period - u) * self.axis, -self.speed * self.axis
+
+
+def turns_back(positions: np.ndarray, distance: float, smoothing: int = 5) -> int:
+    """How many times positions (N, 2), in time order, turned back along their widest axis by
+    ``distance`` m or more from the furthest point before. Each position is first the mean of
+    ``smoothing`` neighbours (3 mm of detection noise: 1.3 mm), so that noise does not turn."""
+    centred = positions - positions.mean(axis=0)
+    axis = np.linalg.svd(centred, full_matrices=False)[2][0]
+    along = centred @ axis
+    if len(along) >= smoothing:
+        along = np.convolve(along, np.ones(smoothing) / smoothing, mode="valid")
+    start, extreme, heading, turns = along[0], along[0], 0.0, 0
+    for x in along[1:]:
+        if heading == 0.0:  # not yet gone ``distance`` either way
+            if abs(x - start) >= distance:
+                heading, extreme = math.copysign(1.0, x - start), x
+        elif (x - extreme) * heading > 0.0:
+            extreme = x
+        elif (extreme - x) * heading >= distance:
+            turns, heading, extreme = turns + 1, -heading, x
+    return turns
 
 
 def effective_target(

@@ -373,11 +373,7 @@ class ThrowPlanner:
         """The wait rule's answer for a decision at ``now`` whose kernel starts ``lead`` s later
         (None: the whole lead), the to-and-fro path seen and where a basket confined to a few cm
         stays (each or None); raises Refusal unpredictable_basket when it says wait."""
-        rule = self.wait_settings["rule"]
-        path = self.watch.to_and_fro(float(rule["period_tolerance"]))
-        confined = self.watch.confined(
-            float(rule["confined_window"]), float(rule["confined_span"])
-        )
+        path, confined = self.watch.known_motion(self.wait_settings["rule"])
         horizon = (self.lead_time if lead is None else lead) + self.aim_lead(goal)
         waited = self.wait_clock.waited(now)
         decision = decide(self.watch.cruise(), horizon, waited, self.wait_settings, path, confined)

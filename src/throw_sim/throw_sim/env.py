@@ -376,9 +376,7 @@ class ThrowEnv(gym.Env):
             while t <= waited + 1e-9:
                 watch.observe(t, self.watched_basket(t, rng, std))
                 t += dt
-            rule = settings["rule"]
-            path = watch.to_and_fro(float(rule["period_tolerance"]))
-            confined = watch.confined(float(rule["confined_window"]), float(rule["confined_span"]))
+            path, confined = watch.known_motion(settings["rule"])
             decision = decide(watch.cruise(), horizon, waited, settings, path, confined)
             if decision.throw:
                 return waited, decision, path, confined
