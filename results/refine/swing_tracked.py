@@ -19,8 +19,10 @@ import argparse
 import copy
 
 import numpy as np
+import yaml
 from tqdm import tqdm
 
+from throw_core.basket_wait import load_wait_settings
 from throw_core.config import load_config, select_objects
 from throw_perception.bench_tracking import detection
 from throw_perception.config import load_perception_config
@@ -66,10 +68,27 @@ def add_env_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--randomization", help="a config/randomization.yaml profile")
     parser.add_argument("--fps", type=float, default=30.0)
     parser.add_argument("--noise", type=float, default=0.003, help="m per axis")
+    parser.add_argument(
+        "--rule",
+        nargs="*",
+        default=[],
+        metavar="KEY=VALUE",
+        help="config/basket_wait.yaml rule settings replaced (e.g. confined_turns=0)",
+    )
 
 
 def env_settings(args, cfg: dict, chosen: dict, look) -> dict:
-    """ThrowEnv's keywords for Task 2 with the swing correction, from the arguments."""
+    """ThrowEnv's keywords for Task 2 with the swing correction, from the arguments (the wait
+    rule's ``--rule`` replacements in a copy of the configuration)."""
+    if args.rule:
+        cfg = copy.deepcopy(cfg)
+        wait = copy.deepcopy(load_wait_settings(cfg))
+        for item in args.rule:
+            key, value = item.split("=", 1)
+            if key not in wait["rule"]:
+                raise SystemExit(f"--rule {item}: basket_wait.yaml rule has no {key!r}")
+            wait["rule"][key] = type(wait["rule"][key])(yaml.safe_load(value))
+        cfg["basket_wait"] = wait
     return dict(
         task=2,
         objects=chosen,
