@@ -392,8 +392,9 @@ def decide(
     - waited ``wait_max`` or more: throw (``at_bound: throw``) or refuse (``refuse``);
     - its to-and-fro ``path`` is known (BasketWatch.to_and_fro): throw (the prediction follows it
       through its reversals: effective_target);
-    - ``confined`` (BasketWatch.confined: it stays within a few cm) while moving or manoeuvring:
-      throw, aimed at where it stays, at rest (the caller's target; ``confined``);
+    - ``confined`` (BasketWatch.confined: it stays within a few cm, turning back and forth)
+      while moving or manoeuvring: throw, aimed at where it stays, at rest (the caller's
+      target; ``confined``);
     - not observed for ``min_observed`` s, or in a stretch younger than ``min_age`` (it is
       manoeuvring, or the fit has too few samples): wait;
     - standing (slower than ``stand_speed``) and never seen to move: throw (a static basket);
