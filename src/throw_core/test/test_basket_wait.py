@@ -7,12 +7,12 @@ import pytest
 
 from throw_core.basket_motion import basket_travel
 from throw_core.basket_wait import (
-    turns_back,
     BasketWatch,
     Cruise,
     decide,
     effective_target,
     load_wait_settings,
+    turns_back,
 )
 
 RATE = 30.0
