@@ -34,6 +34,12 @@ rule:
   confined_turn_back: 0.008  # m: ~6 sigma of 3 mm detection noise averaged over 5 samples
   # runs shorter than the horizon: throw early in one (true) or wait for the path (false)
   periodic_early: false
+  # s: a basket seen to manoeuvre irregularly (a stop, a turn off its line, a speed change: not
+  # a to-and-fro basket) is thrown after this where the rule would wait for it to set off or for
+  # an early moment in a cruise (hand, env, 500 throws: 80.2 / 72.8 % against 78.4 / 72.6 %
+  # waiting up to 6 s, truth / tracker, and 0.9 s of wait on average against 5.5 s; to and fro
+  # 90.4 / 90.4 against 90.8 / 89.2; results/refine/README.md, "Session 22")
+  irregular_wait_max: 0.0
   steady_age: 3.0         # s steady: longer than any hand cruise, taken as a straight basket
   stand_speed: 0.02       # m/s: slower is standing
   period_tolerance: 0.15  # share two completed cruises may differ by and count as a fixed run

@@ -11,6 +11,7 @@ from throw_core.basket_wait import (
     Cruise,
     decide,
     effective_target,
+    irregular,
     load_wait_settings,
     turns_back,
 )
@@ -104,9 +105,45 @@ def test_a_turning_basket_is_waited_for_and_thrown_at_early_in_its_next_cruise(s
     thrown = [t for t, d in zip(times, answers) if d.throw]
     assert thrown and 3.2 <= thrown[0] <= 3.0 + settings["rule"]["early_max"] + 0.2
     assert answers[list(times).index(thrown[0])].code == "early"
-    # well into the cruise (past early_max): late, waited for
-    d = answer(settings, watch_track(settings, track, 4.6, start=-1.0))
+    # well into the cruise (past early_max): late, waited for while irregular_wait_max has not
+    # run out; with the setting (0 s) a basket seen to turn off its line is thrown at once
+    patient = copy.deepcopy(settings)
+    patient["rule"]["irregular_wait_max"] = 10.0
+    watch = watch_track(settings, track, 4.6, start=-1.0)
+    d = answer(patient, watch)
     assert not d.throw and d.code == "late"
+    d = answer(settings, watch)
+    assert d.throw and d.code == "irregular"
+
+
+def moving_cruise(*velocities):
+    """A cruise at 0.2 m/s along x after completed cruises of these velocities (m/s)."""
+    vs = tuple(np.asarray(v, dtype=float) for v in velocities)
+    return Cruise(
+        now=10.0,
+        start=9.0,
+        velocity=np.array([0.2, 0.0]),
+        previous=tuple(1.0 for _ in vs),
+        manoeuvres=len(vs),
+        observed=10.0,
+        previous_speeds=tuple(float(np.linalg.norm(v)) for v in vs),
+        previous_velocities=vs,
+    )
+
+
+def test_irregular_is_a_stop_a_turn_or_a_speed_change_not_a_reversal_or_a_start(settings):
+    stand = settings["rule"]["stand_speed"]
+    tolerance = settings["rule"]["period_tolerance"]
+
+    def check(*velocities):
+        return irregular(moving_cruise(*velocities), stand, tolerance)
+
+    assert not check()  # nothing seen yet
+    assert not check((0.0, 0.0), (0.2, 0.0))  # set off from standing
+    assert not check((0.2, 0.0), (-0.21, 0.0), (0.2, 0.01))  # to and fro at one speed
+    assert check((0.2, 0.0), (0.0, 0.0))  # a stop
+    assert check((0.2, 0.0), (0.0, 0.2))  # a turn of 90 deg
+    assert check((0.2, 0.0), (0.3, 0.0))  # a speed change of a third
 
 
 def test_a_basket_going_to_and_fro_is_predicted_through_its_reversals(settings):

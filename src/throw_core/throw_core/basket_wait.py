@@ -53,6 +53,8 @@ class Cruise:
     observed: float = 0.0  # s the watch has been observing
     reversed: bool = False  # the completed cruise before it ran the other way along its line
     previous_speeds: tuple[float, ...] = ()  # the completed cruises' speeds (m/s), latest last
+    # the completed cruises' velocities ((2,) m/s), latest last: irregular
+    previous_velocities: tuple[np.ndarray, ...] = ()
 
     @property
     def age(self) -> float:
@@ -244,6 +246,7 @@ class BasketWatch:
             observed=self.t[-1] - self.first,
             reversed=self._reversed(),
             previous_speeds=tuple(float(np.linalg.norm(x.velocity)) for x in self.lines),
+            previous_velocities=tuple(x.velocity.copy() for x in self.lines),
         )
 
     def _reversed(self, parallel: float = 0.8) -> bool:
@@ -376,6 +379,24 @@ def periodic_run(previous: tuple[float, ...], tolerance: float) -> float | None:
     return None
 
 
+def irregular(cruise: Cruise, stand: float, tolerance: float, parallel: float = 0.95) -> bool:
+    """Whether the basket has been seen to manoeuvre as no to-and-fro basket does: a moving
+    cruise followed by a stop, by another speed (beyond the ``tolerance`` share) or by a turn
+    off its line (the cosine of the two headings within +-``parallel``). Going back along the
+    line at the same speed, or setting off from standing, is not irregular. Such a basket
+    (config/basket_motion.yaml ``hand``) offers no predictable moment to wait for."""
+    velocities = list(cruise.previous_velocities)
+    for u, v in zip(velocities, velocities[1:]):
+        su, sv = float(np.linalg.norm(u)), float(np.linalg.norm(v))
+        if su < stand:
+            continue
+        if sv < stand or abs(su - sv) > tolerance * max(su, sv):
+            return True
+        if abs(float(u @ v) / (su * sv)) < parallel:
+            return True
+    return False
+
+
 def decide(
     cruise: Cruise | None,
     horizon: float,
@@ -444,7 +465,15 @@ def decide(
     moved = any(v >= stand for v in cruise.previous_speeds)
     if speed < stand and not moved:  # a static basket (Task 1 and 3), or one yet to set off
         return Decision(True, "static", "the basket stands and has not been seen to move")
+    # a basket seen to manoeuvre irregularly is thrown, after irregular_wait_max, where the rule
+    # would wait for it to set off again or for an early moment in a cruise: neither comes
+    # often enough to be worth waiting for (results/refine/README.md, "Session 22")
+    give_up = waited >= float(r["irregular_wait_max"]) and irregular(
+        cruise, stand, float(r["period_tolerance"])
+    )
     if speed < stand and age < float(r["steady_age"]):
+        if give_up:
+            return Decision(True, "irregular", "the basket stopped; it manoeuvres irregularly")
         return Decision(False, "standing", "the basket stopped and may set off again")
     if cruise.reversed:
         return Decision(
@@ -475,6 +504,10 @@ def decide(
         and horizon <= float(r["early_horizon_max"])
     ):
         return Decision(True, "early", f"early in a cruise ({age:.2f} s steady)")
+    if give_up:
+        return Decision(
+            True, "irregular", f"late in a cruise ({age:.2f} s steady); it manoeuvres irregularly"
+        )
     return Decision(
         False,
         "late",
