@@ -419,7 +419,8 @@ def decide(
     - not observed for ``min_observed`` s, or in a stretch younger than ``min_age`` (it is
       manoeuvring, or the fit has too few samples): wait;
     - standing (slower than ``stand_speed``) and never seen to move: throw (a static basket);
-      standing after it moved: wait (it may set off), up to ``steady_age``;
+      standing after it moved: wait (it may set off), up to ``steady_age``, unless it has been
+      seen to manoeuvre ``irregular``-ly and has waited ``irregular_wait_max``: throw;
     - it has just turned back along its line at the same speed (``Cruise.reversed``) and its
       path is not known yet: wait for the path's other end (a basket pushed to and fro);
     - its runs last a fixed time (two completed cruises alike, ``period_tolerance``): throw if
@@ -429,7 +430,8 @@ def decide(
     - young in a cruise (age up to ``early_max``) after ``early_after`` completed moving cruises
       at least (the first cruise after a start may be one of a basket pushed to and fro, whose
       path is worth waiting for): throw; else wait (late in a cruise: the next
-      manoeuvre may come before the landing).
+      manoeuvre may come before the landing), unless it manoeuvres irregularly and has waited
+      ``irregular_wait_max`` (throw: ``irregular``).
     """
     r = settings["rule"] if "rule" in settings else settings
     if waited >= float(r["wait_max"]):
