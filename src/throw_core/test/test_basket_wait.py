@@ -126,7 +126,6 @@ def moving_cruise(*velocities):
         previous=tuple(1.0 for _ in vs),
         manoeuvres=len(vs),
         observed=10.0,
-        previous_speeds=tuple(float(np.linalg.norm(v)) for v in vs),
         previous_velocities=vs,
     )
 
@@ -230,7 +229,7 @@ def test_turns_back_counts_reversals_and_not_noise():
 
 def cruise_at_10_s(age, previous, previous_speeds):
     """A basket at 0.2 m/s along x, ``age`` s into its cruise at t = 10 s, watched since 0, after
-    the completed cruises ``previous`` (s) at ``previous_speeds`` (m/s)."""
+    the completed cruises ``previous`` (s) at ``previous_speeds`` (m/s) along x."""
     return Cruise(
         now=10.0,
         start=10.0 - age,
@@ -238,7 +237,7 @@ def cruise_at_10_s(age, previous, previous_speeds):
         previous=previous,
         manoeuvres=len(previous),
         observed=10.0,
-        previous_speeds=previous_speeds,
+        previous_velocities=tuple(np.array([v, 0.0]) for v in previous_speeds),
     )
 
 

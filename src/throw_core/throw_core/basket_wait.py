@@ -52,8 +52,7 @@ class Cruise:
     manoeuvres: int = 0  # breaks seen in the watch's memory
     observed: float = 0.0  # s the watch has been observing
     reversed: bool = False  # the completed cruise before it ran the other way along its line
-    previous_speeds: tuple[float, ...] = ()  # the completed cruises' speeds (m/s), latest last
-    # the completed cruises' velocities ((2,) m/s), latest last: irregular
+    # the completed cruises' velocities ((2,) m/s, their fitted lines'), latest last
     previous_velocities: tuple[np.ndarray, ...] = ()
 
     @property
@@ -65,6 +64,11 @@ class Cruise:
     def speed(self) -> float:
         """The cruise's speed (m/s)."""
         return float(np.linalg.norm(self.velocity))
+
+    @property
+    def previous_speeds(self) -> tuple[float, ...]:
+        """The completed cruises' speeds (m/s), latest last."""
+        return tuple(float(np.linalg.norm(v)) for v in self.previous_velocities)
 
 
 @dataclass
@@ -173,7 +177,7 @@ class BasketWatch:
         return fit_line(self.t, self.xy)
 
     def confined(
-        self, window: float, span: float, turn_back: float = 0.0, turns: int = 0
+        self, window: float, span: float, turn_back: float, turns: int
     ) -> np.ndarray | None:
         """Where the basket is when it has stayed within ``span`` m (per axis, max - min) for the
         last ``window`` s, going back and forth: the mean of those positions (x, y). None when it
@@ -190,7 +194,7 @@ class BasketWatch:
         recent = np.array([p for t, p in self.history if t >= last - window])
         if len(recent) < 2 or float((recent.max(axis=0) - recent.min(axis=0)).max()) > span:
             return None
-        if turns > 0 and turns_back(recent, turn_back) < turns:
+        if turns_back(recent, turn_back) < turns:
             return None
         return recent.mean(axis=0)
 
@@ -245,7 +249,6 @@ class BasketWatch:
             manoeuvres=len(self.breaks),
             observed=self.t[-1] - self.first,
             reversed=self._reversed(),
-            previous_speeds=tuple(float(np.linalg.norm(x.velocity)) for x in self.lines),
             previous_velocities=tuple(x.velocity.copy() for x in self.lines),
         )
 
